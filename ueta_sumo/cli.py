@@ -1,0 +1,154 @@
+"""The ``ueta`` command line: thin wrappers over library functions.
+
+Every :class:`~ueta_sumo.errors.UetaError` becomes one line on stderr and exit
+status 2; anything else is a bug and keeps its traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from ueta_sumo.config import SCALES, ScaleConfig, load_config
+from ueta_sumo.errors import UetaError
+
+
+def _network_for(config: ScaleConfig, given: Path | None) -> Path:
+    """The network to use: ``--network`` if given, else ``networks/<scale>.net.xml`` (built if missing)."""
+    from ueta_sumo.sumo.network import build_network, default_network_path
+
+    if given is not None:
+        return given
+    path = default_network_path(config.name)
+    if not path.exists():
+        print(f"building missing network {path}", file=sys.stderr)
+        build_network(config.network, path)
+    return path
+
+
+def cmd_network(args: argparse.Namespace) -> int:
+    from ueta_sumo.roadnet import load_network
+    from ueta_sumo.sumo.network import build_network, default_network_path
+
+    config = load_config(args.scale)
+    out = args.out or default_network_path(config.name)
+    build_network(config.network, out)
+    net = load_network(out)
+    lights = int(net.tls.sum())
+    print(f"wrote {out}: {net.n_edges} edges, {len(net.node_ids)} junctions, {lights} edges into traffic lights")
+    return 0
+
+
+def cmd_scenario(args: argparse.Namespace) -> int:
+    from ueta_sumo.scenario.build import make_scenario
+    from ueta_sumo.scenario.manifest import load_scenario
+
+    config = load_config(args.scale)
+    out = make_scenario(config, _network_for(config, args.network), args.seed, args.out, force=args.force)
+    m = load_scenario(out).manifest
+    print(f"wrote {out}: {m.background_vehicles} background vehicles, {m.orders} orders, {m.riders} riders")
+    return 0
+
+
+def _simulate_one(folder: Path, force: bool) -> int:
+    from tqdm import tqdm
+
+    from ueta_sumo.scenario.manifest import load_scenario
+    from ueta_sumo.sumo.run import simulate_scenario
+
+    horizon = load_scenario(folder).config.horizon_s
+    with tqdm(total=horizon, desc=f"simulating {folder.name}", unit="sim-s") as bar:
+        summary = simulate_scenario(folder, progress=bar.update, force=force)
+    print(
+        f"wrote {folder / 'traces'}: {summary.vehicles_inserted} vehicles, {summary.teleports} teleports, "
+        f"{summary.traversals} traversals, SUMO wall time {summary.wall_s:.1f} s"
+    )
+    return 0
+
+
+def simulate_days(scale: str, seeds_text: str, out: Path, jobs: int, network: Path | None) -> int:
+    from ueta_sumo.pipeline import make_days, parse_seeds, world_report
+    from ueta_sumo.roadnet import load_network
+
+    config = load_config(scale)
+    network_path = _network_for(config, network)
+    seeds = parse_seeds(seeds_text)
+    summaries = make_days(config, network_path, seeds, out, jobs=jobs)
+    world_report(out, summaries, load_network(network_path), config)
+    print((out / "congestion.md").read_text())
+    return 0
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    if args.folder is not None:
+        if args.scale or args.seeds:
+            raise UetaError("ueta simulate: give either a scenario FOLDER or --scale/--seeds/--out, not both")
+        return _simulate_one(args.folder, args.force)
+    if not (args.scale and args.seeds and args.out):
+        raise UetaError("ueta simulate: expected a scenario FOLDER, or all of --scale, --seeds and --out")
+    return simulate_days(args.scale, args.seeds, args.out, args.jobs, args.network)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    """The main job: network, scenarios, SUMO days and their report for one scale."""
+    code = simulate_days(args.scale, args.seeds, args.out, args.jobs, None)
+    print(
+        "ueta run: the world is made (network, scenarios, SUMO traces, congestion report in "
+        f"{args.out}). Dispatch and evaluation are not implemented yet; the run stops here."
+    )
+    return code
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="ueta", description="ETA-aware dispatch on SUMO-simulated traffic.")
+    sub = parser.add_subparsers(dest="command", required=True)
+    scale_help = f"one of {', '.join(SCALES)}, or a path to a scale .toml"
+
+    p = sub.add_parser("network", help="generate a grid network with netgenerate")
+    p.add_argument("--scale", required=True, help=scale_help)
+    p.add_argument("--out", type=Path, help="output .net.xml (default networks/<scale>.net.xml)")
+    p.set_defaults(func=cmd_network)
+
+    p = sub.add_parser("scenario", help="write a scenario folder (background demand, orders, riders)")
+    p.add_argument("--scale", required=True, help=scale_help)
+    p.add_argument("--seed", type=int, required=True, help="the day's seed; same seed, same scenario")
+    p.add_argument("--out", type=Path, required=True, help="scenario folder to write")
+    p.add_argument("--network", type=Path, help="network to use (default networks/<scale>.net.xml)")
+    p.add_argument("--force", action="store_true", help="replace an existing scenario")
+    p.set_defaults(func=cmd_scenario)
+
+    p = sub.add_parser("simulate", help="run SUMO headless and write travel-time traces")
+    p.add_argument("folder", type=Path, nargs="?", help="a scenario folder (or use --scale/--seeds/--out)")
+    p.add_argument("--scale", help=scale_help)
+    p.add_argument("--seeds", help="days to make, e.g. 0-11")
+    p.add_argument("--out", type=Path, help="folder of days (day_<seed>/)")
+    p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel (default 2)")
+    p.add_argument("--network", type=Path, help="network to use (default networks/<scale>.net.xml)")
+    p.add_argument("--force", action="store_true", help="re-simulate a folder that has traces")
+    p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("run", help="the main job for one scale, end to end")
+    p.add_argument("--scale", default="small", help=scale_help)
+    p.add_argument("--seeds", default="0-3", help="days to make (default 0-3)")
+    p.add_argument("--out", type=Path, default=Path("runs/small"), help="output folder (default runs/small)")
+    p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel (default 2)")
+    p.set_defaults(func=cmd_run)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except UetaError as exc:
+        print(f"ueta: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("ueta: interrupted; finished files are complete, rerun to resume", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

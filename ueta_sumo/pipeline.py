@@ -1,0 +1,136 @@
+"""Composition root for making worlds: scenarios and their SUMO days, many at once, and their report.
+
+A folder of days holds one scenario per seed, ``day_<seed>/``, each with its
+``traces/``. Finished days are skipped, so an interrupted run resumes where it
+stopped; ``days.csv`` and ``congestion.md`` are rewritten atomically at the end.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict
+from pathlib import Path
+
+import pandas as pd
+
+from ueta_sumo.config import ScaleConfig
+from ueta_sumo.errors import ConfigError
+from ueta_sumo.fileio import write_csv_atomic, write_text_atomic
+from ueta_sumo.report.congestion import (
+    CongestionFigures,
+    congestion_figures,
+    plot_congestion_map,
+    plot_ratio_over_day,
+)
+from ueta_sumo.roadnet import RoadNetwork
+from ueta_sumo.scenario.build import make_scenario
+from ueta_sumo.scenario.manifest import MANIFEST, load_scenario
+from ueta_sumo.sumo.run import EDGES_FILE, DaySummary, simulate_scenario
+
+
+def parse_seeds(text: str) -> list[int]:
+    """``"0-11"``, ``"3"`` or ``"0,2,5-7"`` → sorted unique seeds."""
+    seeds: set[int] = set()
+    try:
+        for part in text.split(","):
+            lo, _, hi = part.strip().partition("-")
+            first, last = int(lo), int(hi) if hi else int(lo)
+            if first < 0 or last < first:
+                raise ValueError
+            seeds.update(range(first, last + 1))
+    except ValueError:
+        raise ConfigError("--seeds", "seeds", "a list like '0-11' or '0,2,5-7' of integers >= 0", text) from None
+    return sorted(seeds)
+
+
+def day_folder(out: Path, seed: int) -> Path:
+    return out / f"day_{seed:03d}"
+
+
+def make_day(config: ScaleConfig, network_path: Path, seed: int, folder: Path) -> DaySummary:
+    """Make (if needed) and simulate one day. Runs in a worker process of its own."""
+    if not (folder / MANIFEST).exists():
+        make_scenario(config, network_path, seed, folder)
+    return simulate_scenario(folder)
+
+
+def make_days(
+    config: ScaleConfig, network_path: Path, seeds: Sequence[int], out: Path, jobs: int = 2, show_progress: bool = True
+) -> list[DaySummary]:
+    """Make and simulate one day per seed under ``out``; returns the summaries in seed order."""
+    from tqdm import tqdm
+
+    # one fresh process per day: libsumo holds one simulation per process
+    context = multiprocessing.get_context("spawn")
+    results: dict[int, DaySummary] = {}
+    with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=context, max_tasks_per_child=1) as pool:
+        futures = {pool.submit(make_day, config, network_path, s, day_folder(out, s)): s for s in seeds}
+        bar = tqdm(total=len(futures), desc=f"{config.name} days", unit="day", disable=not show_progress)
+        for future in as_completed(futures):
+            summary = future.result()
+            results[futures[future]] = summary
+            bar.set_postfix(seed=summary.seed, wall_s=summary.wall_s)
+            bar.update()
+        bar.close()
+    return [results[s] for s in sorted(results)]
+
+
+def day_row(summary: DaySummary, figures: CongestionFigures, orders: int, riders: int) -> dict[str, float | int | str]:
+    return {
+        **asdict(summary),
+        **asdict(figures),
+        "teleport_pct": 100.0 * summary.teleports / max(1, summary.vehicles_inserted),
+        "orders": orders,
+        "riders": riders,
+    }
+
+
+def world_report(out: Path, summaries: Sequence[DaySummary], network: RoadNetwork, config: ScaleConfig) -> pd.DataFrame:
+    """Write ``days.csv``, ``congestion.md`` and the plots for a folder of days; return the table."""
+    rows, edge_tables = [], []
+    for summary in summaries:
+        scenario = load_scenario(day_folder(out, summary.seed))
+        edges = pd.read_parquet(scenario.traces_dir / EDGES_FILE)
+        edge_tables.append(edges)
+        figures = congestion_figures(edges, network, config.profile.peak_center_s)
+        rows.append(day_row(summary, figures, scenario.manifest.orders, scenario.manifest.riders))
+    table = pd.DataFrame(rows)
+    write_csv_atomic(out / "days.csv", table)
+    plots = out / "plots"
+    plot_ratio_over_day(
+        edge_tables, network, f"{config.name}: travel time over free flow", plots / "ratio_over_day.png"
+    )
+    peak_t = float(table.peak_t_s.iloc[0])
+    plot_congestion_map(
+        edge_tables[0], network, peak_t, f"{config.name} day {summaries[0].seed} at the peak", plots / "peak_map.png"
+    )
+    write_text_atomic(out / "congestion.md", congestion_markdown(table, config))
+    return table
+
+
+def congestion_markdown(table: pd.DataFrame, config: ScaleConfig) -> str:
+    """The per-scale figures an issue's closing note asks for, as markdown."""
+    mean = table.mean(numeric_only=True)
+    lines = [
+        f"# {config.name}: {len(table)} simulated days of {config.horizon_s / 3600:g} h",
+        "",
+        "| figure | mean over days | min | max |",
+        "|---|---|---|---|",
+    ]
+    for column, label in (
+        ("wall_s", "SUMO wall time per day [s]"),
+        ("vehicles_inserted", "vehicles inserted"),
+        ("teleports", "teleports"),
+        ("teleport_pct", "teleports [% of vehicles]"),
+        ("peak_median", "peak median ratio to free flow"),
+        ("peak_p90", "peak p90 ratio to free flow"),
+        ("offpeak_median", "off-peak (first interval) median ratio"),
+        ("offpeak_p90", "off-peak (first interval) p90 ratio"),
+        ("orders", "orders"),
+        ("riders", "riders"),
+    ):
+        lines.append(f"| {label} | {mean[column]:.2f} | {table[column].min():.2f} | {table[column].max():.2f} |")
+    lines += ["", "Plots: `plots/ratio_over_day.png`, `plots/peak_map.png`.", ""]
+    return "\n".join(lines)

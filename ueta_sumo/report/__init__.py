@@ -1,0 +1,1 @@
+"""Reports a user reads: figures in markdown and plots as PNG."""

@@ -1,0 +1,119 @@
+"""How congested a simulated day is: travel-time ratios to free flow, over the day and on a map.
+
+The ratio of an (edge, interval) is ``mean_tt_s / free_flow_s`` with free flow the
+edge length over its speed limit. Network figures take the median and 90th
+percentile of that ratio over the edges with at least one traversal in the
+interval. The *peak* is the interval that holds the profile's ``peak_center_s``;
+the *off-peak* reference is the first interval of the day.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ueta_sumo.fileio import atomic_path
+from ueta_sumo.roadnet import RoadNetwork
+
+
+def ratio_frame(edges: pd.DataFrame, network: RoadNetwork) -> pd.DataFrame:
+    """Edge intervals with samples, with their ``ratio`` to free flow."""
+    ff = pd.Series(network.free_flow_s, index=list(network.edge_ids))
+    sampled = edges[edges.n > 0].copy()
+    sampled["ratio"] = sampled.mean_tt_s.to_numpy() / ff.reindex(sampled.edge_id).to_numpy()
+    return sampled
+
+
+def ratio_by_interval(edges: pd.DataFrame, network: RoadNetwork) -> pd.DataFrame:
+    """Per interval: ``t_begin_s``, ``median``, ``p90`` of the ratio, and edges sampled."""
+    grouped = ratio_frame(edges, network).groupby("t_begin_s")["ratio"]
+    return pd.DataFrame(
+        {"median": grouped.median(), "p90": grouped.quantile(0.9), "edges": grouped.count()}
+    ).reset_index()
+
+
+@dataclass(frozen=True)
+class CongestionFigures:
+    """Network travel-time ratios to free flow at the peak and off-peak, one day."""
+
+    peak_t_s: float
+    peak_median: float
+    peak_p90: float
+    offpeak_median: float
+    offpeak_p90: float
+
+
+def congestion_figures(edges: pd.DataFrame, network: RoadNetwork, peak_center_s: float) -> CongestionFigures:
+    by_t = ratio_by_interval(edges, network)
+    starts = by_t.t_begin_s.to_numpy()
+    peak = by_t.iloc[int(np.searchsorted(starts, peak_center_s, side="right")) - 1]
+    first = by_t.iloc[0]
+    return CongestionFigures(
+        peak_t_s=float(peak.t_begin_s),
+        peak_median=float(peak["median"]),
+        peak_p90=float(peak.p90),
+        offpeak_median=float(first["median"]),
+        offpeak_p90=float(first.p90),
+    )
+
+
+def plot_ratio_over_day(days: list[pd.DataFrame], network: RoadNetwork, title: str, out: Path) -> None:
+    """Median and p90 ratio over the day; a line per statistic, the band spans the days."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    series = [ratio_by_interval(d, network).set_index("t_begin_s") for d in days]
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    for stat, colour in (("median", "tab:blue"), ("p90", "tab:red")):
+        table = pd.concat([s[stat] for s in series], axis=1)
+        minutes = table.index.to_numpy() / 60.0
+        ax.plot(minutes, table.mean(axis=1), color=colour, label=f"{stat} over edges")
+        if len(series) > 1:
+            ax.fill_between(minutes, table.min(axis=1), table.max(axis=1), color=colour, alpha=0.2)
+    ax.axhline(1.0, color="grey", lw=0.8, ls="--", label="free flow")
+    ax.set_xlabel("time of day [min] (interval start)")
+    ax.set_ylabel("travel time / free flow")
+    ax.set_title(title + (f" ({len(days)} days, band = min–max)" if len(days) > 1 else ""))
+    ax.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    with atomic_path(out) as tmp:
+        fig.savefig(tmp, dpi=120)
+    plt.close(fig)
+
+
+def plot_congestion_map(edges: pd.DataFrame, network: RoadNetwork, t_begin_s: float, title: str, out: Path) -> None:
+    """The network drawn edge by edge, coloured by the ratio in the interval starting at ``t_begin_s``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+
+    sampled = ratio_frame(edges, network)
+    at = sampled[sampled.t_begin_s == t_begin_s].set_index("edge_id")["ratio"]
+    ratio = at.reindex(list(network.edge_ids)).to_numpy()
+    a, b = network.node_xy[network.from_node], network.node_xy[network.to_node]
+    direction = (b - a) / np.maximum(np.linalg.norm(b - a, axis=1, keepdims=True), 1e-9)
+    shift = np.stack([direction[:, 1], -direction[:, 0]], axis=1) * 8.0  # right-hand side, 8 m apart
+    segments = np.stack([a + shift, b + shift], axis=1)
+    fig, ax = plt.subplots(figsize=(6.4, 5.6))
+    unsampled = np.isnan(ratio)
+    ax.add_collection(LineCollection(segments[unsampled], colors="lightgrey", linewidths=1.0))
+    lines = LineCollection(segments[~unsampled], cmap="RdYlGn_r", linewidths=2.2)
+    lines.set_array(ratio[~unsampled])
+    lines.set_clim(1.0, max(3.0, float(np.nanpercentile(ratio, 95)) if (~unsampled).any() else 3.0))
+    ax.add_collection(lines)
+    fig.colorbar(lines, ax=ax, label="travel time / free flow")
+    ax.autoscale()
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+    ax.set_title(f"{title}\ninterval from {t_begin_s / 60:.0f} min (grey: no traversal)", fontsize=10)
+    fig.tight_layout()
+    with atomic_path(out) as tmp:
+        fig.savefig(tmp, dpi=120)
+    plt.close(fig)

@@ -1,0 +1,1 @@
+"""Scenarios: background demand, orders and riders for one simulated day, and their files."""

@@ -1,0 +1,69 @@
+"""Composition root of a scenario: background demand, orders, riders and manifest in one folder."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ueta_sumo.config import ScaleConfig
+from ueta_sumo.errors import ScenarioError
+from ueta_sumo.fileio import atomic_dir, write_csv_atomic
+from ueta_sumo.roadnet import load_network
+from ueta_sumo.scenario.generate import generate_orders, generate_riders
+from ueta_sumo.scenario.manifest import (
+    BACKGROUND,
+    MANIFEST,
+    ORDERS,
+    RIDERS,
+    Manifest,
+    file_sha256,
+    relative_network,
+    write_manifest,
+)
+from ueta_sumo.sumo.demand import generate_background
+
+
+def derive_seeds(seed: int) -> tuple[int, int, np.random.Generator, np.random.Generator]:
+    """Independent streams from one seed: SUMO's seed, randomTrips' seed, orders and riders."""
+    sumo_ss, trips_ss, orders_ss, riders_ss = np.random.SeedSequence(seed).spawn(4)
+    sumo_seed = int(sumo_ss.generate_state(1)[0] % (2**31 - 1))
+    trips_seed = int(trips_ss.generate_state(1)[0] % (2**31 - 1))
+    return sumo_seed, trips_seed, np.random.default_rng(orders_ss), np.random.default_rng(riders_ss)
+
+
+def make_scenario(config: ScaleConfig, network_path: Path, seed: int, out: Path, force: bool = False) -> Path:
+    """Write a complete scenario folder ``out`` for one day (seed); atomically.
+
+    Raises:
+        ScenarioError: ``out`` already holds a scenario and ``force`` is false, or the
+            network cannot be read.
+    """
+    if seed < 0:
+        raise ScenarioError(f"--seed: expected an integer >= 0, got {seed}")
+    if (out / MANIFEST).exists() and not force:
+        raise ScenarioError(f"{out}: already holds a scenario; pass --force to replace it")
+    if out.exists() and not (out / MANIFEST).exists() and any(out.iterdir()):
+        raise ScenarioError(f"{out}: exists and is not a scenario folder; refusing to overwrite it")
+    network = load_network(network_path)
+    sumo_seed, trips_seed, orders_rng, riders_rng = derive_seeds(seed)
+    orders = generate_orders(config, network, orders_rng)
+    riders = generate_riders(config, network, riders_rng)
+    with atomic_dir(out) as tmp:
+        vehicles = generate_background(config, network_path, tmp / BACKGROUND, trips_seed)
+        write_csv_atomic(tmp / ORDERS, orders)
+        write_csv_atomic(tmp / RIDERS, riders)
+        manifest = Manifest(
+            scale=config.name,
+            seed=seed,
+            horizon_s=config.horizon_s,
+            network=relative_network(network_path, out),
+            network_sha256=file_sha256(network_path),
+            sumo_seed=sumo_seed,
+            trips_seed=trips_seed,
+            background_vehicles=vehicles,
+            orders=len(orders),
+            riders=len(riders),
+        )
+        write_manifest(tmp, manifest, config)  # written last: its presence means complete
+    return out

@@ -1,0 +1,78 @@
+"""Drawing a day's orders and riders from a scale configuration.
+
+Orders arrive as a non-homogeneous Poisson process whose rate follows the
+scale's time-of-day profile (Lewis–Shedler thinning). Pickups are a fixed set
+of restaurant edges, the same every day of a scale (drawn from ``layout_seed``);
+drop-offs are customer edges drawn uniformly per order.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ueta_sumo.config import ScaleConfig
+from ueta_sumo.roadnet import RoadNetwork
+
+
+def restaurant_edges(config: ScaleConfig, network: RoadNetwork) -> list[str]:
+    """The scale's fixed restaurant edges (sorted, reproducible from ``layout_seed``)."""
+    count = min(config.orders.restaurants, network.n_edges - 1)
+    rng = np.random.default_rng(config.orders.layout_seed)
+    picks = rng.choice(network.n_edges, size=count, replace=False)
+    return [network.edge_ids[i] for i in sorted(picks)]
+
+
+def arrival_times(config: ScaleConfig, rng: np.random.Generator) -> np.ndarray:
+    """Order placement times in ``[0, horizon_s)``, seconds, sorted."""
+    rate_max = config.orders.orders_per_hour_peak / 3600.0  # per second, the profile's maximum
+    times: list[float] = []
+    t = 0.0
+    while True:
+        t += rng.exponential(1.0 / rate_max)
+        if t >= config.horizon_s:
+            return np.asarray(times, dtype=np.float64)
+        if rng.random() < config.profile.multiplier(t):
+            times.append(t)
+
+
+def generate_orders(config: ScaleConfig, network: RoadNetwork, rng: np.random.Generator) -> pd.DataFrame:
+    """A day's orders in the ``orders.csv`` layout, times rounded to 0.1 s."""
+    placed = np.round(arrival_times(config, rng), 1)
+    n = len(placed)
+    shops = restaurant_edges(config, network)
+    pickup = rng.integers(0, len(shops), size=n)
+    pickup_edges = [shops[i] for i in pickup]
+    shop_index = network.edge_index()
+    # uniform over every edge but the pickup's own: draw from n_edges - 1 and skip past it
+    drop = rng.integers(0, network.n_edges - 1, size=n)
+    own = np.array([shop_index[e] for e in pickup_edges], dtype=np.int64)
+    drop = drop + (drop >= own)
+    lo, hi = config.orders.prep_time_s
+    ready = np.round(placed + rng.uniform(lo, hi, size=n), 1)
+    return pd.DataFrame(
+        {
+            "order_id": [f"o{i:05d}" for i in range(n)],
+            "t_placed_s": placed,
+            "t_ready_s": ready,
+            "pickup_edge": pickup_edges,
+            "dropoff_edge": [network.edge_ids[i] for i in drop],
+            "load": np.full(n, config.orders.load, dtype=np.int64),
+            "deadline_s": np.round(placed + config.orders.sla_s, 1),
+        }
+    )
+
+
+def generate_riders(config: ScaleConfig, network: RoadNetwork, rng: np.random.Generator) -> pd.DataFrame:
+    """The fleet in the ``riders.csv`` layout: start edges drawn uniformly, one shift for all."""
+    n = config.riders.count
+    starts = rng.choice(network.n_edges, size=n, replace=n > network.n_edges)
+    return pd.DataFrame(
+        {
+            "rider_id": [f"r{i:03d}" for i in range(n)],
+            "start_edge": [network.edge_ids[i] for i in starts],
+            "capacity": np.full(n, config.riders.capacity, dtype=np.int64),
+            "shift_start_s": np.full(n, config.riders.shift_start_s),
+            "shift_end_s": np.full(n, config.shift_end_s),
+        }
+    )

@@ -1,0 +1,94 @@
+"""The scenario manifest ``scenario.toml``: what a scenario folder is and how it was made."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import tomllib
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import tomli_w
+
+from ueta_sumo.config import ScaleConfig, config_from_dict, config_to_dict
+from ueta_sumo.errors import ConfigError, ScenarioError
+from ueta_sumo.fileio import write_text_atomic
+
+MANIFEST = "scenario.toml"
+ORDERS = "orders.csv"
+RIDERS = "riders.csv"
+BACKGROUND = "background.rou.xml"
+TRACES = "traces"
+
+
+@dataclass(frozen=True)
+class Manifest:
+    """Identity of a scenario: scale, seeds, network and the counts it was made with."""
+
+    scale: str
+    seed: int
+    horizon_s: float
+    network: str  # path of the .net.xml, relative to the scenario folder
+    network_sha256: str
+    sumo_seed: int
+    trips_seed: int
+    background_vehicles: int
+    orders: int
+    riders: int
+
+
+def file_sha256(path: Path) -> str:
+    digest = hashlib.sha256()
+    with path.open("rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def relative_network(network: Path, folder: Path) -> str:
+    return os.path.relpath(network.resolve(), folder.resolve())
+
+
+def write_manifest(folder: Path, manifest: Manifest, config: ScaleConfig) -> None:
+    doc: dict[str, Any] = {"scenario": asdict(manifest), "config": config_to_dict(config)}
+    write_text_atomic(folder / MANIFEST, tomli_w.dumps(doc))
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A scenario folder on disk, validated: its manifest, config and resolved network path."""
+
+    folder: Path
+    manifest: Manifest
+    config: ScaleConfig
+    network_path: Path
+
+    @property
+    def traces_dir(self) -> Path:
+        return self.folder / TRACES
+
+
+def load_scenario(folder: Path) -> Scenario:
+    """Open a scenario folder; a missing or inconsistent manifest raises ScenarioError."""
+    path = folder / MANIFEST
+    if not path.is_file():
+        raise ScenarioError(f"{path}: not found; expected a scenario folder made by `ueta scenario`")
+    try:
+        doc = tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"{path}: not valid TOML: {exc}") from None
+    fields = Manifest.__dataclass_fields__
+    raw = doc.get("scenario")
+    if not isinstance(raw, dict) or set(fields) - set(raw):
+        missing = sorted(set(fields) - set(raw or {}))
+        raise ScenarioError(f"{path}: field 'scenario': expected a [scenario] table with {missing}")
+    try:
+        manifest = Manifest(**{k: raw[k] for k in fields})
+        config = config_from_dict(doc.get("config", {}), source=f"{path} [config]")
+    except (TypeError, ConfigError) as exc:
+        raise ScenarioError(str(exc)) from None
+    network_path = (folder / manifest.network).resolve()
+    if not network_path.is_file():
+        raise ScenarioError(f"{path}: field 'network': expected an existing .net.xml, got {manifest.network!r}")
+    return Scenario(folder=folder, manifest=manifest, config=config, network_path=network_path)

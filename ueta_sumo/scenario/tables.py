@@ -1,0 +1,117 @@
+"""Reading and validating the plain CSV tables of a scenario (``orders.csv``, ``riders.csv``).
+
+The column contracts are those of DESIGN.md. A reader checks columns, types and
+ranges and raises :class:`ScenarioError` naming the file, the column and the
+first offending row, so that bad input never travels further than the reader.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ueta_sumo.errors import ScenarioError
+from ueta_sumo.roadnet import RoadNetwork
+
+
+@dataclass(frozen=True)
+class Column:
+    """One column of a table contract: its name and kind (``str``, ``int`` or ``float``)."""
+
+    name: str
+    kind: str
+
+
+ORDER_COLUMNS = (
+    Column("order_id", "str"),
+    Column("t_placed_s", "float"),
+    Column("t_ready_s", "float"),
+    Column("pickup_edge", "str"),
+    Column("dropoff_edge", "str"),
+    Column("load", "int"),
+    Column("deadline_s", "float"),
+)
+RIDER_COLUMNS = (
+    Column("rider_id", "str"),
+    Column("start_edge", "str"),
+    Column("capacity", "int"),
+    Column("shift_start_s", "float"),
+    Column("shift_end_s", "float"),
+)
+
+
+def _fail(path: Path, column: str, expected: str, frame: pd.DataFrame, bad: pd.Series) -> None:
+    row = int(np.flatnonzero(bad.to_numpy())[0])
+    raise ScenarioError(
+        f"{path}: field '{column}': expected {expected}, got {frame[column].iloc[row]!r} "
+        f"in data row {row + 1} ({int(bad.sum())} bad rows)"
+    )
+
+
+def read_table(path: Path, columns: tuple[Column, ...]) -> pd.DataFrame:
+    """Read a CSV with the given columns (extra columns are kept), typed and without gaps."""
+    if not path.is_file():
+        raise ScenarioError(f"{path}: file not found")
+    try:
+        frame = pd.read_csv(path, dtype=str, keep_default_na=False)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise ScenarioError(f"{path}: not a readable CSV table: {exc}") from None
+    missing = [c.name for c in columns if c.name not in frame.columns]
+    if missing:
+        raise ScenarioError(
+            f"{path}: field '{missing[0]}': expected a column of that name, got columns {list(frame.columns)}"
+        )
+    for col in columns:
+        text = frame[col.name].str.strip()
+        _check(text != "", path, col.name, "a value (no empty cells)", frame)
+        if col.kind == "str":
+            frame[col.name] = text
+            continue
+        numbers = pd.to_numeric(text, errors="coerce")
+        _check(np.isfinite(numbers.to_numpy(dtype=float)), path, col.name, f"a finite {col.kind}", frame)
+        if col.kind == "int":
+            _check(numbers == np.round(numbers), path, col.name, "an integer", frame)
+            frame[col.name] = numbers.astype(np.int64)
+        else:
+            frame[col.name] = numbers.astype(np.float64)
+    return frame
+
+
+def _check(ok: object, path: Path, column: str, expected: str, frame: pd.DataFrame) -> None:
+    good = pd.Series(np.asarray(ok, dtype=bool), index=frame.index)
+    if not good.all():
+        _fail(path, column, expected, frame, ~good)
+
+
+def _unique(frame: pd.DataFrame, column: str, path: Path) -> None:
+    _check(~frame[column].duplicated(), path, column, "unique ids", frame)
+
+
+def read_orders(path: Path, network: RoadNetwork | None = None) -> pd.DataFrame:
+    """Read and validate ``orders.csv``; with a network, edges must exist in it."""
+    frame = read_table(path, ORDER_COLUMNS)
+    _unique(frame, "order_id", path)
+    _check(frame.t_placed_s >= 0, path, "t_placed_s", "a time >= 0 s", frame)
+    _check(frame.t_ready_s >= frame.t_placed_s, path, "t_ready_s", "a time >= t_placed_s", frame)
+    _check(frame.deadline_s > frame.t_ready_s, path, "deadline_s", "a time after t_ready_s", frame)
+    _check(frame.load >= 1, path, "load", "an integer >= 1", frame)
+    _check(frame.pickup_edge != frame.dropoff_edge, path, "dropoff_edge", "an edge other than pickup_edge", frame)
+    if network is not None:
+        network.check_edges(tuple(frame.pickup_edge), str(path), "pickup_edge")
+        network.check_edges(tuple(frame.dropoff_edge), str(path), "dropoff_edge")
+    return frame
+
+
+def read_riders(path: Path, network: RoadNetwork | None = None) -> pd.DataFrame:
+    """Read and validate ``riders.csv``; with a network, start edges must exist in it."""
+    frame = read_table(path, RIDER_COLUMNS)
+    _unique(frame, "rider_id", path)
+    _check(frame.capacity >= 1, path, "capacity", "an integer >= 1", frame)
+    _check(frame.shift_start_s >= 0, path, "shift_start_s", "a time >= 0 s", frame)
+    _check(frame.shift_end_s > frame.shift_start_s, path, "shift_end_s", "a time after shift_start_s", frame)
+    if network is not None:
+        network.check_edges(tuple(frame.start_edge), str(path), "start_edge")
+    return frame

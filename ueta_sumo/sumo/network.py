@@ -1,0 +1,53 @@
+"""Grid networks made by ``netgenerate``, with the exact command recorded beside them."""
+
+from __future__ import annotations
+
+import shlex
+from pathlib import Path
+
+from ueta_sumo.config import NETWORK_DIR, NetworkConfig
+from ueta_sumo.fileio import atomic_path, write_text_atomic
+from ueta_sumo.sumo.tools import binary, run_checked
+
+
+def netgenerate_args(config: NetworkConfig, out: Path) -> list[str]:
+    """The ``netgenerate`` arguments for a grid; ``out`` is the ``.net.xml`` to write."""
+    args = [
+        "--grid",
+        "--grid.x-number", str(config.grid_x),
+        "--grid.y-number", str(config.grid_y),
+        "--grid.length", f"{config.block_m:g}",
+        "--default.lanenumber", str(config.lanes),
+        "--default.speed", f"{config.speed_mps:g}",
+        "--no-turnarounds", "true",
+        "--seed", "0",
+        "--output-file", str(out),
+    ]  # fmt: skip
+    if config.traffic_lights:
+        args += ["--default-junction-type", "traffic_light", "--tls.default-type", config.tls_type]
+    return args
+
+
+def command_file(net_path: Path) -> Path:
+    """Where the command that made ``net_path`` is recorded."""
+    return net_path.with_name(net_path.name.removesuffix(".net.xml") + ".netgenerate.txt")
+
+
+def build_network(config: NetworkConfig, out: Path) -> Path:
+    """Run ``netgenerate`` and write ``out`` (atomically) and its command file.
+
+    Returns:
+        The path of the written network.
+    """
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with atomic_path(out) as tmp:
+        args = netgenerate_args(config, tmp)
+        run_checked([str(binary("netgenerate")), *args], f"netgenerate for {out}")
+    recorded = ["netgenerate", *netgenerate_args(config, Path(out.name))]
+    write_text_atomic(command_file(out), shlex.join(recorded) + "\n")
+    return out
+
+
+def default_network_path(scale: str) -> Path:
+    """``networks/<scale>.net.xml`` in the repository."""
+    return NETWORK_DIR / f"{scale}.net.xml"

@@ -1,0 +1,164 @@
+"""Headless SUMO runs through libsumo, turned into Parquet traces.
+
+libsumo runs one simulation per process (it is SUMO linked into Python); a run
+that finds one already loaded raises SimulationError instead of corrupting it.
+Many days run in worker processes, one fresh process per day.
+"""
+
+from __future__ import annotations
+
+import json
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from ueta_sumo.errors import ScenarioError, SimulationError
+from ueta_sumo.fileio import atomic_dir, write_parquet_atomic, write_text_atomic
+from ueta_sumo.roadnet import RoadNetwork, load_network
+from ueta_sumo.scenario.manifest import BACKGROUND, ORDERS, RIDERS, Scenario, load_scenario
+from ueta_sumo.scenario.tables import read_orders, read_riders
+from ueta_sumo.sumo.tools import binary
+from ueta_sumo.sumo.traces import edge_data_additional, edge_intervals, read_edge_data, read_traversals
+
+EDGES_FILE = "edges.parquet"
+TRAVERSALS_FILE = "traversals.parquet"
+SUMMARY_FILE = "summary.json"
+
+Progress = Callable[[float], None]  # called with simulated seconds advanced
+
+
+@dataclass(frozen=True)
+class DaySummary:
+    """What one simulated day cost and produced."""
+
+    scale: str
+    seed: int
+    horizon_s: float
+    wall_s: float
+    vehicles_loaded: int
+    vehicles_inserted: int
+    teleports: int
+    traversals: int
+
+
+def check_background_edges(routes: Path, network: RoadNetwork) -> None:
+    """Every edge of the background routes must exist in the network."""
+    known = set(network.edge_ids)
+    try:
+        for _, el in ET.iterparse(routes):
+            if el.tag == "route":
+                unknown = [e for e in el.get("edges", "").split() if e not in known]
+                if unknown:
+                    raise ScenarioError(
+                        f"{routes}: field 'route.edges': expected edge ids of {network.path.name}, "
+                        f"got unknown {unknown[0]!r}"
+                    )
+            el.clear()
+    except (ET.ParseError, FileNotFoundError) as exc:
+        raise ScenarioError(f"{routes}: not a readable SUMO route file: {exc}") from None
+
+
+def _statistics(path: Path) -> tuple[int, int, int]:
+    """(loaded, inserted, teleports) from SUMO's ``--statistic-output``."""
+    root = ET.parse(path).getroot()
+    vehicles = root.find("vehicles")
+    teleports = root.find("teleports")
+    if vehicles is None or teleports is None:
+        raise SimulationError(f"{path}: SUMO's statistics lack vehicles/teleports")
+    return int(vehicles.get("loaded", 0)), int(vehicles.get("inserted", 0)), int(teleports.get("total", 0))
+
+
+def _run_libsumo(args: list[str], horizon_s: float, progress: Progress | None, chunk_s: float = 300.0) -> None:
+    import libsumo  # imported here: the only module that links SUMO into the process
+
+    if libsumo.simulation.isLoaded():
+        raise SimulationError("libsumo allows one simulation per process and one is already running")
+    try:
+        libsumo.start(args)
+    except Exception as exc:  # libsumo raises its own exception types for bad input
+        raise SimulationError(f"SUMO did not start: {exc}") from None
+    try:
+        t = 0.0
+        while t < horizon_s:
+            step_to = min(horizon_s, t + chunk_s)
+            libsumo.simulationStep(step_to)
+            if progress is not None:
+                progress(step_to - t)
+            t = step_to
+    except Exception as exc:
+        raise SimulationError(f"SUMO failed at t={t:g} s: {exc}") from None
+    finally:
+        libsumo.close()
+
+
+def simulate_scenario(folder: Path, progress: Progress | None = None, force: bool = False) -> DaySummary:
+    """Run one scenario headless and write ``<folder>/traces/`` atomically.
+
+    An existing complete ``traces/`` is kept (the run resumes) unless ``force``.
+    """
+    scenario = load_scenario(folder)
+    if (scenario.traces_dir / SUMMARY_FILE).exists() and not force:
+        return read_summary(scenario)
+    network = load_network(scenario.network_path)
+    read_orders(folder / ORDERS, network)
+    read_riders(folder / RIDERS, network)
+    check_background_edges(folder / BACKGROUND, network)
+    config = scenario.config
+    with tempfile.TemporaryDirectory(prefix="ueta-sumo-") as work_dir:
+        work = Path(work_dir)
+        (work / "edgedata.add.xml").write_text(edge_data_additional(config.traces.interval_s, work / "edgedata.xml"))
+        args = [
+            str(binary("sumo")),
+            "--net-file", str(scenario.network_path),
+            "--route-files", str(folder / BACKGROUND),
+            "--additional-files", str(work / "edgedata.add.xml"),
+            "--vehroute-output", str(work / "vehroutes.xml"),
+            "--vehroute-output.exit-times", "true",
+            "--vehroute-output.write-unfinished", "true",
+            "--statistic-output", str(work / "statistics.xml"),
+            "--begin", "0",
+            "--end", f"{config.horizon_s:g}",
+            "--seed", str(scenario.manifest.sumo_seed),
+            "--time-to-teleport", f"{config.traffic.time_to_teleport_s:g}",
+            "--no-step-log", "true",
+            "--no-warnings", "true",
+        ]  # fmt: skip
+        started = time.perf_counter()
+        _run_libsumo(args, config.horizon_s, progress)
+        wall = time.perf_counter() - started
+        traversals = read_traversals(work / "vehroutes.xml", set(network.edge_ids))
+        edges = edge_intervals(
+            traversals,
+            read_edge_data(work / "edgedata.xml"),
+            network.edge_ids,
+            config.traces.interval_s,
+            config.horizon_s,
+        )
+        loaded, inserted, teleports = _statistics(work / "statistics.xml")
+    summary = DaySummary(
+        scale=config.name,
+        seed=scenario.manifest.seed,
+        horizon_s=config.horizon_s,
+        wall_s=round(wall, 3),
+        vehicles_loaded=loaded,
+        vehicles_inserted=inserted,
+        teleports=teleports,
+        traversals=len(traversals),
+    )
+    with atomic_dir(scenario.traces_dir) as tmp:
+        write_parquet_atomic(tmp / EDGES_FILE, edges)
+        write_parquet_atomic(tmp / TRAVERSALS_FILE, traversals)
+        write_text_atomic(tmp / SUMMARY_FILE, json.dumps(asdict(summary), indent=2) + "\n")
+    return summary
+
+
+def read_summary(scenario: Scenario) -> DaySummary:
+    """The summary of a simulated scenario."""
+    path = scenario.traces_dir / SUMMARY_FILE
+    try:
+        return DaySummary(**json.loads(path.read_text()))
+    except (OSError, json.JSONDecodeError, TypeError) as exc:
+        raise ScenarioError(f"{path}: not a readable trace summary: {exc}") from None
