@@ -51,9 +51,10 @@ def read_traversals(vehroute_xml: Path, known_edges: set[str]) -> pd.DataFrame:
             if route is not None and times:
                 ids = route.get("edges", "").split()
                 ex = [float(x) for x in times.split()]
+                # an unfinished vehicle lists its whole route, with exit time -1 for edges not yet left
+                left = next((k for k, x in enumerate(ex) if x < 0), len(ex))
                 vid = el.get("id", "")
-                # an unfinished vehicle lists its whole route but exit times only for edges left
-                for k in range(1, min(len(ex), len(ids) - 1)):
+                for k in range(1, min(left, len(ids) - 1)):
                     if ids[k] in known_edges:
                         vehicles.append(vid)
                         edges.append(ids[k])

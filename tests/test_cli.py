@@ -1,0 +1,88 @@
+"""The ``ueta`` command line, end to end on the 3x3 grid, and its one-line errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from ueta_sumo.cli import main
+
+DATA = Path(__file__).parent / "data"
+TINY = str(DATA / "tiny.toml")
+GRID3 = str(DATA / "grid3.net.xml")
+
+
+def one_line_error(capsys: pytest.CaptureFixture[str]) -> str:
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err, "an error message on stderr"
+    last = err[-1]
+    assert last.startswith("ueta: error: ")
+    assert "Traceback" not in "\n".join(err)
+    return last
+
+
+@pytest.mark.sumo
+def test_network_scenario_simulate_chain(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    net = tmp_path / "tiny.net.xml"
+    assert main(["network", "--scale", TINY, "--out", str(net)]) == 0
+    assert "24 edges" in capsys.readouterr().out
+    day = tmp_path / "day"
+    assert main(["scenario", "--scale", TINY, "--seed", "3", "--out", str(day), "--network", str(net)]) == 0
+    assert main(["simulate", str(day)]) == 0
+    assert "teleports" in capsys.readouterr().out
+    assert (day / "traces" / "edges.parquet").exists()
+
+
+@pytest.mark.sumo
+def test_simulate_many_days_resumes_and_reports(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "days"
+    args = ["simulate", "--scale", TINY, "--seeds", "0-1", "--out", str(out), "--network", GRID3, "--jobs", "2"]
+    assert main(args) == 0
+    days = pd.read_csv(out / "days.csv")
+    assert list(days.seed) == [0, 1]
+    assert {"wall_s", "vehicles_inserted", "teleports", "peak_median", "peak_p90", "orders", "riders"} <= set(days)
+    assert (out / "plots" / "ratio_over_day.png").stat().st_size > 1000
+    assert (out / "plots" / "peak_map.png").stat().st_size > 1000
+    assert "peak p90 ratio to free flow" in (out / "congestion.md").read_text()
+    stamp = (out / "day_000" / "traces" / "summary.json").stat().st_mtime_ns
+    assert main([*args[:4], "0-2", *args[5:]]) == 0  # one more day: the first two are kept
+    assert (out / "day_000" / "traces" / "summary.json").stat().st_mtime_ns == stamp
+    assert list(pd.read_csv(out / "days.csv").seed) == [0, 1, 2]
+
+
+@pytest.mark.parametrize(
+    ("argv", "expected"),
+    [
+        (["network", "--scale", "huge"], "field 'scale': expected one of small, main, large"),
+        (["scenario", "--scale", "nowhere.toml", "--seed", "0", "--out", "x"], "expected an existing TOML file"),
+        (["simulate", "--scale", "small", "--seeds", "3-1", "--out", "x"], "field 'seeds'"),
+        (["simulate", "/definitely/not/here"], "expected a scenario folder"),
+        (["simulate"], "expected a scenario FOLDER"),
+        (["scenario", "--scale", TINY, "--seed", "-1", "--out", "x", "--network", GRID3], "--seed: expected"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_two(
+    argv: list[str], expected: str, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    assert expected in one_line_error(capsys)
+
+
+def test_out_of_range_config_from_the_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    bad = tmp_path / "bad.toml"
+    bad.write_text(Path(TINY).read_text().replace("capacity = 2", "capacity = -2"))
+    assert main(["scenario", "--scale", str(bad), "--seed", "0", "--out", str(tmp_path / "d"), "--network", GRID3]) == 2
+    line = one_line_error(capsys)
+    assert str(bad) in line and "riders.capacity" in line and "-2" in line
+
+
+def test_malformed_network_from_the_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    net = tmp_path / "bad.net.xml"
+    net.write_text("<net")
+    argv = ["scenario", "--scale", TINY, "--seed", "0", "--out", str(tmp_path / "d"), "--network", str(net)]
+    assert main(argv) == 2
+    assert "bad.net.xml: not a valid SUMO network" in one_line_error(capsys)
+    assert not (tmp_path / "d").exists()
