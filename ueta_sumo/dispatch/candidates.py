@@ -1,0 +1,70 @@
+"""Insertion candidates as a struct of arrays, ordered best first.
+
+A candidate is ``(rider, order, i, j)`` with the thesis's 1-based positions in the
+new route (``1 <= i < j <= L + 2``) and its objective vector:
+
+* ``delta_cost``: ΔC = C(π') − C(π), seconds of risk-adjusted cost (lower is better);
+* ``delta_utility``: ΔU, change of service utility (minus summed planned click-to-door), higher is better;
+* ``delta_mu`` / ``delta_sigma``: change of summed leg means / stds, seconds;
+* ``eta_mu_s`` / ``eta_sigma_s``: planned arrival time of the new order's drop-off and
+  its std (independent legs from the route start) — the order's predicted delivery.
+
+Order: ΔC ascending, then rider, order, i, j — a total order, so ties are broken
+the same way by every implementation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+import numpy.typing as npt
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+
+
+@dataclass(frozen=True)
+class Candidates:
+    rider: IntArray
+    order: IntArray
+    i: IntArray
+    j: IntArray
+    delta_cost: FloatArray
+    delta_utility: FloatArray
+    delta_mu: FloatArray
+    delta_sigma: FloatArray
+    eta_mu_s: FloatArray
+    eta_sigma_s: FloatArray
+
+    def __len__(self) -> int:
+        return int(self.rider.shape[0])
+
+    @classmethod
+    def empty(cls) -> Candidates:
+        ints = np.zeros(0, dtype=np.int64)
+        floats = np.zeros(0, dtype=np.float64)
+        return cls(ints, ints, ints, ints, floats, floats, floats, floats, floats, floats)
+
+    @classmethod
+    def from_columns(cls, columns: dict[str, npt.ArrayLike]) -> Candidates:
+        kinds = {f.name: (np.int64 if f.name in ("rider", "order", "i", "j") else np.float64) for f in fields(cls)}
+        return cls(**{name: np.asarray(columns[name], dtype=kind) for name, kind in kinds.items()})  # type: ignore[arg-type]
+
+    def take(self, index: IntArray) -> Candidates:
+        return Candidates(**{f.name: getattr(self, f.name)[index] for f in fields(self)})
+
+    def best(self, k: int) -> Candidates:
+        """The ``k`` best in the total order (all of them, sorted, when ``k == 0``)."""
+        n = len(self)
+        if k and n > k:
+            # partition on cost first (cheap), then sort the survivors with the full key
+            cut = np.partition(self.delta_cost, k - 1)[k - 1]
+            keep = np.flatnonzero(self.delta_cost <= cut)
+            return self.take(keep).best(0).take(np.arange(k))
+        order = np.lexsort((self.j, self.i, self.order, self.rider, self.delta_cost))
+        return self.take(order)
+
+    def rows(self) -> list[tuple[int, int, int, int]]:
+        """``(rider, order, i, j)`` of each candidate, in order."""
+        return list(zip(self.rider.tolist(), self.order.tolist(), self.i.tolist(), self.j.tolist(), strict=True))
