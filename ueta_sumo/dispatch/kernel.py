@@ -26,6 +26,7 @@ import numpy.typing as npt
 from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.domain import Order, Route, StopKind
 from ueta_sumo.dispatch.params import KernelParams
+from ueta_sumo.errors import ScenarioError
 from ueta_sumo.traffic.paths import SlotPaths
 
 FloatArray = npt.NDArray[np.float64]
@@ -250,3 +251,51 @@ def fast_candidates(
         delta_cost=floats[:, 0].copy(), delta_utility=floats[:, 1].copy(), delta_mu=floats[:, 2].copy(),
         delta_sigma=floats[:, 3].copy(), eta_mu_s=floats[:, 4].copy(), eta_sigma_s=floats[:, 5].copy(),
     ).best(params.top_k)  # fmt: skip
+
+
+def check_locations(routes: Sequence[Route], orders: Sequence[Order], n_edges: int) -> None:
+    """Every location must be an edge index of the network; raise ScenarioError naming the first that is not."""
+    for order in orders:
+        for field, edge in (("pickup", order.pickup), ("dropoff", order.dropoff)):
+            if not 0 <= edge < n_edges:
+                raise ScenarioError(
+                    f"order {order.order_id!r}: field '{field}': expected an edge index < {n_edges}, got {edge}"
+                )
+    for k, route in enumerate(routes):
+        for edge in (route.location, *(s.location for s in route.stops)):
+            if not 0 <= edge < n_edges:
+                raise ScenarioError(f"route {k}: field 'location': expected an edge index < {n_edges}, got {edge}")
+
+
+def nearest_rider_mask(
+    routes: Sequence[Route], orders: Sequence[Order], paths: SlotPaths, n: int
+) -> npt.NDArray[np.bool_]:
+    """Pruning: ``mask[r, o]`` is true for the ``n`` riders closest (in η from their start) to each pickup.
+
+    Closeness is η from the route's start location and time, not from its last stop:
+    a cheap proxy, and the pruning is off (``n = 0``) in correctness tests.
+    """
+    n_r, n_o = len(routes), len(orders)
+    if n == 0 or n >= n_r:
+        return np.ones((n_r, n_o), dtype=np.bool_)
+    loc = np.array([r.location for r in routes], dtype=np.int64)
+    t0 = np.array([r.t_start_s for r in routes], dtype=np.float64)
+    pick = np.array([o.pickup for o in orders], dtype=np.int64)
+    eta, _ = paths.eta(loc[:, None], pick[None, :], t0[:, None])
+    order = np.argsort(eta, axis=0, kind="stable")[:n]
+    mask = np.zeros((n_r, n_o), dtype=np.bool_)
+    mask[order, np.arange(n_o)[None, :]] = True
+    return mask
+
+
+def insertion_candidates(
+    routes: Sequence[Route], orders: Sequence[Order], paths: SlotPaths, params: KernelParams
+) -> Candidates:
+    """The kernel as the dispatcher uses it: inputs checked, pruning from ``params``, top-K best first.
+
+    An order whose load exceeds every rider's capacity, or that no rider can take in
+    time under hard deadlines, simply has no candidate (a documented rejection).
+    """
+    check_locations(routes, orders, paths.tt.n_edges)
+    mask = nearest_rider_mask(routes, orders, paths, params.nearest_riders)
+    return fast_candidates(routes, orders, paths, params, mask)

@@ -107,9 +107,10 @@ class SlotPaths:
     """Per-slot all-pairs shortest paths: the kernel's fast η(u, v, t) and path σ.
 
     Attributes:
-        time_s: (S, N, N) shortest node-to-node time at each slot's τ.
+        time_s: (S, N, N) shortest node-to-node time at each slot's τ (raised where needed for FIFO).
         var_s2: (S, N, N) Σ σ_e² along those paths (independent edges).
         pred: (S, N, N) predecessor node on the shortest path (-9999: none).
+        fifo_raised_share: share of ``time_s`` entries the FIFO guard had to raise.
     """
 
     graph: EdgeGraph
@@ -117,6 +118,7 @@ class SlotPaths:
     time_s: FloatArray
     var_s2: FloatArray
     pred: npt.NDArray[np.int32]
+    fifo_raised_share: float = 0.0
 
     @classmethod
     def build(cls, graph: EdgeGraph, tt: TravelTimes) -> SlotPaths:
@@ -131,7 +133,8 @@ class SlotPaths:
             var_s2[k] = _tree_sums(dist, pr, graph.edge_between, tt.std_s[:, k] ** 2)
         if not np.isfinite(time_s).all():
             raise ScenarioError("network is not strongly connected: some locations cannot reach others")
-        return cls(graph, tt, time_s, var_s2, pred)
+        guarded = _fifo_paths(time_s, tt)
+        return cls(graph, tt, guarded, var_s2, pred, float(np.mean(guarded > time_s)))
 
     def eta(self, u: IntArray, v: IntArray, t_s: FloatArray) -> tuple[FloatArray, FloatArray]:
         """Mean and std of the travel time from location ``u`` to ``v`` departing at ``t_s`` (broadcast)."""
@@ -161,6 +164,23 @@ class SlotPaths:
             node = prev
         edges.reverse()
         return edges
+
+
+def _fifo_paths(time_s: FloatArray, tt: TravelTimes) -> FloatArray:
+    """Raise path times where they fall too fast between slots, so that η(u, v, t) stays FIFO.
+
+    A query adds the last edge's τ to the node-to-node time; both are interpolated
+    between the same slot centres, so their drops must together stay under
+    ``slot_s``. τ already obeys its own bound; the path time gets what is left,
+    ``slot_s − (largest edge drop between the two slots)``. On real traces this never
+    binds (see ``benchmarks/paths.py``); on wild random tables it does.
+    """
+    out = time_s.copy()
+    for k in range(1, out.shape[0]):
+        edge_drop = float(np.max(tt.mean_s[:, k - 1] - tt.mean_s[:, k], initial=0.0))
+        budget = max(0.0, tt.slot_s * (1.0 - 1e-6) - edge_drop)
+        np.maximum(out[k], out[k - 1] - budget, out=out[k])
+    return out
 
 
 def _tree_sums(

@@ -125,7 +125,7 @@ def travel_times_from_traces(days: Sequence[pd.DataFrame], network: RoadNetwork)
         sampled = day[day.n > 0]
         if not (sampled.mean_tt_s > 0).all():
             raise ScenarioError("traces: field 'mean_tt_s': expected times > 0 s wherever n > 0")
-        e = sampled.edge_id.map(index).to_numpy()
+        e = sampled.edge_id.map(index).to_numpy(dtype=np.int64)
         k = np.round(sampled.t_begin_s.to_numpy() / slot_s).astype(np.int64)
         if (k >= n_slots).any() or not np.allclose(k * slot_s, sampled.t_begin_s):
             raise ScenarioError(f"traces: field 't_begin_s': expected multiples of {slot_s:g} s in every day")
