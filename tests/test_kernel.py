@@ -48,9 +48,12 @@ params_strategy = st.builds(
 
 
 def assert_same(a: Candidates, b: Candidates) -> None:
-    assert a.rows() == b.rows()
+    """Same insertions with the same values (to 1e-9); the order may differ only among exact ΔC ties."""
+    a_, b_ = a.by_insertion(), b.by_insertion()
+    assert a_.rows() == b_.rows()
     for name in VALUES:
-        np.testing.assert_allclose(getattr(a, name), getattr(b, name), rtol=1e-9, atol=1e-9, err_msg=name)
+        np.testing.assert_allclose(getattr(a_, name), getattr(b_, name), rtol=1e-9, atol=1e-9, err_msg=name)
+    np.testing.assert_allclose(a.delta_cost, b.delta_cost, rtol=1e-9, atol=1e-9)  # both sorted by ΔC
 
 
 @settings(max_examples=150, deadline=None)

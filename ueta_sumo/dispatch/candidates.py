@@ -65,6 +65,10 @@ class Candidates:
         order = np.lexsort((self.j, self.i, self.order, self.rider, self.delta_cost))
         return self.take(order)
 
+    def by_insertion(self) -> Candidates:
+        """The same candidates ordered by (rider, order, i, j): for comparing sets of candidates."""
+        return self.take(np.lexsort((self.j, self.i, self.order, self.rider)))
+
     def rows(self) -> list[tuple[int, int, int, int]]:
         """``(rider, order, i, j)`` of each candidate, in order."""
         return list(zip(self.rider.tolist(), self.order.tolist(), self.i.tolist(), self.j.tolist(), strict=True))
