@@ -86,10 +86,9 @@ def main() -> None:
     ref_loads = loads[: args.reference_decisions]
     ref_s = np.array([timed(lambda w=w: reference_candidates(w.routes, w.orders, paths, params)) for w in ref_loads])
     for w in ref_loads:  # the speed-up only counts if the answers agree
-        a, b = (
-            reference_candidates(w.routes, w.orders, paths, params),
-            fast_candidates(w.routes, w.orders, paths, params),
-        )
+        everything = KernelParams(top_k=0)
+        a = reference_candidates(w.routes, w.orders, paths, everything).by_insertion()
+        b = fast_candidates(w.routes, w.orders, paths, everything).by_insertion()
         assert a.rows() == b.rows() and np.allclose(a.delta_cost, b.delta_cost, rtol=1e-9, atol=1e-9)
     ratio = float(ref_s.sum() / fast_s[: len(ref_loads)].sum())
 
