@@ -91,14 +91,27 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     return simulate_days(args.scale, args.seeds, args.out, args.jobs, args.network)
 
 
-def cmd_run(args: argparse.Namespace) -> int:
-    """The main job: network, scenarios, SUMO days and their report for one scale."""
-    code = simulate_days(args.scale, args.seeds, args.out, args.jobs, None)
-    print(
-        "ueta run: the world is made (network, scenarios, SUMO traces, congestion report in "
-        f"{args.out}). Dispatch and evaluation are not implemented yet; the run stops here."
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from ueta_sumo.experiments.evaluate import evaluate
+    from ueta_sumo.experiments.spec import parse_scales, select
+    from ueta_sumo.pipeline import parse_seeds
+
+    experiments = select(args.experiment)
+    evaluate(
+        experiments, parse_scales(args.scales), parse_seeds(args.seeds), args.out, args.days, args.train_days, args.jobs
     )
-    return code
+    print((args.out / "tables.md").read_text())
+    print(f"results in {args.out}: episodes.csv, summary.csv, stats.csv, tables.md, plots/, manifest.json")
+    return 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    """The main job on one scale: network, days, SUMO traces, then every experiment."""
+    code = simulate_days(args.scale, args.seeds, args.out / "days" / args.scale, args.jobs, None)
+    if code:
+        return code
+    args.experiment, args.scales, args.days, args.out = "all", args.scale, args.out / "days", args.out / "eval"
+    return cmd_evaluate(args)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -129,11 +142,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--force", action="store_true", help="re-simulate a folder that has traces")
     p.set_defaults(func=cmd_simulate)
 
+    p = sub.add_parser("evaluate", help="run experiment groups A-E and write tables, tests and plots")
+    p.add_argument("--experiment", default="all", help="all, or some of final,runtime,noise,ablation,random")
+    p.add_argument("--scales", default="small", help="comma-separated scales (default small)")
+    p.add_argument("--seeds", default="0-4", help="evaluated days, e.g. 0-9 (default 0-4)")
+    p.add_argument("--out", type=Path, required=True, help="results folder")
+    p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are made (default runs/days)")
+    p.add_argument("--train-days", type=int, default=3, help="days behind the planning tables (default 3)")
+    p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
+    p.set_defaults(func=cmd_evaluate)
+
     p = sub.add_parser("run", help="the main job for one scale, end to end")
     p.add_argument("--scale", default="small", help=scale_help)
-    p.add_argument("--seeds", default="0-3", help="days to make (default 0-3)")
+    p.add_argument("--seeds", default="0-4", help="evaluated days (default 0-4)")
+    p.add_argument("--train-days", type=int, default=3, help="days behind the planning tables (default 3)")
     p.add_argument("--out", type=Path, default=Path("runs/small"), help="output folder (default runs/small)")
-    p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel (default 2)")
+    p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     p.set_defaults(func=cmd_run)
     return parser
 

@@ -1,0 +1,221 @@
+"""DispatchEnv: the dispatch CMDP as a gymnasium environment, ready for MaskablePPO.
+
+One step is one decision: pick one of the top-K insertion candidates or ``wait``
+(action ``K``, always valid). Within a decision epoch assignments are made one at a
+time; time advances by ``dispatch_period_s`` on ``wait`` or when no candidate is
+left. The mask is a pure function of the state: ``action_masks()`` (sb3-contrib's
+contract) and ``info["action_mask"]``.
+
+Candidates are cached per rider: after an assignment only the chosen rider's
+route changed, so only its insertions are recomputed (the others just lose the
+assigned order); after time advances everything is recomputed.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import numpy.typing as npt
+
+from ueta_sumo.dispatch.candidates import Candidates
+from ueta_sumo.dispatch.kernel import fast_candidates
+from ueta_sumo.dispatch.params import KernelParams
+from ueta_sumo.env.observation import CANDIDATE_FEATURES, GLOBAL_FEATURES, encode_candidates
+from ueta_sumo.env.reward import RewardConfig
+from ueta_sumo.errors import ConfigError
+from ueta_sumo.sim.realised import RealisedTimes, noise_delta
+from ueta_sumo.sim.simulator import DispatchSimulator, OrderStatus, SimParams
+from ueta_sumo.sim.world import World, load_world
+
+Obs = dict[str, npt.NDArray[np.float32]]
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Everything that shapes an episode besides the world: one frozen group per concern."""
+
+    top_k: int = 16
+    dispatch_period_s: float = 30.0
+    kernel: KernelParams = field(default_factory=KernelParams)
+    sim: SimParams = field(default_factory=SimParams)
+    reward: RewardConfig = field(default_factory=RewardConfig)
+    noise: str = "none"
+    horizon_s: float = 0.0  # 0: the world's horizon; less: a shorter episode (runtime setting)
+    debug: bool = False  # check the order-state invariant after every step
+
+    def __post_init__(self) -> None:
+        if self.top_k < 1:
+            raise ConfigError("<env>", "top_k", "an integer >= 1", self.top_k)
+        if self.dispatch_period_s <= 0:
+            raise ConfigError("<env>", "dispatch_period_s", "a period > 0 s", self.dispatch_period_s)
+        if self.horizon_s < 0:
+            raise ConfigError("<env>", "horizon_s", "0 (the world's) or a horizon > 0 s", self.horizon_s)
+        noise_delta(self.noise)
+
+
+@dataclass(frozen=True)
+class Decision:
+    """What a heuristic policy sees: the valid candidates, best ΔC first, and the yardstick."""
+
+    candidates: Candidates
+    now_s: float
+    reward: RewardConfig
+    kernel_beta: float
+    wait_action: int
+
+
+class DispatchEnv(gym.Env[Obs, int]):
+    metadata = {"render_modes": []}  # noqa: RUF012 — gymnasium's convention
+
+    def __init__(self, world: World, config: EnvConfig | None = None) -> None:
+        self.world = world
+        self.config = config or EnvConfig()
+        k = self.config.top_k
+        self.action_space = gym.spaces.Discrete(k + 1)  # type: ignore[assignment]
+        self.observation_space = gym.spaces.Dict(  # type: ignore[assignment]
+            {
+                "candidates": gym.spaces.Box(-np.inf, np.inf, (k, len(CANDIDATE_FEATURES)), np.float32),
+                "global": gym.spaces.Box(-np.inf, np.inf, (len(GLOBAL_FEATURES),), np.float32),
+            }
+        )
+        self._kernel = replace(self.config.kernel, service_s=self.config.sim.service_s, top_k=0)
+        horizon = self.config.horizon_s or world.horizon_s
+        self._world = world if horizon == world.horizon_s else replace(world, horizon_s=min(horizon, world.horizon_s))
+        self._placed = np.array([o.t_placed_s for o in world.orders])
+        self._deadline = np.array([o.deadline_s for o in world.orders])
+        self.sim: DispatchSimulator | None = None
+        self._cache: dict[int, Candidates] = {}
+        self._top = Candidates.empty()
+        self._rejected = 0
+        self.kernel_ms: list[float] = []
+
+    # --- gymnasium API ------------------------------------------------------------------------
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Obs, dict[str, Any]]:
+        super().reset(seed=seed)
+        realised = RealisedTimes(self._world.truth, noise_delta(self.config.noise))
+        episode_key = int(self.np_random.integers(0, 2**63 - 1))
+        self.sim = DispatchSimulator(self._world, realised, self.config.sim, episode_key)
+        self._cache = {}
+        self._rejected = 0
+        self.kernel_ms = []
+        self._to_next_decision()
+        return self._obs(), self._info()
+
+    def step(self, action: int) -> tuple[Obs, float, bool, bool, dict[str, Any]]:
+        sim = self._require_sim()
+        k = self.config.top_k
+        reward = 0.0
+        action = int(action)
+        if action == k:
+            reward += self.config.reward.r_wait + self._advance_epoch()
+        elif not 0 <= action < min(len(self._top), k):
+            reward += self.config.reward.r_inv + self._advance_epoch()
+        else:
+            c = self._top.take(np.array([action]))
+            rider, order = int(c.rider[0]), int(c.order[0])
+            reward += self.config.reward.dispatch(
+                float(c.delta_cost[0]), float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0])
+            )
+            sim.assign(rider, order, int(c.i[0]), int(c.j[0]), float(c.eta_mu_s[0]), float(c.eta_sigma_s[0]))
+            self._cache.pop(rider, None)
+            for r, cached in self._cache.items():
+                self._cache[r] = cached.take(np.flatnonzero(cached.order != order))
+        reward += self._to_next_decision()
+        if self.config.debug:
+            sim.check_invariants()
+        return self._obs(), reward, sim.done(), False, self._info()
+
+    def action_masks(self) -> npt.NDArray[np.bool_]:
+        """Valid actions: the first ``n`` candidate slots and ``wait`` (always)."""
+        mask = np.zeros(self.config.top_k + 1, dtype=np.bool_)
+        mask[: min(len(self._top), self.config.top_k)] = True
+        mask[-1] = True
+        return mask
+
+    def decision(self) -> Decision:
+        sim = self._require_sim()
+        return Decision(self._top, sim.now, self.config.reward, self._kernel.beta, self.config.top_k)
+
+    # --- internals ----------------------------------------------------------------------------
+
+    def _require_sim(self) -> DispatchSimulator:
+        if self.sim is None:
+            raise gym.error.ResetNeeded("call reset() before step()")
+        return self.sim
+
+    def _advance_epoch(self) -> float:
+        sim = self._require_sim()
+        events = sim.advance(sim.now + self.config.dispatch_period_s)
+        self._cache = {}
+        self._rejected += events.rejected
+        return self.config.reward.advance(events.rejected, len(sim.pending()))
+
+    def _to_next_decision(self) -> float:
+        """Refresh candidates; while there are none, let time run on. Returns the advance rewards."""
+        sim = self._require_sim()
+        reward = 0.0
+        while True:
+            self._top = self._candidates()
+            if len(self._top) or sim.done():
+                return reward
+            reward += self._advance_epoch()
+
+    def _candidates(self) -> Candidates:
+        sim = self._require_sim()
+        pending = sim.pending()
+        if not pending or sim.now >= self._world.horizon_s + self.config.sim.drain_s:
+            return Candidates.empty()
+        started = time.perf_counter()
+        orders = [self._world.orders[k] for k in pending]
+        index = np.array(pending, dtype=np.int64)
+        for r in range(len(sim.riders)):
+            if r not in self._cache:
+                found = fast_candidates([sim.route(r)], orders, self._world.planning, self._kernel)
+                self._cache[r] = replace(found, rider=np.full(len(found), r, dtype=np.int64), order=index[found.order])
+        merged = Candidates(
+            **{f.name: np.concatenate([getattr(c, f.name) for c in self._cache.values()]) for f in fields(Candidates)}
+        )
+        self.kernel_ms.append(1e3 * (time.perf_counter() - started))
+        return merged.best(self.config.top_k)
+
+    def _obs(self) -> Obs:
+        sim = self._require_sim()
+        load = np.array([rs.onboard / rs.capacity for rs in sim.riders])
+        stops = np.array([len(rs.stops) for rs in sim.riders], dtype=np.float64)
+        cands = encode_candidates(
+            self._top, self.config.top_k, sim.now, load, stops, self._placed, self._deadline, self.config.sim.max_wait_s
+        )
+        idle = np.mean([not rs.stops for rs in sim.riders])
+        g = np.array(
+            [
+                sim.now / self._world.horizon_s,
+                len(sim.pending()) / self.config.top_k,
+                idle,
+                stops.mean() / 10.0,
+                min(len(self._top), self.config.top_k) / self.config.top_k,
+                self._rejected / max(1, len(self._world.orders)),
+            ],
+            dtype=np.float32,
+        )
+        return {"candidates": cands, "global": g}
+
+    def _info(self) -> dict[str, Any]:
+        sim = self._require_sim()
+        return {
+            "action_mask": self.action_masks(),
+            "now_s": sim.now,
+            "n_candidates": min(len(self._top), self.config.top_k),
+            "pending": len(sim.pending()),
+            "delivered": sum(r.status == OrderStatus.DELIVERED for r in sim.records),
+        }
+
+
+def make_dispatch_env(day: str | Path, training_days: list[str | Path], config: EnvConfig | None = None) -> DispatchEnv:
+    """Entry point of ``gymnasium.make("ueta/Dispatch-v0", day=..., training_days=[...])``."""
+    return DispatchEnv(load_world(Path(day), [Path(t) for t in training_days]), config)

@@ -1,0 +1,1 @@
+"""The evaluation pipeline: experiment groups A–E × scales × seeds, resumable, with tables and tests."""

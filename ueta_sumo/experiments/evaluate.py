@@ -1,0 +1,103 @@
+"""Composition root of an evaluation: days, episodes, report and manifest."""
+
+from __future__ import annotations
+
+import datetime as dt
+import importlib.metadata
+import json
+import subprocess
+from collections.abc import Sequence
+from dataclasses import asdict
+from pathlib import Path
+
+import pandas as pd
+
+from ueta_sumo.config import REPO_ROOT, load_config
+from ueta_sumo.env.dispatch_env import EnvConfig
+from ueta_sumo.experiments.report import write_report
+from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, EpisodeKey, read_episodes, run_episodes
+from ueta_sumo.experiments.spec import Experiment
+from ueta_sumo.fileio import write_text_atomic
+from ueta_sumo.pipeline import day_folder, make_days
+from ueta_sumo.sumo.network import build_network, default_network_path
+
+PACKAGES = ("ueta_sumo", "eclipse-sumo", "libsumo", "numpy", "scipy", "pandas", "numba", "gymnasium")
+
+
+def episode_keys(experiments: Sequence[Experiment], scales: Sequence[str], seeds: Sequence[int]) -> list[EpisodeKey]:
+    """Every distinct episode the experiments need (shared episodes appear once)."""
+    keys: dict[tuple[str, str, str, int], EpisodeKey] = {}
+    for exp in experiments:
+        for setting in exp.settings:
+            for scale in scales:
+                for method in exp.methods:
+                    for seed in seeds:
+                        keys.setdefault((setting.name, scale, method, seed), EpisodeKey(setting, scale, method, seed))
+    return list(keys.values())
+
+
+def _git_revision() -> str:
+    try:
+        proc = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, check=False)
+        return proc.stdout.strip() or "unknown"
+    except OSError:
+        return "unknown"
+
+
+def _versions() -> dict[str, str]:
+    out = {}
+    for name in PACKAGES:
+        try:
+            out[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            out[name] = "not installed"
+    return out
+
+
+def evaluate(
+    experiments: Sequence[Experiment],
+    scales: Sequence[str],
+    seeds: Sequence[int],
+    out: Path,
+    days_root: Path,
+    train_days: int = 3,
+    jobs: int = 2,
+    base: EnvConfig | None = None,
+) -> pd.DataFrame:
+    """Make the days, run every episode not yet done, and write the results into ``out``.
+
+    Evaluated days are the scenario seeds ``seeds``; the planning tables of each scale
+    come from ``train_days`` other days (seeds 1000, 1001, ...).
+    """
+    base = base or EnvConfig()
+    started = dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
+    training_seeds = [TRAINING_SEED_BASE + k for k in range(train_days)]
+    days: dict[tuple[str, int], Path] = {}
+    training: dict[str, list[Path]] = {}
+    for scale in scales:
+        config = load_config(scale)
+        network = default_network_path(config.name)
+        if not network.exists():
+            build_network(config.network, network)
+        folder = days_root / scale
+        make_days(config, network, [*seeds, *training_seeds], folder, jobs=jobs)
+        days.update({(scale, s): day_folder(folder, s) for s in seeds})
+        training[scale] = [day_folder(folder, s) for s in training_seeds]
+    keys = episode_keys(experiments, scales, seeds)
+    run_episodes(keys, days, training, base, out / "episodes", jobs=jobs)
+    summary = write_report(out, read_episodes(out / "episodes", keys), experiments)
+    manifest = {
+        "started_utc": started,
+        "finished_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
+        "experiments": [e.name for e in experiments],
+        "scales": list(scales),
+        "seeds": list(seeds),
+        "training_seeds": training_seeds,
+        "days_root": str(days_root),
+        "env_config": asdict(base),
+        "episodes": len(keys),
+        "versions": _versions(),
+        "git_revision": _git_revision(),
+    }
+    write_text_atomic(out / "manifest.json", json.dumps(manifest, indent=2, default=str) + "\n")
+    return summary

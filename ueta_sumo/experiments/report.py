@@ -1,0 +1,201 @@
+"""From episode results to the files a reader opens: CSVs, paired tests, tables and plots."""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ueta_sumo.experiments.spec import Experiment
+from ueta_sumo.fileio import atomic_path, write_csv_atomic, write_text_atomic
+
+METRICS = (
+    "reward", "delivered", "on_time_rate", "mean_click_to_door_s", "p95_lateness_s", "rejected", "undelivered",
+    "utilisation", "workload_gini", "eta_mae_s", "eta_rmse_s", "eta_nll", "eta_picp90", "eta_bias_s",
+    "eta_replanned_mae_s", "eta_replanned_rmse_s", "eta_replanned_nll", "eta_replanned_picp90",
+    "decision_ms_p50", "decision_ms_p99",
+)  # fmt: skip
+TESTED = ("reward", "on_time_rate", "mean_click_to_door_s", "eta_mae_s", "eta_replanned_mae_s")
+KEYS = ["experiment", "setting", "scale", "method"]
+
+
+def episodes_table(rows: Sequence[dict[str, float | str]], experiments: Sequence[Experiment]) -> pd.DataFrame:
+    """One row per (experiment, setting, scale, method, seed): an episode appears in every experiment using it."""
+    frame = pd.DataFrame(rows)
+    parts = []
+    for exp in experiments:
+        settings = [s.name for s in exp.settings]
+        part = frame[frame.setting.isin(settings) & frame.method.isin(exp.methods)]
+        parts.append(part.assign(experiment=exp.name))
+    out = pd.concat(parts, ignore_index=True)
+    return out[[*KEYS, "seed", *[c for c in out.columns if c not in (*KEYS, "seed")]]]
+
+
+def summary_table(episodes: pd.DataFrame) -> pd.DataFrame:
+    """``<metric>_mean``, ``<metric>_std`` (ddof=1) and ``n`` over seeds."""
+    grouped = episodes.groupby(KEYS, sort=False)
+    stats = grouped[list(METRICS)].agg(["mean", "std"])
+    stats.columns = ["_".join(map(str, pair)) for pair in stats.columns.to_list()]
+    stats["n"] = grouped.size()
+    return stats.reset_index()
+
+
+def paired_tests(episodes: pd.DataFrame, experiments: Sequence[Experiment]) -> pd.DataFrame:
+    """Wilcoxon signed-rank and paired t-test of each comparison, on the same seeds, with effect sizes."""
+    from scipy import stats
+
+    rows: list[dict[str, object]] = []
+    for exp in experiments:
+        ep = episodes[episodes.experiment == exp.name]
+        for (setting, scale), group in ep.groupby(["setting", "scale"], sort=False):
+            for method, baseline in exp.comparisons:
+                a = group[group.method == method].set_index("seed")
+                b = group[group.method == baseline].set_index("seed")
+                seeds = a.index.intersection(b.index)
+                for metric in TESTED:
+                    d = (a.loc[seeds, metric] - b.loc[seeds, metric]).dropna().to_numpy(dtype=float)
+                    rows.append({"experiment": exp.name, "setting": setting, "scale": scale, "method": method,
+                                 "baseline": baseline, "metric": metric, **_test(d, stats)})  # fmt: skip
+    if exp_noise := [e for e in experiments if e.name == "noise"]:
+        rows += _noise_effect(episodes[episodes.experiment == "noise"], exp_noise[0], stats)
+    return pd.DataFrame(rows)
+
+
+def _test(d: np.ndarray, stats: object) -> dict[str, float]:
+    n = int(d.size)
+    mean = float(d.mean()) if n else math.nan
+    sd = float(d.std(ddof=1)) if n > 1 else math.nan
+    out = {"n": float(n), "mean_diff": mean, "effect_size_dz": mean / sd if sd and sd > 0 else math.nan}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            out["wilcoxon_p"] = float(stats.wilcoxon(d).pvalue) if n > 0 and np.any(d != 0) else 1.0  # type: ignore[attr-defined]
+        except ValueError:
+            out["wilcoxon_p"] = math.nan
+        out["ttest_p"] = float(stats.ttest_rel(d, np.zeros_like(d)).pvalue) if n > 1 and sd > 0 else math.nan  # type: ignore[attr-defined]
+    return out
+
+
+def _noise_effect(episodes: pd.DataFrame, exp: Experiment, stats: object) -> list[dict[str, object]]:
+    """Does noise change outcomes? Each noisy setting against the noise-free one, per method."""
+    rows: list[dict[str, object]] = []
+    for (scale, method), group in episodes.groupby(["scale", "method"], sort=False):
+        base = group[group.setting == "final"].set_index("seed")
+        for setting in [s.name for s in exp.settings if s.name != "final"]:
+            noisy = group[group.setting == setting].set_index("seed")
+            seeds = noisy.index.intersection(base.index)
+            for metric in TESTED:
+                d = (noisy.loc[seeds, metric] - base.loc[seeds, metric]).dropna().to_numpy(dtype=float)
+                rows.append({"experiment": "noise_effect", "setting": setting, "scale": scale, "method": method,
+                             "baseline": f"{method}@final", "metric": metric, **_test(d, stats)})  # fmt: skip
+    return rows
+
+
+def _pm(mean: float, std: float, digits: int) -> str:
+    if math.isnan(mean):
+        return "n/a"
+    return f"{mean:.{digits}f} ± {0.0 if math.isnan(std) else std:.{digits}f}"
+
+
+TABLE_COLUMNS = (
+    ("reward", "Reward (↑)", 2), ("on_time_rate", "On-time (↑)", 3), ("mean_click_to_door_s", "Click-to-door s (↓)", 0),
+    ("rejected", "Rejected (↓)", 1), ("eta_mae_s", "ETA MAE s (↓)", 1), ("eta_rmse_s", "ETA RMSE s (↓)", 1),
+    ("eta_nll", "ETA NLL (↓)", 2), ("eta_picp90", "PICP90", 3),
+    ("eta_replanned_mae_s", "replanned MAE s (↓)", 1), ("eta_replanned_picp90", "replanned PICP90", 3),
+)  # fmt: skip
+
+
+def tables_markdown(summary: pd.DataFrame, stats_frame: pd.DataFrame) -> str:
+    """Tables I–III (and D, E) laid out like the thesis: mean ± std over seeds."""
+    titles = {
+        "final": "Table I. Overall performance in the final setting",
+        "runtime": "Table II. Performance in the runtime (short-horizon) setting",
+        "noise": "Table III. Robustness under noise (τ̃ = τ(1+ε), ε ~ N(0, δ²); none / low 0.1 / mid 0.25 / high 0.5)",
+        "ablation": "Table D. Ablation without risk terms (same yardstick)",
+        "random": "Table E. Random baseline",
+    }
+    lines: list[str] = []
+    for exp, title in titles.items():
+        part = summary[summary.experiment == exp]
+        if part.empty:
+            continue
+        lines += [f"## {title} (mean ± std, n seeds each)", ""]
+        head = ["Setting", "Scale", "Method", *[c[1] for c in TABLE_COLUMNS]]
+        lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        for r in part.to_dict("records"):
+            cells = [r["setting"], r["scale"], r["method"],
+                     *[_pm(r[f"{m}_mean"], r[f"{m}_std"], d) for m, _, d in TABLE_COLUMNS]]  # fmt: skip
+            lines.append("| " + " | ".join(str(c) for c in cells) + " |")
+        n = int(part.n.min())
+        lines += ["", f"n = {n} seeds per row.", ""]
+        tests = stats_frame[(stats_frame.experiment == exp) & (stats_frame.metric == "reward")]
+        if not tests.empty:
+            lines += ["Paired tests on reward (same seeds):", "",
+                      "| Setting | Scale | Method vs baseline | mean diff | d_z | Wilcoxon p | t-test p |",
+                      "|---|---|---|---|---|---|---|"]  # fmt: skip
+            for t in tests.itertuples(index=False):
+                lines.append(f"| {t.setting} | {t.scale} | {t.method} vs {t.baseline} | {t.mean_diff:+.3f} | "
+                             f"{t.effect_size_dz:.2f} | {t.wilcoxon_p:.3g} | {t.ttest_p:.3g} |")  # fmt: skip
+            lines.append("")
+    effect = stats_frame[stats_frame.experiment == "noise_effect"]
+    if not effect.empty:
+        lines += ["## Noise effect: each noise level against no noise, same method and seeds", ""]
+        lines += [
+            "| Noise | Scale | Method | Metric | diff | d_z | Wilcoxon p | t-test p |",
+            "|---|---|---|---|---|---|---|---|",
+        ]
+        for t in effect.itertuples(index=False):
+            lines.append(f"| {t.setting} | {t.scale} | {t.method} | {t.metric} | {t.mean_diff:+.3f} | "
+                         f"{t.effect_size_dz:.2f} | {t.wilcoxon_p:.3g} | {t.ttest_p:.3g} |")  # fmt: skip
+        lines.append("")
+    return "\n".join(lines)
+
+
+def plot_summary(summary: pd.DataFrame, out_dir: Path) -> list[Path]:
+    """Bar charts with error bars (std over seeds): reward and KPIs by method and scale, per experiment."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    written = []
+    for exp, part in summary.groupby("experiment", sort=False):
+        metrics = ("reward", "on_time_rate", "mean_click_to_door_s", "eta_mae_s")
+        fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 3.6))
+        groups = [f"{s}\n{sc}" for s, sc in part[["setting", "scale"]].drop_duplicates().itertuples(index=False)]
+        methods = list(dict.fromkeys(part.method))
+        width = 0.8 / max(1, len(methods))
+        for ax, metric in zip(axes, metrics, strict=True):
+            for m, method in enumerate(methods):
+                rows = part[part.method == method]
+                labels = [f"{s}\n{sc}" for s, sc in rows[["setting", "scale"]].itertuples(index=False)]
+                x = np.array([groups.index(lab) for lab in labels]) + (m - (len(methods) - 1) / 2) * width
+                ax.bar(x, rows[f"{metric}_mean"], width, yerr=rows[f"{metric}_std"].fillna(0), capsize=3, label=method)
+            ax.set_xticks(range(len(groups)), groups, fontsize=7)
+            ax.set_title(metric, fontsize=9)
+        axes[0].legend(fontsize=7)
+        fig.suptitle(f"{exp}: mean ± std over seeds", fontsize=10)
+        fig.tight_layout()
+        path = out_dir / f"{exp}.png"
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def write_report(out: Path, rows: Sequence[dict[str, float | str]], experiments: Sequence[Experiment]) -> pd.DataFrame:
+    """Write episodes.csv, summary.csv, stats.csv, tables.md and plots/; return the summary."""
+    episodes = episodes_table(rows, experiments)
+    summary = summary_table(episodes)
+    stats_frame = paired_tests(episodes, experiments)
+    write_csv_atomic(out / "episodes.csv", episodes)
+    write_csv_atomic(out / "summary.csv", summary)
+    write_csv_atomic(out / "stats.csv", stats_frame)
+    write_text_atomic(out / "tables.md", tables_markdown(summary, stats_frame))
+    plot_summary(summary, out / "plots")
+    return summary

@@ -1,0 +1,105 @@
+"""Running episodes: one world per (scale, seed), every episode on it, results written as they finish.
+
+Each finished episode is one JSON file ``episodes/<setting>__<scale>__<method>__<seed>.json``
+written atomically; a rerun skips the episodes that have one, so an interrupted
+evaluation resumes without recomputing anything.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import multiprocessing
+import time
+from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
+from ueta_sumo.experiments.spec import Setting
+from ueta_sumo.fileio import write_text_atomic
+from ueta_sumo.policies.heuristics import make_policy
+from ueta_sumo.sim.kpis import episode_kpis
+from ueta_sumo.sim.world import World, load_world
+
+TRAINING_SEED_BASE = 1000  # training days are seeds 1000, 1001, ... — never an evaluated seed
+
+
+@dataclass(frozen=True)
+class EpisodeKey:
+    setting: Setting
+    scale: str
+    method: str
+    seed: int
+
+    @property
+    def file_name(self) -> str:
+        return f"{self.setting.name}__{self.scale}__{self.method}__{self.seed}.json"
+
+
+def run_episode(world: World, config: EnvConfig, method: str, seed: int) -> dict[str, float]:
+    """One episode of ``method`` on ``world``; the reward is the yardstick's, the same for all methods."""
+    env = DispatchEnv(world, config)
+    env.reset(seed=seed)
+    policy = make_policy(method, seed)
+    total, steps, decision_ms = 0.0, 0, []
+    done = False
+    while not done:
+        started = time.perf_counter()
+        action = policy.act(env.decision())
+        _, reward, done, _, _ = env.step(action)
+        decision_ms.append(1e3 * (time.perf_counter() - started))
+        total += reward
+        steps += 1
+    return {"reward": total, "steps": float(steps), **episode_kpis(env.sim, decision_ms)}  # type: ignore[arg-type]
+
+
+def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig:
+    return replace(base, noise=setting.noise, horizon_s=world.horizon_s * setting.horizon_fraction)
+
+
+@functools.lru_cache(maxsize=2)
+def _cached_world(day: Path, training: tuple[Path, ...]) -> World:
+    """A worker keeps the last worlds it built: consecutive episodes of one world share it."""
+    return load_world(day, training)
+
+
+def run_and_store(day: Path, training: tuple[Path, ...], key: EpisodeKey, base: EnvConfig, out: Path) -> EpisodeKey:
+    """One episode (in a worker process); its result file is written atomically when it finishes."""
+    world = _cached_world(day, training)
+    result = run_episode(world, setting_config(base, key.setting, world), key.method, key.seed)
+    row = {"setting": key.setting.name, "scale": key.scale, "method": key.method, "seed": key.seed, **result}
+    write_text_atomic(out / key.file_name, json.dumps(row, sort_keys=True) + "\n")
+    return key
+
+
+def run_episodes(
+    keys: Sequence[EpisodeKey],
+    days: dict[tuple[str, int], Path],
+    training: dict[str, list[Path]],
+    base: EnvConfig,
+    out: Path,
+    jobs: int = 2,
+    show_progress: bool = True,
+) -> None:
+    """Run the episodes that have no result file in ``out`` yet, ``jobs`` at a time, world by world."""
+    from tqdm import tqdm
+
+    out.mkdir(parents=True, exist_ok=True)
+    todo = sorted((k for k in keys if not (out / k.file_name).exists()), key=lambda k: (k.scale, k.seed))
+    bar = tqdm(total=len(keys), initial=len(keys) - len(todo), desc="episodes", unit="ep", disable=not show_progress)
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=context) as pool:
+        futures = [
+            pool.submit(run_and_store, days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out) for k in todo
+        ]
+        for future in as_completed(futures):
+            done = future.result()
+            bar.set_postfix(last=f"{done.setting.name}/{done.scale}/{done.method}/{done.seed}")
+            bar.update()
+    bar.close()
+
+
+def read_episodes(out: Path, keys: Sequence[EpisodeKey]) -> list[dict[str, float | str]]:
+    return [json.loads((out / k.file_name).read_text()) for k in keys]

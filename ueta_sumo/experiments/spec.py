@@ -1,0 +1,76 @@
+"""The five experiment groups of thesis §4, as data.
+
+An *episode* is one (setting, scale, method, seed); experiments share episodes (the
+final setting's Greedy run serves A, D and E), which are computed once.
+
+* ``final`` (A): every method, full horizon, no noise.
+* ``runtime`` (B): a short-horizon consistency evaluation — the first half of the
+  day only (orders placed in it, then the usual drain), Greedy and Pareto (UETA when
+  trained). It checks that the ordering of methods holds on a shorter, cheaper run;
+  Table II of the thesis.
+* ``noise`` (C): realised times ``τ (1 + ε)`` with δ = 0.1 / 0.25 / 0.5, plus the
+  noise-free setting as the paired baseline.
+* ``ablation`` (D): Pareto against Pareto without risk terms, same yardstick.
+* ``random`` (E): Random against Greedy.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ueta_sumo.errors import ConfigError
+
+
+@dataclass(frozen=True)
+class Setting:
+    """How an episode differs from the default environment."""
+
+    name: str
+    noise: str = "none"
+    horizon_fraction: float = 1.0
+
+
+FINAL = Setting("final")
+RUNTIME = Setting("runtime", horizon_fraction=0.5)
+NOISE = (Setting("noise_low", noise="low"), Setting("noise_mid", noise="mid"), Setting("noise_high", noise="high"))
+
+
+@dataclass(frozen=True)
+class Experiment:
+    name: str
+    settings: tuple[Setting, ...]
+    methods: tuple[str, ...]
+    comparisons: tuple[tuple[str, str], ...]  # (method, baseline) pairs tested within each setting
+
+
+EXPERIMENTS: tuple[Experiment, ...] = (
+    Experiment("final", (FINAL,), ("greedy", "pareto", "random", "ablation"),
+               (("pareto", "greedy"), ("random", "greedy"), ("ablation", "pareto"))),
+    Experiment("runtime", (RUNTIME,), ("greedy", "pareto"), (("pareto", "greedy"),)),
+    Experiment("noise", (FINAL, *NOISE), ("greedy", "pareto"), (("pareto", "greedy"),)),
+    Experiment("ablation", (FINAL,), ("pareto", "ablation"), (("ablation", "pareto"),)),
+    Experiment("random", (FINAL,), ("greedy", "random"), (("random", "greedy"),)),
+)  # fmt: skip
+
+
+def select(names: str) -> tuple[Experiment, ...]:
+    """``"all"`` or a comma-separated list of experiment names."""
+    if names == "all":
+        return EXPERIMENTS
+    by_name = {e.name: e for e in EXPERIMENTS}
+    chosen = []
+    for name in names.split(","):
+        if name.strip() not in by_name:
+            raise ConfigError("--experiment", "experiment", f"'all' or some of {', '.join(by_name)}", name)
+        chosen.append(by_name[name.strip()])
+    return tuple(chosen)
+
+
+def parse_scales(text: str) -> tuple[str, ...]:
+    from ueta_sumo.config import SCALES
+
+    scales = tuple(s.strip() for s in text.split(",") if s.strip())
+    bad = [s for s in scales if s not in SCALES]
+    if bad or not scales:
+        raise ConfigError("--scales", "scales", f"a comma-separated list of {', '.join(SCALES)}", text)
+    return scales

@@ -1,0 +1,43 @@
+"""The Policy protocol and the scores heuristics rank candidates by."""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+import numpy.typing as npt
+
+from ueta_sumo.env.dispatch_env import Decision
+
+
+class Policy(Protocol):
+    """Chooses an action index (a candidate, or ``decision.wait_action``) for a decision."""
+
+    name: str
+
+    def act(self, decision: Decision) -> int: ...
+
+
+def reward_score(decision: Decision, alpha: float, beta: float, risk_in_cost: bool = True) -> npt.NDArray[np.float64]:
+    """The reward-shaped score of each candidate (Algorithm 1, l.20) under the *policy's* α and β.
+
+    With ``risk_in_cost=False`` the kernel's risk term ``β_kernel Δσ`` is taken out of ΔC
+    too, so that the score sees no uncertainty at all (the Ablation).
+    """
+    c = decision.candidates
+    r = decision.reward
+    delta_cost = c.delta_cost if risk_in_cost else c.delta_cost - decision.kernel_beta * c.delta_sigma
+    u = r.time_unit_s
+    mu = c.eta_mu_s - decision.now_s
+    return np.asarray(
+        1.0 - r.delta_cost_weight * delta_cost / u - alpha * mu / u - beta * c.eta_sigma_s / u + r.b_disp,
+        dtype=np.float64,
+    )
+
+
+def non_dominated(objectives: npt.NDArray[np.float64]) -> npt.NDArray[np.bool_]:
+    """Pareto filter (all objectives minimised): true where no other row is <= everywhere and < somewhere."""
+    a = objectives[:, None, :]
+    b = objectives[None, :, :]
+    dominates = np.all(b <= a, axis=2) & np.any(b < a, axis=2)  # [i, j]: j dominates i
+    return np.asarray(~dominates.any(axis=1))

@@ -1,0 +1,132 @@
+"""Heuristic policies (thesis §3.4), all ranking the same top-K candidates.
+
+* :class:`Greedy` — the best reward-shaped score (Algorithm 1, l.20).
+* :class:`Pareto` — non-dominated candidates on (ΔUtility ↑, Δμ ↓, Δσ ↓), then the best score.
+* :class:`Ablation` — Pareto without risk terms: the filter drops Δσ, the score uses
+  α = β = 0 and a ΔC without the kernel's β σ. Only its *decision* changes; it is
+  judged by the same reward as the others (the thesis changed the yardstick instead).
+* :class:`RandomPolicy` — uniform over the valid actions (every candidate and ``wait``).
+* :class:`EtaGreedy` — the earliest predicted delivery (a fall-back rule).
+* :class:`Fallback` — asks a primary policy, and when its answer is not a valid action,
+  uses a fall-back (greedy, η-greedy or wait), as Algorithm 2 l.19.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ueta_sumo.env.dispatch_env import Decision
+from ueta_sumo.policies.base import Policy, non_dominated, reward_score
+
+
+def _n(decision: Decision) -> int:
+    return min(len(decision.candidates), decision.wait_action)
+
+
+@dataclass
+class Greedy:
+    name: str = "greedy"
+
+    def act(self, decision: Decision) -> int:
+        n = _n(decision)
+        if n == 0:
+            return decision.wait_action
+        return int(np.argmax(reward_score(decision, decision.reward.alpha, decision.reward.beta)[:n]))
+
+
+@dataclass
+class Pareto:
+    name: str = "pareto"
+    risk_terms: bool = True
+
+    def act(self, decision: Decision) -> int:
+        n = _n(decision)
+        if n == 0:
+            return decision.wait_action
+        c = decision.candidates
+        columns = [-c.delta_utility[:n], c.delta_mu[:n]] + ([c.delta_sigma[:n]] if self.risk_terms else [])
+        front = non_dominated(np.stack(columns, axis=1))
+        alpha, beta = (decision.reward.alpha, decision.reward.beta) if self.risk_terms else (0.0, 0.0)
+        score = np.where(front, reward_score(decision, alpha, beta, risk_in_cost=self.risk_terms)[:n], -np.inf)
+        return int(np.argmax(score))
+
+
+def Ablation() -> Pareto:
+    """Pareto with α = β = 0 and no Δσ objective."""
+    return Pareto(name="ablation", risk_terms=False)
+
+
+@dataclass
+class RandomPolicy:
+    seed: int = 0
+    name: str = "random"
+    rng: np.random.Generator = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.rng = np.random.default_rng(self.seed)
+
+    def act(self, decision: Decision) -> int:
+        n = _n(decision)
+        choice = int(self.rng.integers(0, n + 1))
+        return choice if choice < n else decision.wait_action
+
+
+@dataclass
+class EtaGreedy:
+    name: str = "eta_greedy"
+
+    def act(self, decision: Decision) -> int:
+        n = _n(decision)
+        if n == 0:
+            return decision.wait_action
+        return int(np.argmin(decision.candidates.eta_mu_s[:n]))
+
+
+@dataclass
+class Wait:
+    name: str = "wait"
+
+    def act(self, decision: Decision) -> int:
+        return decision.wait_action
+
+
+@dataclass
+class Fallback:
+    """``primary``'s action when valid, else ``fallback``'s."""
+
+    primary: Policy
+    fallback: Policy
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        self.name = self.name or self.primary.name
+
+    def act(self, decision: Decision) -> int:
+        action = self.primary.act(decision)
+        if action == decision.wait_action or 0 <= action < _n(decision):
+            return action
+        return self.fallback.act(decision)
+
+
+METHODS = ("greedy", "pareto", "ueta", "random", "ablation")
+
+
+def make_policy(name: str, seed: int) -> Policy:
+    """A policy by its method name (the CLI boundary); ``ueta`` needs a trained PPO model."""
+    from ueta_sumo.errors import ConfigError
+
+    if name == "greedy":
+        return Greedy()
+    if name == "pareto":
+        return Pareto()
+    if name == "ablation":
+        return Ablation()
+    if name == "random":
+        return RandomPolicy(seed=seed)
+    if name == "eta_greedy":
+        return EtaGreedy()
+    if name == "ueta":
+        raise ConfigError("--methods", "ueta", "a trained MaskablePPO model (the RL issue); not available yet", name)
+    raise ConfigError("--methods", "method", f"one of {', '.join(METHODS)}", name)

@@ -1,0 +1,115 @@
+"""A World: one simulated day as the dispatcher sees it and as it really happens.
+
+* The **planning** tables (what the kernel and the policies believe) are the
+  historical average over *training* days — other seeds than the evaluated day.
+* The **truth** is the evaluated day's own SUMO traces: a rider entering edge ``e``
+  at ``t`` takes a time drawn from that cell's distribution (lognormal with the
+  cell's mean and std), then perturbed by the experiment's noise.
+
+So the dispatcher never sees the day it is judged on, as in reality.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ueta_sumo.dispatch.domain import Order, Rider
+from ueta_sumo.errors import ScenarioError
+from ueta_sumo.roadnet import RoadNetwork, load_network
+from ueta_sumo.scenario.manifest import ORDERS, RIDERS, load_scenario
+from ueta_sumo.scenario.tables import read_orders, read_riders
+from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths
+from ueta_sumo.traffic.travel_times import TravelTimes, travel_times_from_traces
+
+EDGES = "traces/edges.parquet"
+
+
+@dataclass(frozen=True)
+class World:
+    """Everything an episode needs about its day; built once, shared by every method."""
+
+    name: str
+    network: RoadNetwork
+    orders: tuple[Order, ...]
+    riders: tuple[Rider, ...]
+    planning: SlotPaths
+    truth: TravelTimes
+    horizon_s: float
+
+
+def orders_from_table(frame: pd.DataFrame, network: RoadNetwork) -> tuple[Order, ...]:
+    index = network.edge_index()
+    return tuple(
+        Order(
+            str(r["order_id"]),
+            index[r["pickup_edge"]],
+            index[r["dropoff_edge"]],
+            float(r["t_placed_s"]),
+            float(r["t_ready_s"]),
+            float(r["deadline_s"]),
+            int(r["load"]),
+        )
+        for r in frame.to_dict("records")
+    )
+
+
+def riders_from_table(frame: pd.DataFrame, network: RoadNetwork) -> tuple[Rider, ...]:
+    index = network.edge_index()
+    return tuple(
+        Rider(
+            str(r["rider_id"]),
+            index[r["start_edge"]],
+            int(r["capacity"]),
+            float(r["shift_start_s"]),
+            float(r["shift_end_s"]),
+        )
+        for r in frame.to_dict("records")
+    )
+
+
+def _edges_table(folder: Path) -> pd.DataFrame:
+    path = folder / EDGES
+    if not path.exists():
+        raise ScenarioError(f"{path}: no traces; run `ueta simulate {folder}` first")
+    return pd.read_parquet(path)
+
+
+def load_world(day: Path, training_days: Sequence[Path]) -> World:
+    """The world of scenario folder ``day``, planning on the traces of ``training_days``.
+
+    Raises:
+        ScenarioError: a folder without traces, a training day on another network, or
+            ``day`` among its own training days.
+    """
+    scenario = load_scenario(day)
+    if any(t.resolve() == day.resolve() for t in training_days):
+        raise ScenarioError(f"{day}: the evaluated day may not be one of its own training days")
+    network = load_network(scenario.network_path)
+    training = []
+    for folder in training_days:
+        other = load_scenario(folder)
+        if other.manifest.network_sha256 != scenario.manifest.network_sha256:
+            raise ScenarioError(f"{folder}: field 'network': expected the network of {day}")
+        training.append(_edges_table(folder))
+    truth = travel_times_from_traces([_edges_table(day)], network)
+    planning_tt = travel_times_from_traces(training, network) if training else TravelTimes.free_flow(network)
+    return World(
+        name=day.name,
+        network=network,
+        orders=orders_from_table(read_orders(day / ORDERS, network), network),
+        riders=riders_from_table(read_riders(day / RIDERS, network), network),
+        planning=SlotPaths.build(EdgeGraph.from_network(network), planning_tt),
+        truth=truth,
+        horizon_s=scenario.config.horizon_s,
+    )
+
+
+def lognormal_params(mean: np.ndarray, std: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(μ_log, σ_log) of the lognormal with the given mean and std."""
+    s2 = np.log1p((std / np.maximum(mean, 1e-9)) ** 2)
+    return np.log(np.maximum(mean, 1e-9)) - s2 / 2, np.sqrt(s2)
