@@ -47,3 +47,20 @@ def simulated_day(tmp_path_factory: pytest.TempPathFactory, tiny_config: ScaleCo
 def fresh_scenario(tmp_path: Path, tiny_config: ScaleConfig) -> Path:
     """A private, writable tiny scenario (seed 0), not yet simulated."""
     return make_scenario(tiny_config, GRID3, 0, tmp_path / "day")
+
+
+@pytest.fixture(scope="session")
+def training_day(tmp_path_factory: pytest.TempPathFactory, tiny_config: ScaleConfig) -> Path:
+    """A second tiny day (seed 1000): the planning tables of the test world."""
+    folder = tmp_path_factory.mktemp("train") / "day_1000"
+    make_scenario(tiny_config, GRID3, 1000, folder)
+    simulate_scenario(folder)
+    return folder
+
+
+@pytest.fixture(scope="session")
+def tiny_world(simulated_day: Path, training_day: Path):  # type: ignore[no-untyped-def]
+    """The world of the simulated tiny day, planning on the training day."""
+    from ueta_sumo.sim.world import load_world
+
+    return load_world(simulated_day, [training_day])

@@ -25,7 +25,7 @@ import numpy.typing as npt
 from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.params import KernelParams
-from ueta_sumo.env.observation import CANDIDATE_FEATURES, GLOBAL_FEATURES, encode_candidates
+from ueta_sumo.env.observation import CANDIDATE_FEATURES, FEATURE_BOUND, GLOBAL_FEATURES, encode_candidates
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.sim.realised import RealisedTimes, noise_delta
@@ -79,8 +79,8 @@ class DispatchEnv(gym.Env[Obs, int]):
         self.action_space = gym.spaces.Discrete(k + 1)  # type: ignore[assignment]
         self.observation_space = gym.spaces.Dict(  # type: ignore[assignment]
             {
-                "candidates": gym.spaces.Box(-np.inf, np.inf, (k, len(CANDIDATE_FEATURES)), np.float32),
-                "global": gym.spaces.Box(-np.inf, np.inf, (len(GLOBAL_FEATURES),), np.float32),
+                "candidates": gym.spaces.Box(-FEATURE_BOUND, FEATURE_BOUND, (k, len(CANDIDATE_FEATURES)), np.float32),
+                "global": gym.spaces.Box(-FEATURE_BOUND, FEATURE_BOUND, (len(GLOBAL_FEATURES),), np.float32),
             }
         )
         self._kernel = replace(self.config.kernel, service_s=self.config.sim.service_s, top_k=0)
@@ -203,7 +203,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             ],
             dtype=np.float32,
         )
-        return {"candidates": cands, "global": g}
+        return {"candidates": cands, "global": np.clip(g, -FEATURE_BOUND, FEATURE_BOUND)}
 
     def _info(self) -> dict[str, Any]:
         sim = self._require_sim()

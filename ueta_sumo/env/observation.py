@@ -12,6 +12,7 @@ import numpy.typing as npt
 from ueta_sumo.dispatch.candidates import Candidates
 
 TIME_SCALE_S = 600.0
+FEATURE_BOUND = 1e4  # features are clipped to ±this (they are O(1); the bound keeps the space finite)
 CANDIDATE_FEATURES = (
     "delta_cost", "delta_mu", "delta_sigma", "delta_utility", "eta_to_delivery", "eta_sigma",
     "rider_load", "route_stops", "order_age", "order_slack",
@@ -47,5 +48,5 @@ def encode_candidates(
         (now_s - placed_s[c.order]) / max(max_wait_s, 1.0),
         (deadline_s[c.order] - c.eta_mu_s) / TIME_SCALE_S,
     )
-    out[:n] = np.stack(cols, axis=1).astype(np.float32)
+    out[:n] = np.clip(np.stack(cols, axis=1), -FEATURE_BOUND, FEATURE_BOUND).astype(np.float32)
     return out

@@ -143,6 +143,7 @@ class DispatchSimulator:
             raise ValueError(f"order {order} is {record.status.name}, not PENDING")
         rs = self.riders[rider]
         new = self.route(rider).insert(self.world.orders[order], i, j)
+        rs.t_free_s = new.t_start_s  # an idle rider starts from now, not from when it fell idle
         if not rs.stops or new.stops[0] != rs.stops[0]:
             rs.path = []  # the next stop changed: plan the leg anew
         rs.stops = list(new.stops)
@@ -211,6 +212,8 @@ class DispatchSimulator:
             rs.busy_s += tau
             rs.t_free_s += tau
             rs.edge = edge
+        if not rs.stops:
+            rs.t_free_s = max(rs.t_free_s, t_to_s)  # idle: waiting where it is
 
     # --- checks -------------------------------------------------------------------------------
 

@@ -1,0 +1,73 @@
+"""The evaluation pipeline on the tiny world: resumable episodes, the report and its paired tests."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy import stats
+
+from ueta_sumo.env.dispatch_env import EnvConfig
+from ueta_sumo.errors import ConfigError
+from ueta_sumo.experiments.evaluate import episode_keys
+from ueta_sumo.experiments.report import _test, write_report
+from ueta_sumo.experiments.runner import read_episodes, run_episodes
+from ueta_sumo.experiments.spec import EXPERIMENTS, parse_scales, select
+
+
+def test_episodes_are_shared_between_experiments() -> None:
+    keys = episode_keys(EXPERIMENTS, ["small"], [0, 1])
+    names = {(k.setting.name, k.method, k.seed) for k in keys}
+    assert len(names) == len(keys)
+    # final: 4 methods; runtime: 2; noise: 3 noisy settings x 2 (its noise-free runs are final's)
+    assert len(keys) == 2 * (4 + 2 + 3 * 2)
+
+
+def test_selection_errors() -> None:
+    with pytest.raises(ConfigError, match="field 'experiment'"):
+        select("final,bogus")
+    with pytest.raises(ConfigError, match="field 'scales'"):
+        parse_scales("small,tiny")
+
+
+def test_paired_test_matches_scipy() -> None:
+    rng = np.random.default_rng(0)
+    d = rng.normal(1.0, 1.0, 8)
+    out = _test(d, stats)
+    assert out["ttest_p"] == pytest.approx(stats.ttest_1samp(d, 0.0).pvalue)
+    assert out["wilcoxon_p"] == pytest.approx(stats.wilcoxon(d).pvalue)
+    assert out["effect_size_dz"] == pytest.approx(d.mean() / d.std(ddof=1))
+
+
+@pytest.mark.sumo
+def test_run_is_resumable_and_the_report_is_complete(tmp_path: Path, simulated_day: Path, training_day: Path) -> None:
+    experiments = select("final,noise")
+    keys = [k for k in episode_keys(experiments, ["tiny"], [0, 1]) if k.method in ("greedy", "pareto")]
+    days = {("tiny", 0): simulated_day, ("tiny", 1): simulated_day}
+    out = tmp_path / "episodes"
+    run_episodes(keys, days, {"tiny": [training_day]}, EnvConfig(), out, jobs=1, show_progress=False)
+    files = sorted(out.glob("*.json"))
+    assert len(files) == len(keys)
+    stamps = {f.name: f.stat().st_mtime_ns for f in files}
+    files[0].unlink()
+    run_episodes(keys, days, {"tiny": [training_day]}, EnvConfig(), out, jobs=1, show_progress=False)
+    again = {f.name: f.stat().st_mtime_ns for f in out.glob("*.json")}
+    assert set(again) == set(stamps)
+    assert [n for n in again if again[n] != stamps[n]] == [files[0].name]  # only the missing one was redone
+
+    summary = write_report(tmp_path, read_episodes(out, keys), experiments)
+    episodes = pd.read_csv(tmp_path / "episodes.csv")
+    for column in ("experiment", "setting", "scale", "method", "seed", "reward", "delivered", "on_time_rate",
+                   "mean_click_to_door_s", "p95_lateness_s", "rejected", "eta_mae_s", "eta_rmse_s", "eta_nll",
+                   "eta_picp90", "decision_ms_p50", "decision_ms_p99"):  # fmt: skip
+        assert column in episodes.columns, column
+    assert (summary.n == 2).all()
+    assert {"reward_mean", "reward_std", "n"} <= set(summary.columns)
+    tests = pd.read_csv(tmp_path / "stats.csv")
+    assert {"wilcoxon_p", "ttest_p", "effect_size_dz", "mean_diff"} <= set(tests.columns)
+    assert "noise_effect" in set(tests.experiment)
+    tables = (tmp_path / "tables.md").read_text()
+    assert "Table I" in tables and "Table III" in tables and "±" in tables
+    assert (tmp_path / "plots" / "final.png").exists()

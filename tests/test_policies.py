@@ -1,0 +1,75 @@
+"""Heuristic policies on hand-made decisions: what each must pick, and why."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from ueta_sumo.dispatch.candidates import Candidates
+from ueta_sumo.env.dispatch_env import Decision
+from ueta_sumo.env.reward import RewardConfig
+from ueta_sumo.policies.base import non_dominated, reward_score
+from ueta_sumo.policies.heuristics import Ablation, EtaGreedy, Fallback, Greedy, Pareto, RandomPolicy, Wait
+
+
+def decision(rows: list[tuple[float, float, float, float, float, float]], beta: float = 0.5) -> Decision:
+    """Candidates from (ΔC, ΔU, Δμ, Δσ, eta_mu_s, eta_sigma_s) rows, now = 0."""
+    cols = np.array(rows, dtype=float).T
+    n = len(rows)
+    cands = Candidates.from_columns({
+        "rider": np.arange(n), "order": np.zeros(n), "i": np.ones(n), "j": np.full(n, 2),
+        "delta_cost": cols[0], "delta_utility": cols[1], "delta_mu": cols[2], "delta_sigma": cols[3],
+        "eta_mu_s": cols[4], "eta_sigma_s": cols[5],
+    })  # fmt: skip
+    return Decision(cands, now_s=0.0, reward=RewardConfig(), kernel_beta=beta, wait_action=16)
+
+
+def test_non_dominated_by_hand() -> None:
+    objectives = np.array([[1, 1], [2, 2], [0, 3], [1, 1], [3, 0]], dtype=float)
+    # row 1 is dominated by row 0; equal rows 0 and 3 do not dominate each other
+    assert non_dominated(objectives).tolist() == [True, False, True, True, True]
+
+
+def test_greedy_takes_the_best_reward_score() -> None:
+    d = decision([(300, -900, 200, 20, 900, 30), (100, -1200, 80, 10, 1200, 20), (200, -600, 150, 40, 600, 60)])
+    scores = reward_score(d, d.reward.alpha, d.reward.beta)
+    assert Greedy().act(d) == int(np.argmax(scores))
+
+
+def test_pareto_never_picks_a_dominated_candidate() -> None:
+    # candidate 0 has the best score but is dominated by 1 on (ΔU, Δμ, Δσ)
+    d = decision([(10, -500, 100, 10, 100, 5), (400, -400, 90, 9, 900, 50)])
+    assert reward_score(d, d.reward.alpha, d.reward.beta)[0] > reward_score(d, d.reward.alpha, d.reward.beta)[1]
+    assert Greedy().act(d) == 0
+    assert Pareto().act(d) == 1
+
+
+def test_ablation_ignores_uncertainty() -> None:
+    """Two candidates alike but for σ: Pareto prefers the calmer one, the Ablation cannot tell them apart."""
+    risky = (100 + 0.5 * 80, -600, 100, 80, 600, 300)
+    calm = (100 + 0.5 * 5, -600, 100, 5, 600, 10)
+    d = decision([risky, calm])
+    assert Pareto().act(d) == 1
+    ablation_scores = reward_score(d, 0.0, 0.0, risk_in_cost=False)
+    assert ablation_scores[0] == pytest.approx(ablation_scores[1])
+    assert Ablation().act(d) == 0  # a tie: the first (lowest ΔC order) wins
+
+
+def test_eta_greedy_and_fallback() -> None:
+    d = decision([(100, -900, 50, 5, 900, 5), (200, -300, 60, 5, 300, 5)])
+    assert EtaGreedy().act(d) == 1
+
+    class Broken:
+        name = "broken"
+
+        def act(self, decision: Decision) -> int:
+            return 7  # a padding slot: not valid with two candidates
+
+    assert Fallback(Broken(), Greedy()).act(d) == Greedy().act(d)
+    assert Fallback(Broken(), Wait()).act(d) == 16
+
+
+def test_every_policy_waits_when_there_is_nothing() -> None:
+    empty = Decision(Candidates.empty(), 0.0, RewardConfig(), 0.5, 16)
+    for policy in (Greedy(), Pareto(), Ablation(), EtaGreedy(), RandomPolicy(seed=1)):
+        assert policy.act(empty) == 16
