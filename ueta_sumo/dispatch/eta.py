@@ -20,3 +20,7 @@ class LegEta(Protocol):
     """
 
     def eta(self, u: IntArray, v: IntArray, t_s: FloatArray) -> tuple[FloatArray, FloatArray]: ...
+
+    def eta_one(self, u: int, v: int, t_s: float) -> tuple[float, float]:
+        """The same for one query, as plain floats."""
+        ...

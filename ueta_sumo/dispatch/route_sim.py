@@ -10,8 +10,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from ueta_sumo.dispatch.domain import Route, StopKind
 from ueta_sumo.dispatch.eta import LegEta
 from ueta_sumo.dispatch.params import KernelParams
@@ -52,8 +50,7 @@ def simulate_route(route: Route, eta: LegEta, params: KernelParams) -> RoutePlan
     out: dict[str, list[float]] = {k: [] for k in ("arr", "dep", "late", "slack", "mu", "sig", "asig")}
     loads: list[int] = []
     for stop in route.stops:
-        mu_a, sig_a = eta.eta(np.array([here]), np.array([stop.location]), np.array([t]))
-        mu, sig = float(mu_a[0]), float(sig_a[0])
+        mu, sig = eta.eta_one(here, stop.location, t)
         arrive = t + mu
         var += sig * sig
         t = max(arrive, stop.ready_s) + params.service_s

@@ -6,15 +6,15 @@ time; time advances by ``dispatch_period_s`` on ``wait`` or when no candidate is
 left. The mask is a pure function of the state: ``action_masks()`` (sb3-contrib's
 contract) and ``info["action_mask"]``.
 
-Candidates are cached per rider: after an assignment only the chosen rider's
-route changed, so only its insertions are recomputed (the others just lose the
-assigned order); after time advances everything is recomputed.
+Candidates are kept in a :class:`CandidateCache`: only riders whose route changed
+are recomputed, and unchanged riders only against newly placed orders.
 """
 
 from __future__ import annotations
 
+import math
 import time
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -23,13 +23,13 @@ import numpy as np
 import numpy.typing as npt
 
 from ueta_sumo.dispatch.candidates import Candidates
-from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.params import KernelParams
+from ueta_sumo.env.candidate_cache import CandidateCache
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, FEATURE_BOUND, GLOBAL_FEATURES, encode_candidates
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.sim.realised import RealisedTimes, noise_delta
-from ueta_sumo.sim.simulator import DispatchSimulator, OrderStatus, SimParams
+from ueta_sumo.sim.simulator import DispatchSimulator, SimParams
 from ueta_sumo.sim.world import World, load_world
 
 Obs = dict[str, npt.NDArray[np.float32]]
@@ -89,7 +89,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._placed = np.array([o.t_placed_s for o in world.orders])
         self._deadline = np.array([o.deadline_s for o in world.orders])
         self.sim: DispatchSimulator | None = None
-        self._cache: dict[int, Candidates] = {}
+        self._cache = CandidateCache(world.planning, self._kernel)
         self._top = Candidates.empty()
         self._rejected = 0
         self.kernel_ms: list[float] = []
@@ -101,7 +101,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         realised = RealisedTimes(self._world.truth, noise_delta(self.config.noise))
         episode_key = int(self.np_random.integers(0, 2**63 - 1))
         self.sim = DispatchSimulator(self._world, realised, self.config.sim, episode_key)
-        self._cache = {}
+        self._cache = CandidateCache(self._world.planning, self._kernel)
         self._rejected = 0
         self.kernel_ms = []
         self._to_next_decision()
@@ -123,9 +123,6 @@ class DispatchEnv(gym.Env[Obs, int]):
                 float(c.delta_cost[0]), float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0])
             )
             sim.assign(rider, order, int(c.i[0]), int(c.j[0]), float(c.eta_mu_s[0]), float(c.eta_sigma_s[0]))
-            self._cache.pop(rider, None)
-            for r, cached in self._cache.items():
-                self._cache[r] = cached.take(np.flatnonzero(cached.order != order))
         reward += self._to_next_decision()
         if self.config.debug:
             sim.check_invariants()
@@ -150,9 +147,16 @@ class DispatchEnv(gym.Env[Obs, int]):
         return self.sim
 
     def _advance_epoch(self) -> float:
+        """Let time run to the next decision epoch — or, with nothing pending, straight to the
+        epoch of the next order placement (or the end): no decision is possible before it, and
+        the skipped epochs would carry no reward (no rejection, no backlog)."""
         sim = self._require_sim()
-        events = sim.advance(sim.now + self.config.dispatch_period_s)
-        self._cache = {}
+        period = self.config.dispatch_period_s
+        t_next = sim.now + period
+        if sim.idle():
+            upcoming = sim.next_placement_s()
+            t_next = sim.end_s if upcoming == float("inf") else max(t_next, math.ceil(upcoming / period) * period)
+        events = sim.advance(min(t_next, sim.end_s))
         self._rejected += events.rejected
         return self.config.reward.advance(events.rejected, len(sim.pending()))
 
@@ -169,20 +173,13 @@ class DispatchEnv(gym.Env[Obs, int]):
     def _candidates(self) -> Candidates:
         sim = self._require_sim()
         pending = sim.pending()
-        if not pending or sim.now >= self._world.horizon_s + self.config.sim.drain_s:
+        if not pending or sim.now >= sim.end_s:
             return Candidates.empty()
         started = time.perf_counter()
-        orders = [self._world.orders[k] for k in pending]
-        index = np.array(pending, dtype=np.int64)
-        for r in range(len(sim.riders)):
-            if r not in self._cache:
-                found = fast_candidates([sim.route(r)], orders, self._world.planning, self._kernel)
-                self._cache[r] = replace(found, rider=np.full(len(found), r, dtype=np.int64), order=index[found.order])
-        merged = Candidates(
-            **{f.name: np.concatenate([getattr(c, f.name) for c in self._cache.values()]) for f in fields(Candidates)}
-        )
+        routes = [sim.route(r) for r in range(len(sim.riders))]
+        rows = self._cache.refresh(routes, pending, self._world.orders)
         self.kernel_ms.append(1e3 * (time.perf_counter() - started))
-        return merged.best(self.config.top_k)
+        return rows.best(self.config.top_k)
 
     def _obs(self) -> Obs:
         sim = self._require_sim()
@@ -212,7 +209,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             "now_s": sim.now,
             "n_candidates": min(len(self._top), self.config.top_k),
             "pending": len(sim.pending()),
-            "delivered": sum(r.status == OrderStatus.DELIVERED for r in sim.records),
+            "delivered": sim.delivered,
         }
 
 

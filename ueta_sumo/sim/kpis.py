@@ -63,10 +63,12 @@ def episode_kpis(sim: DispatchSimulator, decision_ms: Sequence[float]) -> dict[s
     lateness = np.maximum(0.0, t_del - deadline)
     on_time = int(np.sum(t_del <= deadline))
     click_to_door = t_del - np.array([orders[k].t_placed_s for k in delivered])
-    # available time: the shift plus the overtime riders may use to finish, up to the episode's end
+    # available time: the shift plus the overtime riders may use to finish, up to the episode's end —
+    # the last delivery when every order is resolved (the simulator may have jumped past it)
+    open_orders = any(r.status in (OrderStatus.ASSIGNED, OrderStatus.PICKED_UP) for r in records)
+    end = sim.now if open_orders or not delivered else max(sim.world.horizon_s, float(t_del.max()))
     shift = sum(
-        max(0.0, min(rs.shift_end_s, sim.now) - r.shift_start_s)
-        for r, rs in zip(sim.world.riders, sim.riders, strict=True)
+        max(0.0, min(rs.shift_end_s, end) - r.shift_start_s) for r, rs in zip(sim.world.riders, sim.riders, strict=True)
     )
     busy = sum(rs.busy_s for rs in sim.riders)
     ms = np.asarray(decision_ms, dtype=np.float64)

@@ -5,20 +5,18 @@ the truth's (e, slot(t)) cell (interpolated like every τ lookup), then
 ``τ̃ = τ (1 + ε)`` with ``ε ~ N(0, δ²)`` clipped to ``[-0.5, 2]`` (experiment C; δ = 0
 without noise).
 
-The draws of one traversal come from a generator keyed by (episode key, rider,
-edge, entry time in 0.1 s): *common random numbers*. Two methods whose riders make
+The draws of one traversal are a pure function of (episode key, rider, edge, entry
+time in 0.1 s): *common random numbers*. Two methods whose riders make
 the same traversal see the same time, which makes paired comparisons sharper, and
 the same episode key gives the same episode bit for bit.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from ueta_sumo.errors import ConfigError
-from ueta_sumo.sim.world import lognormal_params
 from ueta_sumo.traffic.travel_times import TravelTimes
 
 NOISE_LEVELS: dict[str, float] = {"none": 0.0, "low": 0.1, "mid": 0.25, "high": 0.5}
@@ -35,20 +33,46 @@ class RealisedTimes:
         if not 0.0 <= self.noise_delta <= 1.0:
             raise ConfigError("<noise>", "noise_delta", "a spread δ in [0, 1]", self.noise_delta)
 
-    def draw(self, edge: int, t_enter_s: float, rng: np.random.Generator) -> float:
-        """One traversal time in seconds, from ``rng``'s next two normal draws."""
-        mean = self.truth.mean_at(edge, t_enter_s)
-        std = self.truth.std_at(edge, t_enter_s)
-        mu_log, sigma_log = lognormal_params(np.asarray(mean), np.asarray(std))
-        tau = float(np.exp(mu_log + sigma_log * rng.standard_normal()))
+    def draw(self, edge: int, t_enter_s: float, z: tuple[float, float]) -> float:
+        """One traversal time in seconds from two standard normals ``z`` (see :func:`traversal_normals`)."""
+        tt = self.truth
+        x = min(max(t_enter_s / tt.slot_s - 0.5, 0.0), tt.n_slots - 1.0)
+        k0 = int(x)
+        k1 = min(k0 + 1, tt.n_slots - 1)
+        w = x - k0
+        mean = (1.0 - w) * float(tt.mean_s[edge, k0]) + w * float(tt.mean_s[edge, k1])
+        std = (1.0 - w) * float(tt.std_s[edge, k0]) + w * float(tt.std_s[edge, k1])
+        s2 = math.log1p((std / max(mean, 1e-9)) ** 2)
+        tau = math.exp(math.log(max(mean, 1e-9)) - s2 / 2 + math.sqrt(s2) * z[0])
         if self.noise_delta > 0.0:
-            tau *= 1.0 + float(np.clip(self.noise_delta * rng.standard_normal(), -0.5, 2.0))
+            tau *= 1.0 + min(max(self.noise_delta * z[1], -0.5), 2.0)
         return tau
 
 
-def traversal_rng(episode_key: int, rider: int, edge: int, t_enter_s: float) -> np.random.Generator:
-    """The generator of one traversal (see the module docstring)."""
-    return np.random.default_rng((episode_key, rider, edge, round(t_enter_s * 10)))
+_MASK64 = (1 << 64) - 1
+
+
+def _splitmix64(x: int) -> int:
+    x = (x + 0x9E3779B97F4A7C15) & _MASK64
+    x = ((x ^ (x >> 30)) * 0xBF58476D1CE4E5B9) & _MASK64
+    x = ((x ^ (x >> 27)) * 0x94D049BB133111EB) & _MASK64
+    return x ^ (x >> 31)
+
+
+def traversal_normals(episode_key: int, rider: int, edge: int, t_enter_s: float) -> tuple[float, float]:
+    """Two independent standard normals for one traversal, a pure function of its key.
+
+    A counter-based generator (SplitMix64 over the key, then Box–Muller): cheap, and
+    the same traversal in two episodes with the same key gets the same numbers.
+    """
+    h = _splitmix64(episode_key & _MASK64)
+    for part in (rider, edge, round(t_enter_s * 10)):
+        h = _splitmix64(h ^ (part & _MASK64))
+    h2 = _splitmix64(h)
+    u1 = ((h >> 11) + 0.5) / 2**53  # in (0, 1)
+    u2 = ((h2 >> 11) + 0.5) / 2**53
+    r = math.sqrt(-2.0 * math.log(u1))
+    return r * math.cos(2 * math.pi * u2), r * math.sin(2 * math.pi * u2)
 
 
 def noise_delta(level: str) -> float:

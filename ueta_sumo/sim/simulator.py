@@ -25,7 +25,7 @@ from ueta_sumo.dispatch.domain import Route, Stop, StopKind
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.errors import ConfigError
-from ueta_sumo.sim.realised import RealisedTimes, traversal_rng
+from ueta_sumo.sim.realised import RealisedTimes, traversal_normals
 from ueta_sumo.sim.world import World
 
 
@@ -98,8 +98,12 @@ class DispatchSimulator:
         self._plan_params = KernelParams(service_s=params.service_s)
         self._order_index = {o.order_id: k for k, o in enumerate(world.orders)}
         self._placed = np.array([o.t_placed_s for o in world.orders])
+        self._order_by_time = np.argsort(self._placed, kind="stable")
         self.now = 0.0
         self.records = [OrderRecord() for _ in world.orders]
+        self._pending: list[int] = []  # placed, unassigned orders, oldest first
+        self._next_reveal = 0  # orders are sorted by placement: the first not yet revealed
+        self.delivered = 0
         self.riders = [
             RiderState(
                 edge=r.start_edge,
@@ -119,7 +123,17 @@ class DispatchSimulator:
 
     def pending(self) -> list[int]:
         """Indices of placed, unassigned orders, oldest first."""
-        return [k for k, r in enumerate(self.records) if r.status == OrderStatus.PENDING]
+        return list(self._pending)
+
+    def next_placement_s(self) -> float:
+        """When the next order will be placed (inf when none is left)."""
+        if self._next_reveal < len(self._placed):
+            return float(self._placed[self._order_by_time[self._next_reveal]])
+        return float("inf")
+
+    def idle(self) -> bool:
+        """No pending order: nothing can be decided until the next placement."""
+        return not self._pending
 
     def route(self, rider: int) -> Route:
         """The rider's plan as the kernel sees it, starting from its anchor (not before now)."""
@@ -148,6 +162,7 @@ class DispatchSimulator:
             rs.path = []  # the next stop changed: plan the leg anew
         rs.stops = list(new.stops)
         record.status = OrderStatus.ASSIGNED
+        self._pending.remove(order)
         record.rider = rider
         record.t_assigned_s = self.now
         record.predicted_delivery_s = eta_mu_s
@@ -165,23 +180,26 @@ class DispatchSimulator:
 
     def advance(self, t_to_s: float) -> AdvanceEvents:
         """Move every rider to ``t_to_s``, reveal new orders and reject those that waited too long."""
-        delivered_before = sum(r.status == OrderStatus.DELIVERED for r in self.records)
+        delivered_before = self.delivered
         for r, rs in enumerate(self.riders):
             self._move(r, rs, t_to_s)
         self.now = t_to_s
         self._reveal()
-        rejected = 0
-        for k, record in enumerate(self.records):
-            if record.status == OrderStatus.PENDING and self.now - self._placed[k] > self.params.max_wait_s:
-                record.status = OrderStatus.REJECTED
-                rejected += 1
-        delivered = sum(r.status == OrderStatus.DELIVERED for r in self.records) - delivered_before
-        return AdvanceEvents(delivered=delivered, rejected=rejected)
+        expired = [k for k in self._pending if self.now - self._placed[k] > self.params.max_wait_s]
+        for k in expired:
+            self.records[k].status = OrderStatus.REJECTED
+            self._pending.remove(k)
+        rejected = len(expired)
+        return AdvanceEvents(delivered=self.delivered - delivered_before, rejected=rejected)
 
     def _reveal(self) -> None:
-        for k in np.flatnonzero(self._placed <= self.now):
-            if self.records[k].status == OrderStatus.FUTURE:
-                self.records[k].status = OrderStatus.PENDING
+        while self._next_reveal < len(self._placed):
+            k = int(self._order_by_time[self._next_reveal])
+            if self._placed[k] > self.now:
+                return
+            self.records[k].status = OrderStatus.PENDING
+            self._pending.append(k)
+            self._next_reveal += 1
 
     def _move(self, rider: int, rs: RiderState, t_to_s: float) -> None:
         planning = self.world.planning
@@ -198,6 +216,7 @@ class DispatchSimulator:
                     record.status = OrderStatus.DELIVERED
                     record.t_delivered_s = arrive
                     rs.delivered += 1
+                    self.delivered += 1
                 rs.onboard += stop.load
                 rs.busy_s += done - arrive
                 rs.t_free_s = done
@@ -207,8 +226,8 @@ class DispatchSimulator:
             if not rs.path:
                 rs.path = planning.path(rs.edge, stop.location, rs.t_free_s)
             edge = rs.path.pop(0)
-            rng = traversal_rng(self.episode_key, rider, edge, rs.t_free_s)
-            tau = self.realised.draw(edge, rs.t_free_s, rng)
+            z = traversal_normals(self.episode_key, rider, edge, rs.t_free_s)
+            tau = self.realised.draw(edge, rs.t_free_s, z)
             rs.busy_s += tau
             rs.t_free_s += tau
             rs.edge = edge

@@ -15,7 +15,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from ueta_sumo.dispatch.domain import Order, Rider
@@ -107,9 +106,3 @@ def load_world(day: Path, training_days: Sequence[Path]) -> World:
         truth=truth,
         horizon_s=scenario.config.horizon_s,
     )
-
-
-def lognormal_params(mean: np.ndarray, std: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(μ_log, σ_log) of the lognormal with the given mean and std."""
-    s2 = np.log1p((std / np.maximum(mean, 1e-9)) ** 2)
-    return np.log(np.maximum(mean, 1e-9)) - s2 / 2, np.sqrt(s2)

@@ -23,6 +23,7 @@ Two implementations of the same model:
 from __future__ import annotations
 
 import heapq
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -150,6 +151,23 @@ class SlotPaths:
         mean = np.where(same, 0.0, (1.0 - w) * m0 + w * m1)
         std = np.where(same, 0.0, np.sqrt((1.0 - w) * q0 + w * q1))
         return mean, std
+
+    def eta_one(self, u: int, v: int, t_s: float) -> tuple[float, float]:
+        """:meth:`eta` for one query, in plain floats (same arithmetic; for loops over stops)."""
+        if u == v:
+            return 0.0, 0.0
+        n_slots = self.tt.n_slots
+        x = min(max(t_s / self.tt.slot_s - 0.5, 0.0), n_slots - 1.0)
+        k0 = math.floor(x)
+        k1 = min(k0 + 1, n_slots - 1)
+        w = x - k0
+        a, b = int(self.graph.to_node[u]), int(self.graph.from_node[v])
+        mean_s, std_s = self.tt.mean_s, self.tt.std_s
+        m0 = float(self.time_s[k0, a, b] + mean_s[v, k0])
+        m1 = float(self.time_s[k1, a, b] + mean_s[v, k1])
+        q0 = float(self.var_s2[k0, a, b] + std_s[v, k0] ** 2)
+        q1 = float(self.var_s2[k1, a, b] + std_s[v, k1] ** 2)
+        return (1.0 - w) * m0 + w * m1, math.sqrt((1.0 - w) * q0 + w * q1)
 
     def path(self, u: int, v: int, t_s: float) -> list[int]:
         """Edges of the fast path from ``u`` to ``v`` at the slot holding ``t_s``, ending with ``v``."""
