@@ -23,7 +23,7 @@ install: $(VENV)/.installed
 install-dev: $(VENV)/.installed-dev
 
 demo: install
-	$(BIN)/ueta run --scale small --seeds 0-3 --out runs/small
+	$(BIN)/ueta run --scale small --seeds 0-4 --out runs/small
 
 lint: install-dev
 	$(BIN)/ruff check ueta_sumo tests benchmarks
