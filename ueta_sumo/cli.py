@@ -105,6 +105,22 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_train_eta(args: argparse.Namespace) -> int:
+    from ueta_sumo.eta.pipeline import train_eta
+
+    train_eta(args.scale, args.out, args.days, quick=args.quick, jobs=args.jobs)
+    print((args.out / "eta_report.md").read_text())
+    return 0
+
+
+def cmd_eval_eta(args: argparse.Namespace) -> int:
+    from ueta_sumo.eta.pipeline import evaluate_eta
+
+    evaluate_eta(args.model, args.scale, args.days, jobs=args.jobs)
+    print((args.model / "eta_report.md").read_text())
+    return 0
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     """The main job on one scale: network, days, SUMO traces, then every experiment."""
     code = simulate_days(args.scale, args.seeds, args.out / "days" / args.scale, args.jobs, None)
@@ -151,6 +167,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--train-days", type=int, default=3, help="days behind the planning tables (default 3)")
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     p.set_defaults(func=cmd_evaluate)
+
+    p = sub.add_parser("train-eta", help="train the GNN ETA ensemble and score it against the baselines")
+    p.add_argument("--scale", required=True, help=scale_help)
+    p.add_argument("--out", type=Path, required=True, help="model folder (checkpoint, metrics, report)")
+    p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are made (default runs/days)")
+    p.add_argument("--quick", action="store_true", help="a small, fast configuration (3 days, 2 members)")
+    p.add_argument("--jobs", type=int, default=2, help="processes and threads (default 2)")
+    p.set_defaults(func=cmd_train_eta)
+
+    p = sub.add_parser("eval-eta", help="score a trained ETA ensemble on its test days")
+    p.add_argument("--model", type=Path, required=True, help="a folder written by train-eta")
+    p.add_argument("--scale", required=True, help=scale_help)
+    p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are (default runs/days)")
+    p.add_argument("--jobs", type=int, default=2, help="processes and threads (default 2)")
+    p.set_defaults(func=cmd_eval_eta)
 
     p = sub.add_parser("run", help="the main job for one scale, end to end")
     p.add_argument("--scale", default="small", help=scale_help)

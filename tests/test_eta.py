@@ -1,0 +1,143 @@
+"""The GNN ETA model: shapes, learning, determinism, checkpoints, and beating free flow on the 3x3 grid."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy import integrate, stats
+
+torch = pytest.importorskip("torch", reason="the learn extra (torch, torch-geometric) is not installed")
+
+from tests.hand_graphs import square  # noqa: E402
+from ueta_sumo.config import ScaleConfig  # noqa: E402
+from ueta_sumo.errors import ScenarioError  # noqa: E402
+from ueta_sumo.eta.dataset import DYNAMIC_FEATURES, STATIC_FEATURES, Snapshots, historical, load_days, snapshots  # noqa: E402
+from ueta_sumo.eta.ensemble import Ensemble, EnsembleConfig, train_member  # noqa: E402
+from ueta_sumo.eta.metrics import gaussian_metrics  # noqa: E402
+from ueta_sumo.eta.model import SIGMA_FLOOR_S, EdgeGNN, batched_edge_index, cell_beta_nll, line_graph  # noqa: E402
+from ueta_sumo.eta.pipeline import edge_rows, predict_days, trip_sigma  # noqa: E402
+from ueta_sumo.roadnet import RoadNetwork  # noqa: E402
+from ueta_sumo.scenario.build import make_scenario  # noqa: E402
+from ueta_sumo.sumo.run import simulate_scenario  # noqa: E402
+
+N_FEATURES = len(STATIC_FEATURES) + len(DYNAMIC_FEATURES)
+
+
+def test_line_graph_of_the_square() -> None:
+    net = square()
+    idx = net.edge_index()
+    links = {(net.edge_ids[a], net.edge_ids[b]) for a, b in line_graph(net).t().tolist()}
+    assert ("s01", "s12") in links and ("s12", "s01") in links  # s01 feeds s12; messages go both ways
+    assert ("s01", "s23") not in links  # not adjacent
+    assert ("d02", "s23") in links
+    assert len(idx) == 10
+
+
+def test_shapes_and_the_starting_point() -> None:
+    net = square()
+    ei = line_graph(net)
+    model = EdgeGNN(N_FEATURES, hidden=16)
+    b, e = 3, net.n_edges
+    x = torch.randn(b * e, N_FEATURES)
+    ha = torch.full((b * e,), 12.0)
+    mu, sigma = model(x, batched_edge_index(ei, b, e), ha)
+    assert mu.shape == sigma.shape == (b * e,)
+    assert (sigma >= SIGMA_FLOOR_S).all()
+    torch.testing.assert_close(mu, ha)  # the head starts at zero: μ is the historical average
+
+
+def test_overfits_one_batch() -> None:
+    """Half of the edges run 30% slower than history, told by one feature: the model must learn it."""
+    net = square()
+    ei = batched_edge_index(line_graph(net), 4, net.n_edges)
+    torch.manual_seed(0)
+    x = torch.randn(4 * net.n_edges, N_FEATURES)
+    slow = (torch.arange(4 * net.n_edges) % 2 == 0).float()
+    x[:, 0] = slow
+    ha = torch.full((4 * net.n_edges,), 20.0)
+    target = ha * (1 + 0.3 * slow)
+    count, var = torch.full_like(ha, 5.0), torch.full_like(ha, 1.0)
+    model = EdgeGNN(N_FEATURES, hidden=32)
+    opt = torch.optim.Adam(model.parameters(), lr=1e-2)
+    for _ in range(300):
+        opt.zero_grad()
+        mu, sigma = model(x, ei, ha)
+        loss = cell_beta_nll(mu, sigma, count, target, var, beta=0.5)
+        loss.backward()
+        opt.step()
+    mu, _ = model(x, ei, ha)
+    assert torch.allclose(mu, target, rtol=0.05)
+
+
+@pytest.fixture(scope="module")
+def tiny_days(tmp_path_factory: pytest.TempPathFactory, tiny_config: ScaleConfig, grid3_path: Path) -> list[Path]:
+    """Five simulated 5-minute days on the 3x3 grid: three to train, one to validate, one to test."""
+    root = tmp_path_factory.mktemp("eta_days")
+    folders = []
+    for seed in range(5):
+        folder = make_scenario(tiny_config, grid3_path, 100 + seed, root / f"day_{seed}")
+        simulate_scenario(folder)
+        folders.append(folder)
+    return folders
+
+
+def _data(tiny_days: list[Path], grid3: RoadNetwork) -> tuple[Snapshots, Snapshots, object, object]:
+    train, val = load_days(tiny_days[:3], grid3), load_days(tiny_days[3:4], grid3)
+    ha = historical(train, grid3)
+    return snapshots(train, ha, grid3, (0, 1)), snapshots(val, ha, grid3, (0, 1)), train, ha
+
+
+@pytest.mark.sumo
+def test_training_is_deterministic_under_a_seed(tiny_days: list[Path], grid3: RoadNetwork) -> None:
+    train, val, _, _ = _data(tiny_days, grid3)
+    config = EnsembleConfig(members=1, hidden=16, epochs=3, batch=4)
+    a, _ = train_member(train, val, line_graph(grid3), config, seed=4)
+    b, _ = train_member(train, val, line_graph(grid3), config, seed=4)
+    for (name, pa), (_, pb) in zip(a.state_dict().items(), b.state_dict().items(), strict=True):
+        assert torch.equal(pa, pb), name
+
+
+@pytest.mark.sumo
+def test_small_end_to_end_beats_free_flow_and_round_trips(
+    tiny_days: list[Path], grid3: RoadNetwork, tiny_config: ScaleConfig, tmp_path: Path
+) -> None:
+    train_snaps, val_snaps, _, ha = _data(tiny_days, grid3)
+    config = EnsembleConfig(members=2, hidden=16, epochs=15, batch=4, horizons=(0, 1))
+    members = [train_member(train_snaps, val_snaps, line_graph(grid3), config, seed=s)[0] for s in range(2)]
+    ensemble = Ensemble(members, line_graph(grid3), config)
+    assert ensemble.calibrate(val_snaps) > 0
+    test = load_days(tiny_days[4:], grid3)
+    preds = predict_days(test, ha, grid3, ensemble, ff_cv=0.3)  # type: ignore[arg-type]
+    rows = pd.DataFrame(edge_rows(test, preds, grid3, tiny_config))
+    at = rows[(rows.regime == "all") & (rows.horizon_min == 1.0)].set_index("model")
+    assert at.loc["gnn_ensemble", "mae_s"] < at.loc["free_flow", "mae_s"]
+
+    ensemble.save(tmp_path / "model", {"note": "test"})
+    again = Ensemble.load(tmp_path / "model", line_graph(grid3), N_FEATURES)
+    np.testing.assert_allclose(again.predict(val_snaps)[0], ensemble.predict(val_snaps)[0])
+    with pytest.raises(ScenarioError, match="expected a model for this network"):
+        Ensemble.load(tmp_path / "model", line_graph(square()), N_FEATURES)
+    (tmp_path / "model" / "ensemble.pt").write_bytes(b"not a checkpoint")
+    with pytest.raises(ScenarioError, match="not a readable ensemble checkpoint"):
+        Ensemble.load(tmp_path / "model", line_graph(grid3), N_FEATURES)
+    with pytest.raises(ScenarioError, match="checkpoint not found"):
+        Ensemble.load(tmp_path / "nowhere", line_graph(grid3), N_FEATURES)
+
+
+def test_gaussian_metrics_by_hand() -> None:
+    y, mu, sigma = np.array([10.0, 14.0]), np.array([12.0, 12.0]), np.array([2.0, 2.0])
+    m = gaussian_metrics(y, mu, sigma)
+    assert m["mae_s"] == pytest.approx(2.0) and m["rmse_s"] == pytest.approx(2.0)
+    assert m["picp50"] == 0.0 and m["picp90"] == 1.0  # |z| = 1: outside ±0.674, inside ±1.645
+    crps = integrate.quad(lambda x: (stats.norm.cdf(x, 12, 2) - (x >= 10)) ** 2, -40, 60, points=[10])[0]
+    assert m["crps"] == pytest.approx(crps, rel=1e-4)
+    assert m["width90_s"] == pytest.approx(2 * 1.6448536 * 2.0, rel=1e-6)
+
+
+def test_trip_sigma_between_independent_and_fully_correlated() -> None:
+    g = pd.DataFrame({"s1": [3.0 + 4.0], "s2": [9.0 + 16.0]})
+    assert trip_sigma(g, 0.0).iloc[0] == pytest.approx(5.0)
+    assert trip_sigma(g, 1.0).iloc[0] == pytest.approx(7.0)

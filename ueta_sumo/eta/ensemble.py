@@ -1,0 +1,187 @@
+"""Training a deep ensemble of EdgeGNNs (Lakshminarayanan et al., 2017) and using it.
+
+Members differ only by seed. The ensemble's predictive distribution is the
+Gaussian with ``μ = mean μ_m`` and ``σ² = mean σ_m² (aleatoric) + var μ_m (epistemic)``
+(thesis §3.3). A single scale ``c`` on σ is then fitted on the validation days
+(the NLL-optimal one, closed form) — post-hoc recalibration.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from ueta_sumo.errors import ConfigError, ScenarioError
+from ueta_sumo.eta.dataset import Snapshots
+from ueta_sumo.eta.model import EdgeGNN, batched_edge_index, cell_beta_nll
+from ueta_sumo.fileio import atomic_path, write_text_atomic
+
+CHECKPOINT = "ensemble.pt"
+
+
+@dataclass(frozen=True)
+class EnsembleConfig:
+    members: int = 5
+    hidden: int = 64
+    layers: int = 2
+    epochs: int = 40
+    batch: int = 16
+    lr: float = 3e-3
+    beta_nll: float = 0.5
+    patience: int = 6
+    seed: int = 0
+    horizons: tuple[int, ...] = (0, 1, 2, 3, 4, 6)  # slots ahead
+
+    def __post_init__(self) -> None:
+        for name in ("members", "hidden", "layers", "epochs", "batch", "patience"):
+            if getattr(self, name) < 1:
+                raise ConfigError("<eta>", name, "an integer >= 1", getattr(self, name))
+        if not 0.0 <= self.beta_nll <= 1.0:
+            raise ConfigError("<eta>", "beta_nll", "a number in [0, 1]", self.beta_nll)
+
+
+def _tensors(s: Snapshots, idx: np.ndarray) -> tuple[torch.Tensor, ...]:
+    def t(a: np.ndarray) -> torch.Tensor:
+        return torch.as_tensor(a[idx].reshape(-1), dtype=torch.float32)
+
+    x = torch.as_tensor(s.x[idx].reshape(-1, s.x.shape[2]), dtype=torch.float32)
+    return x, t(s.ha_mean), t(s.count), t(s.mean), t(s.var)
+
+
+def _loss(model: EdgeGNN, s: Snapshots, idx: np.ndarray, edge_index: torch.Tensor, beta: float) -> torch.Tensor:
+    x, ha, count, mean, var = _tensors(s, idx)
+    ei = batched_edge_index(edge_index, len(idx), s.x.shape[1])
+    mu, sigma = model(x, ei, ha)
+    return cell_beta_nll(mu, sigma, count, mean, var, beta)
+
+
+@dataclass
+class TrainHistory:
+    train_loss: list[float] = field(default_factory=list)
+    val_nll: list[float] = field(default_factory=list)
+
+
+def train_member(
+    train: Snapshots, val: Snapshots, edge_index: torch.Tensor, config: EnsembleConfig, seed: int,
+    progress: Callable[[int, float, float], None] | None = None,
+) -> tuple[EdgeGNN, TrainHistory]:  # fmt: skip
+    """One member, trained with Adam on β-NLL; the epoch with the best validation NLL is kept."""
+    torch.manual_seed(seed)
+    rng = np.random.default_rng(seed)
+    model = EdgeGNN(train.x.shape[2], config.hidden, config.layers)
+    opt = torch.optim.Adam(model.parameters(), lr=config.lr)
+    history = TrainHistory()
+    best, best_state, stale = math.inf, copy.deepcopy(model.state_dict()), 0
+    val_idx = np.arange(len(val.keys))
+    for epoch in range(config.epochs):
+        model.train()
+        order = rng.permutation(len(train.keys))
+        losses = []
+        for start in range(0, len(order), config.batch):
+            opt.zero_grad()
+            loss = _loss(model, train, order[start : start + config.batch], edge_index, config.beta_nll)
+            loss.backward()  # type: ignore[no-untyped-call]
+            opt.step()
+            losses.append(float(loss.detach()))
+        model.eval()
+        with torch.no_grad():
+            val_nll = float(_loss(model, val, val_idx, edge_index, 0.0))
+        history.train_loss.append(float(np.mean(losses)))
+        history.val_nll.append(val_nll)
+        if progress is not None:
+            progress(epoch, history.train_loss[-1], val_nll)
+        if val_nll < best - 1e-4:
+            best, best_state, stale = val_nll, copy.deepcopy(model.state_dict()), 0
+        else:
+            stale += 1
+            if stale >= config.patience:
+                break
+    model.load_state_dict(best_state)
+    model.eval()
+    return model, history
+
+
+class Ensemble:
+    """A trained ensemble with its σ calibration; predicts (μ, σ) for stacked snapshots."""
+
+    def __init__(self, members: list[EdgeGNN], edge_index: torch.Tensor, config: EnsembleConfig, scale: float = 1.0):
+        self.members = members
+        self.edge_index = edge_index
+        self.config = config
+        self.scale = scale
+
+    def predict_raw(self, s: Snapshots) -> tuple[np.ndarray, np.ndarray]:
+        """(B, E) μ and σ before calibration."""
+        b, e = s.count.shape
+        mus, vars_ = [], []
+        with torch.no_grad():
+            for start in range(0, b, 64):
+                idx = np.arange(start, min(b, start + 64))
+                x, ha, *_ = _tensors(s, idx)
+                ei = batched_edge_index(self.edge_index, len(idx), e)
+                outs = [m(x, ei, ha) for m in self.members]
+                mu_m = torch.stack([o[0] for o in outs])
+                sig_m = torch.stack([o[1] for o in outs])
+                mus.append(mu_m.mean(0).reshape(len(idx), e).numpy())
+                vars_.append(((sig_m**2).mean(0) + mu_m.var(0, unbiased=False)).reshape(len(idx), e).numpy())
+        return np.concatenate(mus).astype(np.float64), np.sqrt(np.concatenate(vars_)).astype(np.float64)
+
+    def predict(self, s: Snapshots) -> tuple[np.ndarray, np.ndarray]:
+        mu, sigma = self.predict_raw(s)
+        return mu, sigma * self.scale
+
+    def calibrate(self, val: Snapshots) -> float:
+        """Fit the σ scale c minimising the validation NLL: c² = mean over traversals of (y−μ)²/σ²."""
+        mu, sigma = self.predict_raw(val)
+        sq = val.count * (val.mean - mu) ** 2 + np.maximum(val.count - 1, 0) * val.var
+        self.scale = float(math.sqrt((sq / sigma**2).sum() / max(val.count.sum(), 1.0)))
+        return self.scale
+
+    def save(self, folder: Path, extra: dict[str, Any]) -> Path:
+        """``ensemble.pt`` (weights, loadable with ``weights_only=True``) and ``ensemble.json`` (config, metrics)."""
+        folder.mkdir(parents=True, exist_ok=True)
+        payload = {
+            "members": [m.state_dict() for m in self.members],
+            "in_dim": self.members[0].inp.in_features,
+            "n_edges_edge_index": int(self.edge_index.shape[1]),
+            "scale": self.scale,
+        }
+        with atomic_path(folder / CHECKPOINT) as tmp:
+            torch.save(payload, tmp)
+        meta = {"config": asdict(self.config), "scale": self.scale, **extra}
+        write_text_atomic(folder / "ensemble.json", json.dumps(meta, indent=2, default=str) + "\n")
+        return folder / CHECKPOINT
+
+    @classmethod
+    def load(cls, folder: Path, edge_index: torch.Tensor, in_dim: int) -> Ensemble:
+        """Load safely; a missing, corrupt or mismatched checkpoint raises ScenarioError naming it."""
+        path = folder / CHECKPOINT
+        try:
+            payload = torch.load(path, weights_only=True)
+            meta = json.loads((folder / "ensemble.json").read_text())
+            config = EnsembleConfig(**{**meta["config"], "horizons": tuple(meta["config"]["horizons"])})
+        except FileNotFoundError as exc:
+            raise ScenarioError(f"{exc.filename}: checkpoint not found (train one with `ueta train-eta`)") from None
+        except Exception as exc:  # torch raises many types for a corrupt file
+            raise ScenarioError(f"{path}: not a readable ensemble checkpoint: {exc}") from None
+        if payload.get("in_dim") != in_dim or payload.get("n_edges_edge_index") != int(edge_index.shape[1]):
+            got = f"{payload.get('in_dim')} features, {payload.get('n_edges_edge_index')} links"
+            raise ScenarioError(
+                f"{path}: field 'in_dim'/'network': expected a model for this network ({in_dim} features, "
+                f"{int(edge_index.shape[1])} line-graph links), got {got}"
+            )
+        members = []
+        for state in payload["members"]:
+            model = EdgeGNN(in_dim, config.hidden, config.layers)
+            model.load_state_dict(state)
+            model.eval()
+            members.append(model)
+        return cls(members, edge_index, config, float(payload["scale"]))

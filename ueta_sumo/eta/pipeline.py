@@ -1,0 +1,328 @@
+"""Composition root of ETA learning: days → baselines and GNN ensemble → metrics, report, checkpoint.
+
+Days are split by whole day: training days (seeds 1000…, the same family the
+dispatcher plans on), validation days (1100…, early stopping, σ calibration and the
+trip-level correlation ρ) and test days (0…, the days dispatch is evaluated on).
+Training snapshots take their historical-average features *leave-one-day-out*, so the
+model never sees a day's own traces in its "history".
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ueta_sumo.config import ScaleConfig, load_config
+from ueta_sumo.eta.dataset import Days, Snapshots, historical, load_days, snapshots
+from ueta_sumo.eta.metrics import gaussian_metrics, reliability
+from ueta_sumo.eta.model import SIGMA_FLOOR_S
+from ueta_sumo.fileio import atomic_path, write_csv_atomic, write_text_atomic
+from ueta_sumo.pipeline import day_folder, make_days
+from ueta_sumo.roadnet import RoadNetwork, load_network
+from ueta_sumo.sumo.network import build_network, default_network_path
+from ueta_sumo.traffic.travel_times import TravelTimes, travel_times_from_traces
+
+EVAL_HORIZONS = tuple(range(7))  # slots ahead scored (0 … 30 min at 5-min slots)
+
+
+@dataclass(frozen=True)
+class Split:
+    train: tuple[int, ...]
+    val: tuple[int, ...]
+    test: tuple[int, ...]
+
+    @classmethod
+    def default(cls, quick: bool) -> Split:
+        if quick:
+            return cls((1000, 1001, 1002), (1100,), (0,))
+        return cls(tuple(range(1000, 1008)), (1100, 1101), (0, 1))
+
+
+def _concat(parts: Sequence[Snapshots]) -> Snapshots:
+    def cat(name: str) -> np.ndarray:
+        return np.concatenate([getattr(p, name) for p in parts])
+
+    keys = tuple(k for p in parts for k in p.keys)
+    return Snapshots(cat("x"), cat("count"), cat("mean"), cat("var"), cat("ha_mean"), cat("ha_std"), keys)
+
+
+def training_snapshots(days: Days, network: RoadNetwork, horizons: Sequence[int]) -> Snapshots:
+    """Snapshots of every training day with a leave-that-day-out historical average."""
+    parts = []
+    for d in range(len(days.names)):
+        others = [e for k, e in enumerate(days.edges) if k != d] or list(days.edges)
+        ha = travel_times_from_traces(others, network)
+        one = replace(days, names=(days.names[d],), count=days.count[d : d + 1], mean=days.mean[d : d + 1],
+                      var=days.var[d : d + 1], edges=(days.edges[d],), traversals=(days.traversals[d],))  # fmt: skip
+        parts.append(snapshots(one, ha, network, horizons))
+    return _concat(parts)
+
+
+@dataclass(frozen=True)
+class Predictions:
+    """μ, σ of every model for (day, horizon, decision slot, edge)."""
+
+    mu: dict[str, np.ndarray]  # model → (D, H, S, E)
+    sigma: dict[str, np.ndarray]
+
+
+def predict_days(
+    days: Days, ha: TravelTimes, network: RoadNetwork, ensemble: object | None, ff_cv: float
+) -> Predictions:
+    """Predictions of free flow, the historical average and (if given) the GNN ensemble."""
+    n_d, n_e, n_s = days.count.shape
+    shape = (n_d, len(EVAL_HORIZONS), n_s, n_e)
+    mu = {m: np.full(shape, np.nan) for m in ("free_flow", "historical_average")}
+    sigma = {m: np.full(shape, np.nan) for m in mu}
+    if ensemble is not None:
+        mu["gnn_ensemble"], sigma["gnn_ensemble"] = np.full(shape, np.nan), np.full(shape, np.nan)
+    snaps = snapshots(days, ha, network, EVAL_HORIZONS)
+    keys = np.array(snaps.keys)
+    d, k, h = keys[:, 0], keys[:, 1], keys[:, 2]
+    ff = network.free_flow_s
+    mu["free_flow"][d, h, k] = ff
+    sigma["free_flow"][d, h, k] = ff * ff_cv
+    mu["historical_average"][d, h, k] = snaps.ha_mean
+    sigma["historical_average"][d, h, k] = np.maximum(snaps.ha_std, SIGMA_FLOOR_S)  # the GNN's floor too
+    if ensemble is not None:
+        m, s = ensemble.predict(snaps)  # type: ignore[attr-defined]
+        mu["gnn_ensemble"][d, h, k] = m
+        sigma["gnn_ensemble"][d, h, k] = s
+    return Predictions(mu, sigma)
+
+
+def _regime(slot: np.ndarray, slot_s: float, config: ScaleConfig) -> np.ndarray:
+    centre = (slot + 0.5) * slot_s
+    return np.abs(centre - config.profile.peak_center_s) <= config.profile.peak_width_s
+
+
+def edge_rows(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig) -> list[dict[str, object]]:
+    """Edge-level metrics per model, horizon and regime over the days' traversals."""
+    index = network.edge_index()
+    rows = []
+    for d, trav in enumerate(days.traversals):
+        trav = trav.assign(e=trav.edge_id.map(index), s=(trav.t_enter_s // days.slot_s).astype(np.int64))
+        trav = trav[trav.s < days.n_slots]
+        days_rows = trav.assign(d=d, y=trav.t_exit_s - trav.t_enter_s)
+        rows.append(days_rows[["d", "e", "s", "y"]])
+    table = pd.concat(rows, ignore_index=True)
+    out = []
+    for h in EVAL_HORIZONS:
+        t = table[table.s - h >= 0]
+        d, e, s, y = (t[c].to_numpy() for c in ("d", "e", "s", "y"))  # type: ignore[assignment]
+        peak = _regime(s, days.slot_s, config)
+        for model in preds.mu:
+            mu, sig = preds.mu[model][d, h, s - h, e], preds.sigma[model][d, h, s - h, e]
+            for regime, mask in (("all", np.ones_like(peak)), ("peak", peak), ("free", ~peak)):
+                out.append({"model": model, "level": "edge", "regime": regime, "horizon_min": h * days.slot_s / 60,
+                            **gaussian_metrics(y[mask], mu[mask], sig[mask])})  # fmt: skip
+    return out
+
+
+def trips(days: Days, network: RoadNetwork, min_edges: int = 3) -> pd.DataFrame:
+    """Vehicles' runs of consecutive interior edges as trips: (d, vehicle, e, s, y) rows with a trip id."""
+    index = network.edge_index()
+    parts = []
+    for d, trav in enumerate(days.traversals):
+        t = trav.sort_values(["vehicle_id", "t_enter_s"]).assign(d=d)
+        t = t.assign(
+            e=t.edge_id.map(index), s=(t.t_enter_s // days.slot_s).astype(np.int64), y=t.t_exit_s - t.t_enter_s
+        )
+        sizes = t.groupby("vehicle_id").size()
+        t = t[t.vehicle_id.map(sizes) >= min_edges]
+        parts.append(t.assign(trip=t.vehicle_id.astype(str) + f"@{d}"))
+    return pd.concat(parts, ignore_index=True)
+
+
+def trip_predictions(days: Days, preds: Predictions, network: RoadNetwork, model: str, h: int) -> pd.DataFrame:
+    """Per trip: realised time, Σμ, Σσ², Σσ and the start slot, predicted ``h`` slots before it starts."""
+    t = trips(days, network)
+    start = t.groupby("trip").s.transform("min")
+    k = start - h
+    hi = (t.s - k).clip(upper=max(EVAL_HORIZONS))
+    ok = k >= 0
+    t, k, hi = t[ok], k[ok], hi[ok]
+    d, e, s = t.d.to_numpy(), t.e.to_numpy(), k.to_numpy()
+    mu = preds.mu[model][d, hi.to_numpy(), s, e]
+    sig = preds.sigma[model][d, hi.to_numpy(), s, e]
+    frame = pd.DataFrame({"trip": t.trip.to_numpy(), "y": t.y.to_numpy(), "mu": mu, "s2": sig**2, "s1": sig,
+                          "start": start[ok].to_numpy()})  # fmt: skip
+    return frame.groupby("trip").agg(
+        y=("y", "sum"), mu=("mu", "sum"), s2=("s2", "sum"), s1=("s1", "sum"), start=("start", "first")
+    )
+
+
+def trip_sigma(g: pd.DataFrame, rho: float) -> pd.Series:
+    """Trip σ with a common correlation ρ between its edges: Σσ² + ρ((Σσ)² − Σσ²)."""
+    return pd.Series(np.sqrt(g.s2 + rho * (g.s1**2 - g.s2)), index=g.index)
+
+
+def fit_rho(g: pd.DataFrame) -> float:
+    """The ρ in [0, 1] with the lowest Gaussian NLL on validation trips."""
+    grid = np.linspace(0.0, 1.0, 51)
+    nll = [gaussian_metrics(g.y.to_numpy(), g.mu.to_numpy(), trip_sigma(g, r).to_numpy())["nll"] for r in grid]
+    return float(grid[int(np.argmin(nll))])
+
+
+def trip_rows(
+    days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig, rho: dict[str, float]
+) -> list[dict[str, object]]:
+    out = []
+    for h in EVAL_HORIZONS:
+        for model in preds.mu:
+            g = trip_predictions(days, preds, network, model, h)
+            peak = _regime(g.start.to_numpy(), days.slot_s, config)
+            for label, r in ((model, rho.get(model, 0.0)), (f"{model} (independent σ)", 0.0)):
+                if label != model and rho.get(model, 0.0) == 0.0:
+                    continue
+                sig = trip_sigma(g, r).to_numpy()
+                for regime, mask in (("all", np.ones_like(peak)), ("peak", peak), ("free", ~peak)):
+                    scores = gaussian_metrics(g.y.to_numpy()[mask], g.mu.to_numpy()[mask], sig[mask])
+                    out.append({"model": label, "level": "trip", "regime": regime,
+                                "horizon_min": h * days.slot_s / 60, **scores})  # fmt: skip
+    return out
+
+
+def free_flow_cv(days: Days, network: RoadNetwork) -> float:
+    """Free flow's σ as a fraction of free flow: the RMS relative error of free flow on training traversals."""
+    index = network.edge_index()
+    t = pd.concat(days.traversals)
+    ff = network.free_flow_s[t.edge_id.map(index).to_numpy()]
+    rel = ((t.t_exit_s - t.t_enter_s).to_numpy() - ff) / ff
+    return float(np.sqrt(np.mean(rel**2)))
+
+
+def prepare_days(config: ScaleConfig, split: Split, days_root: Path, jobs: int) -> tuple[RoadNetwork, Days, Days, Days]:
+    network_path = default_network_path(config.name)
+    if not network_path.exists():
+        build_network(config.network, network_path)
+    folder = days_root / config.name
+    seeds = [*split.train, *split.val, *split.test]
+    make_days(config, network_path, seeds, folder, jobs=jobs)
+    network = load_network(network_path)
+
+    def load(seeds: Sequence[int]) -> Days:
+        return load_days([day_folder(folder, s) for s in seeds], network)
+
+    return network, load(split.train), load(split.val), load(split.test)
+
+
+def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: int = 2) -> pd.DataFrame:
+    """Train the ensemble of ``scale``, evaluate every model on the test days, write everything to ``out``."""
+    import torch
+    from tqdm import tqdm
+
+    from ueta_sumo.eta.ensemble import Ensemble, EnsembleConfig, train_member
+    from ueta_sumo.eta.model import line_graph
+
+    torch.set_num_threads(max(1, jobs))
+    config = load_config(scale)
+    split = Split.default(quick)
+    eta_config = EnsembleConfig(members=2, epochs=8, patience=3) if quick else EnsembleConfig()
+    network, train, val, _ = prepare_days(config, split, days_root, jobs)
+    ha = historical(train, network)
+    started = time.perf_counter()
+    train_snaps = training_snapshots(train, network, eta_config.horizons)
+    val_snaps = snapshots(val, ha, network, eta_config.horizons)
+    edge_index = line_graph(network)
+    members, histories = [], []
+    bar = tqdm(total=eta_config.members * eta_config.epochs, desc=f"training {eta_config.members} GNNs", unit="epoch")
+
+    def tick(epoch: int, train_loss: float, val_nll: float) -> None:
+        bar.update()
+        bar.set_postfix(val_nll=f"{val_nll:.3f}")
+
+    for m in range(eta_config.members):
+        model, history = train_member(train_snaps, val_snaps, edge_index, eta_config, eta_config.seed + m, tick)
+        bar.update(eta_config.epochs - len(history.val_nll))
+        members.append(model)
+        histories.append(history)
+    bar.close()
+    ensemble = Ensemble(members, edge_index, eta_config)
+    scale_c = ensemble.calibrate(val_snaps)
+    train_s = time.perf_counter() - started
+    ff_cv = free_flow_cv(train, network)
+    extra = {"scale": scale, "split": split.__dict__, "train_wall_s": train_s, "sigma_scale": scale_c,
+             "free_flow_cv": ff_cv, "history": [h.__dict__ for h in histories]}  # fmt: skip
+    ensemble.save(out, extra)
+    return evaluate_eta(out, scale, days_root, quick=quick, jobs=jobs)
+
+
+def evaluate_eta(model_dir: Path, scale: str, days_root: Path, quick: bool = False, jobs: int = 2) -> pd.DataFrame:
+    """Score free flow, the historical average and the saved ensemble on the test days; write the report."""
+    from ueta_sumo.eta.dataset import DYNAMIC_FEATURES, STATIC_FEATURES
+    from ueta_sumo.eta.ensemble import Ensemble
+    from ueta_sumo.eta.model import line_graph
+
+    config = load_config(scale)
+    meta = json.loads((model_dir / "ensemble.json").read_text()) if (model_dir / "ensemble.json").exists() else {}
+    split = Split(*(tuple(meta["split"][k]) for k in ("train", "val", "test"))) if meta else Split.default(quick)
+    network, train, val, test = prepare_days(config, split, days_root, jobs)
+    ha = historical(train, network)
+    ensemble = Ensemble.load(model_dir, line_graph(network), len(STATIC_FEATURES) + len(DYNAMIC_FEATURES))
+    ff_cv = free_flow_cv(train, network)
+    started = time.perf_counter()
+    test_preds = predict_days(test, ha, network, ensemble, ff_cv)
+    infer_s = time.perf_counter() - started
+    val_preds = predict_days(val, ha, network, ensemble, ff_cv)
+    rho = {m: fit_rho(trip_predictions(val, val_preds, network, m, 2)) for m in test_preds.mu}
+    rows = edge_rows(test, test_preds, network, config) + trip_rows(test, test_preds, network, config, rho)
+    metrics = pd.DataFrame(rows)
+    write_csv_atomic(model_dir / "eta_metrics.csv", metrics)
+    n_snap = test.count.shape[0] * test.n_slots * len(EVAL_HORIZONS)
+    latency = {"inference_ms_per_network_snapshot": 1e3 * infer_s / max(1, n_snap), "rho": rho}
+    write_text_atomic(model_dir / "eta_report.md", report_markdown(metrics, meta, latency, scale))
+    plot_reliability(test, test_preds, network, model_dir / "plots" / "reliability.png")
+    return metrics
+
+
+def report_markdown(metrics: pd.DataFrame, meta: dict[str, object], latency: dict[str, object], scale: str) -> str:
+    cols = ["model", "level", "regime", "horizon_min", "mae_s", "rmse_s", "mape", "nll", "crps", "picp50", "picp90",
+            "picp95", "width90_s", "n"]  # fmt: skip
+    pick = metrics[metrics.regime.isin(["all", "peak"]) & metrics.horizon_min.isin([0.0, 10.0, 20.0, 30.0])]
+    infer = latency["inference_ms_per_network_snapshot"]
+    split = meta.get("split")
+    test_days = split.get("test") if isinstance(split, dict) else ""
+    lines = [f"# ETA models on {scale}: test days {test_days}", "",
+             f"Training wall time {meta.get('train_wall_s', float('nan')):.1f} s; σ calibration factor "
+             f"{meta.get('sigma_scale', float('nan')):.3f}; inference {infer:.2f} ms per network snapshot "
+             f"(all edges, one horizon); trip correlation ρ {latency['rho']}.", "",
+             "| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]  # fmt: skip
+    for r in pick[cols].to_dict("records"):
+        lines.append("| " + " | ".join(f"{v:.3f}" if isinstance(v, float) else str(v) for v in r.values()) + " |")
+    lines += ["", "Full table: `eta_metrics.csv`; reliability diagram: `plots/reliability.png`.", ""]
+    return "\n".join(lines)
+
+
+def plot_reliability(days: Days, preds: Predictions, network: RoadNetwork, out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    index = network.edge_index()
+    t = pd.concat([tr.assign(d=d) for d, tr in enumerate(days.traversals)])
+    s = (t.t_enter_s // days.slot_s).astype(np.int64).to_numpy()
+    keep = (s - 2 >= 0) & (s < days.n_slots)
+    d, e, s = t.d.to_numpy()[keep], t.edge_id.map(index).to_numpy()[keep], s[keep]
+    y = (t.t_exit_s - t.t_enter_s).to_numpy()[keep]
+    levels = np.linspace(0.05, 0.95, 19)
+    fig, ax = plt.subplots(figsize=(4.6, 4.4))
+    ax.plot([0, 1], [0, 1], color="grey", ls="--", lw=0.8)
+    for model in preds.mu:
+        cover = reliability(y, preds.mu[model][d, 2, s - 2, e], preds.sigma[model][d, 2, s - 2, e], levels)
+        ax.plot(levels, cover, marker=".", label=model)
+    ax.set_xlabel("nominal central-interval level")
+    ax.set_ylabel("observed coverage")
+    ax.set_title("edge level, 10 min ahead (test days)", fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    with atomic_path(out) as tmp:
+        fig.savefig(tmp, dpi=110)
+    plt.close(fig)
