@@ -194,3 +194,12 @@ def test_random_policy_only_takes_valid_actions(tiny_world: World) -> None:
 def test_orders_view_matches_world(tiny_world: World) -> None:
     assert all(isinstance(o, Order) for o in tiny_world.orders)
     assert len(tiny_world.riders) == 3
+
+
+def test_a_shorter_horizon_drops_the_later_orders(tiny_world: World) -> None:
+    env = DispatchEnv(tiny_world, EnvConfig(horizon_s=tiny_world.horizon_s / 2))
+    rollout(env, "greedy", seed=0)
+    assert env.sim is not None
+    kept = [o for o in tiny_world.orders if o.t_placed_s < tiny_world.horizon_s / 2]
+    assert 0 < len(env.sim.world.orders) == len(kept) < len(tiny_world.orders)
+    assert episode_kpis(env.sim, [])["orders"] == len(kept)

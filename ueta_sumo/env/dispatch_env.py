@@ -84,8 +84,10 @@ class DispatchEnv(gym.Env[Obs, int]):
             }
         )
         self._kernel = replace(self.config.kernel, service_s=self.config.sim.service_s, top_k=0)
-        horizon = self.config.horizon_s or world.horizon_s
-        self._world = world if horizon == world.horizon_s else replace(world, horizon_s=min(horizon, world.horizon_s))
+        horizon = min(self.config.horizon_s or world.horizon_s, world.horizon_s)
+        if horizon < world.horizon_s:  # a shorter day: only the orders placed in it, then the usual drain
+            world = replace(world, horizon_s=horizon, orders=tuple(o for o in world.orders if o.t_placed_s < horizon))
+        self._world = world
         self._placed = np.array([o.t_placed_s for o in world.orders])
         self._deadline = np.array([o.deadline_s for o in world.orders])
         self.sim: DispatchSimulator | None = None
