@@ -141,3 +141,34 @@ def test_trip_sigma_between_independent_and_fully_correlated() -> None:
     g = pd.DataFrame({"s1": [3.0 + 4.0], "s2": [9.0 + 16.0]})
     assert trip_sigma(g, 0.0).iloc[0] == pytest.approx(5.0)
     assert trip_sigma(g, 1.0).iloc[0] == pytest.approx(7.0)
+
+
+@pytest.mark.sumo
+def test_learned_planner_drives_the_dispatcher(tiny_days: list[Path], grid3: RoadNetwork, training_day: Path) -> None:
+    """Tables re-predicted per slot, clipped to [0.5, 1.5] x history (Algorithm 1 l.17), and an episode on them."""
+    from dataclasses import replace
+
+    from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
+    from ueta_sumo.eta.provider import GnnPlanner
+    from ueta_sumo.policies.heuristics import Greedy
+    from ueta_sumo.sim.world import load_world
+
+    train_snaps, val_snaps, _, ha = _data(tiny_days, grid3)
+    config = EnsembleConfig(members=1, hidden=16, epochs=2, batch=4, horizons=(0, 1))
+    ensemble = Ensemble(
+        [train_member(train_snaps, val_snaps, line_graph(grid3), config, seed=0)[0]], line_graph(grid3), config
+    )
+    planner = GnnPlanner(ensemble, ha, load_days(tiny_days[4:], grid3), grid3)  # type: ignore[arg-type]
+    tables = planner.tables_at(2)
+    assert np.all(tables.mean_s[:, 2:4] >= 0.5 * ha.mean_s[:, 2:4] - 1e-9)  # type: ignore[attr-defined]
+    assert np.all(tables.mean_s[:, 2:4] <= 1.5 * ha.mean_s[:, 2:4] + 1e-6)  # type: ignore[attr-defined]
+    assert planner.paths_at(130.0) is planner.paths_at(170.0)  # one build per slot
+    assert planner.paths_at(130.0) is not planner.paths_at(190.0)
+
+    world = replace(load_world(tiny_days[4], [training_day]), planner=planner)
+    env = DispatchEnv(world, EnvConfig(debug=True))
+    env.reset(seed=0)
+    done, policy = False, Greedy()
+    while not done:
+        _, _, done, _, _ = env.step(policy.act(env.decision()))
+    assert env.sim is not None and env.sim.delivered > 0

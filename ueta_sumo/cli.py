@@ -97,9 +97,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from ueta_sumo.pipeline import parse_seeds
 
     experiments = select(args.experiment)
-    evaluate(
-        experiments, parse_scales(args.scales), parse_seeds(args.seeds), args.out, args.days, args.train_days, args.jobs
-    )
+    scales, seeds = parse_scales(args.scales), parse_seeds(args.seeds)
+    eta_model = getattr(args, "eta_model", None)
+    if eta_model is not None and len(scales) != 1:
+        raise UetaError("ueta evaluate: --eta-model is trained for one scale; give exactly one in --scales")
+    evaluate(experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, eta_model=eta_model)
     print((args.out / "tables.md").read_text())
     print(f"results in {args.out}: episodes.csv, summary.csv, stats.csv, tables.md, plots/, manifest.json")
     return 0
@@ -166,6 +168,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are made (default runs/days)")
     p.add_argument("--train-days", type=int, default=3, help="days behind the planning tables (default 3)")
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
+    p.add_argument("--eta-model", type=Path, help="plan on this trained ETA model (a train-eta folder)")
     p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("train-eta", help="train the GNN ETA ensemble and score it against the baselines")

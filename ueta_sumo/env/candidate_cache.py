@@ -48,8 +48,12 @@ class CandidateCache:
         return replace(found, rider=np.asarray(riders, dtype=np.int64)[found.rider],
                        order=np.asarray(orders, dtype=np.int64)[found.order])  # fmt: skip
 
-    def refresh(self, routes: Sequence[Route], pending: Sequence[int], world: Sequence[Order]) -> Candidates:
-        """All rows for ``routes`` (by rider index) and the ``pending`` world orders."""
+    def refresh(
+        self, routes: Sequence[Route], pending: Sequence[int], world: Sequence[Order], planning: SlotPaths
+    ) -> Candidates:
+        """All rows for ``routes`` (by rider index) and the ``pending`` world orders, on ``planning``."""
+        if planning is not self.planning:  # new beliefs (a learned planner moved on): start over
+            self.planning, self.rows, self._routes, self._orders = planning, Candidates.empty(), {}, set()
         pending_set = set(pending)
         changed = [r for r, route in enumerate(routes) if self._routes.get(r) != route]
         unchanged = [r for r in range(len(routes)) if r not in set(changed)]

@@ -179,7 +179,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             return Candidates.empty()
         started = time.perf_counter()
         routes = [sim.route(r) for r in range(len(sim.riders))]
-        rows = self._cache.refresh(routes, pending, self._world.orders)
+        rows = self._cache.refresh(routes, pending, self._world.orders, sim.paths)
         self.kernel_ms.append(1e3 * (time.perf_counter() - started))
         return rows.best(self.config.top_k)
 

@@ -125,13 +125,15 @@ class Snapshots:
     keys: tuple[tuple[int, int, int], ...]  # (day, decision slot, horizon)
 
 
-def snapshots(days: Days, ha: TravelTimes, network: RoadNetwork, horizons: Sequence[int]) -> Snapshots:
-    """Every (day, decision slot, horizon) whose target slot lies in the day."""
+def snapshots(
+    days: Days, ha: TravelTimes, network: RoadNetwork, horizons: Sequence[int], slots: Sequence[int] | None = None
+) -> Snapshots:
+    """Every (day, decision slot, horizon) whose target slot lies in the day (decision slots ``slots``, or all)."""
     static = static_features(network)
     hmax = max(horizons)
     xs, cs, ms, vs, hm, hs, keys = [], [], [], [], [], [], []
     for d in range(len(days.names)):
-        for k in range(days.n_slots):
+        for k in range(days.n_slots) if slots is None else slots:
             for h in horizons:
                 if k + h >= days.n_slots:
                     continue

@@ -189,6 +189,30 @@ def trip_rows(
     return out
 
 
+def conformal_scale(days: Days, preds: Predictions, network: RoadNetwork, level: float = 0.9) -> float:
+    """σ scale that makes the central ``level`` interval cover exactly ``level`` of the validation traversals.
+
+    Split-conformal on the standardised error |y − μ| / σ of the ensemble, pooled over
+    horizons. Traversal times are skewed and heavy-tailed (traffic lights), so the
+    NLL-optimal scale over-covers at 90%; this one targets the coverage instead.
+    """
+    from scipy import stats
+
+    index = network.edge_index()
+    z = []
+    for d, trav in enumerate(days.traversals):
+        s = (trav.t_enter_s // days.slot_s).astype(np.int64).to_numpy()
+        e = trav.edge_id.map(index).to_numpy()
+        y = (trav.t_exit_s - trav.t_enter_s).to_numpy()
+        for h in EVAL_HORIZONS:
+            ok = (s - h >= 0) & (s < days.n_slots)
+            mu = preds.mu["gnn_ensemble"][d, h, s[ok] - h, e[ok]]
+            sigma = preds.sigma["gnn_ensemble"][d, h, s[ok] - h, e[ok]]
+            z.append(np.abs(y[ok] - mu) / sigma)
+    q = float(np.quantile(np.concatenate(z), level))
+    return q / float(stats.norm.ppf(0.5 + level / 2))
+
+
 def free_flow_cv(days: Days, network: RoadNetwork) -> float:
     """Free flow's σ as a fraction of free flow: the RMS relative error of free flow on training traversals."""
     index = network.edge_index()
@@ -245,10 +269,14 @@ def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs:
         histories.append(history)
     bar.close()
     ensemble = Ensemble(members, edge_index, eta_config)
-    scale_c = ensemble.calibrate(val_snaps)
-    train_s = time.perf_counter() - started
     ff_cv = free_flow_cv(train, network)
+    nll_scale = ensemble.calibrate(val_snaps)
+    ensemble.scale = 1.0
+    scale_c = conformal_scale(val, predict_days(val, ha, network, ensemble, ff_cv), network)
+    ensemble.scale = scale_c
+    train_s = time.perf_counter() - started
     extra = {"scale": scale, "split": split.__dict__, "train_wall_s": train_s, "sigma_scale": scale_c,
+             "sigma_scale_nll_optimal": nll_scale,
              "free_flow_cv": ff_cv, "history": [h.__dict__ for h in histories]}  # fmt: skip
     ensemble.save(out, extra)
     return evaluate_eta(out, scale, days_root, quick=quick, jobs=jobs)

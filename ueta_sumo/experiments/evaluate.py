@@ -63,6 +63,7 @@ def evaluate(
     train_days: int = 3,
     jobs: int = 2,
     base: EnvConfig | None = None,
+    eta_model: Path | None = None,
 ) -> pd.DataFrame:
     """Make the days, run every episode not yet done, and write the results into ``out``.
 
@@ -84,7 +85,7 @@ def evaluate(
         days.update({(scale, s): day_folder(folder, s) for s in seeds})
         training[scale] = [day_folder(folder, s) for s in training_seeds]
     keys = episode_keys(experiments, scales, seeds)
-    run_episodes(keys, days, training, base, out / "episodes", jobs=jobs)
+    run_episodes(keys, days, training, base, out / "episodes", jobs=jobs, eta_model=eta_model)
     summary = write_report(out, read_episodes(out / "episodes", keys), experiments)
     manifest = {
         "started_utc": started,
@@ -95,6 +96,7 @@ def evaluate(
         "training_seeds": training_seeds,
         "days_root": str(days_root),
         "env_config": asdict(base),
+        "planner": f"GNN ensemble {eta_model}" if eta_model else "historical average of the training days",
         "episodes": len(keys),
         "versions": _versions(),
         "git_revision": _git_revision(),

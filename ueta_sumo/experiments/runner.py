@@ -59,15 +59,27 @@ def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig
     return replace(base, noise=setting.noise, horizon_s=world.horizon_s * setting.horizon_fraction)
 
 
+def build_world(day: Path, training: Sequence[Path], eta_model: Path | None = None) -> World:
+    """The world of ``day``; with ``eta_model`` the dispatcher plans on that learned ETA model."""
+    world = load_world(day, training)
+    if eta_model is None:
+        return world
+    from ueta_sumo.eta.provider import GnnPlanner  # torch only when a model is asked for
+
+    return replace(world, planner=GnnPlanner.from_folder(eta_model, day, world.network))
+
+
 @functools.lru_cache(maxsize=2)
-def _cached_world(day: Path, training: tuple[Path, ...]) -> World:
+def _cached_world(day: Path, training: tuple[Path, ...], eta_model: Path | None) -> World:
     """A worker keeps the last worlds it built: consecutive episodes of one world share it."""
-    return load_world(day, training)
+    return build_world(day, training, eta_model)
 
 
-def run_and_store(day: Path, training: tuple[Path, ...], key: EpisodeKey, base: EnvConfig, out: Path) -> EpisodeKey:
+def run_and_store(
+    day: Path, training: tuple[Path, ...], key: EpisodeKey, base: EnvConfig, out: Path, eta_model: Path | None = None
+) -> EpisodeKey:
     """One episode (in a worker process); its result file is written atomically when it finishes."""
-    world = _cached_world(day, training)
+    world = _cached_world(day, training, eta_model)
     result = run_episode(world, setting_config(base, key.setting, world), key.method, key.seed)
     row = {"setting": key.setting.name, "scale": key.scale, "method": key.method, "seed": key.seed, **result}
     write_text_atomic(out / key.file_name, json.dumps(row, sort_keys=True) + "\n")
@@ -82,6 +94,7 @@ def run_episodes(
     out: Path,
     jobs: int = 2,
     show_progress: bool = True,
+    eta_model: Path | None = None,
 ) -> None:
     """Run the episodes that have no result file in ``out`` yet, ``jobs`` at a time, world by world."""
     from tqdm import tqdm
@@ -92,7 +105,8 @@ def run_episodes(
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=context) as pool:
         futures = [
-            pool.submit(run_and_store, days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out) for k in todo
+            pool.submit(run_and_store, days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, eta_model)
+            for k in todo
         ]
         for future in as_completed(futures):
             done = future.result()

@@ -96,6 +96,7 @@ class DispatchSimulator:
         self.params = params
         self.episode_key = episode_key
         self._plan_params = KernelParams(service_s=params.service_s)
+        self.paths = world.paths_at(0.0)  # the dispatcher's tables now; refreshed as time advances
         self._order_index = {o.order_id: k for k, o in enumerate(world.orders)}
         self._placed = np.array([o.t_placed_s for o in world.orders])
         self._order_by_time = np.argsort(self._placed, kind="stable")
@@ -171,7 +172,7 @@ class DispatchSimulator:
 
     def _replan(self, route: Route) -> None:
         """Update the predicted delivery of every order in a changed plan (the latest promise)."""
-        plan = simulate_route(route, self.world.planning, self._plan_params)
+        plan = simulate_route(route, self.paths, self._plan_params)
         for stop, arrive, sigma in zip(route.stops, plan.arrival_s, plan.arrival_sigma_s, strict=True):
             if stop.kind == StopKind.DROPOFF:
                 record = self.records[self._order_index[stop.order_id]]
@@ -184,6 +185,7 @@ class DispatchSimulator:
         for r, rs in enumerate(self.riders):
             self._move(r, rs, t_to_s)
         self.now = t_to_s
+        self.paths = self.world.paths_at(self.now)
         self._reveal()
         expired = [k for k in self._pending if self.now - self._placed[k] > self.params.max_wait_s]
         for k in expired:
@@ -202,7 +204,7 @@ class DispatchSimulator:
             self._next_reveal += 1
 
     def _move(self, rider: int, rs: RiderState, t_to_s: float) -> None:
-        planning = self.world.planning
+        planning = self.paths
         while rs.stops and rs.t_free_s < t_to_s:
             stop = rs.stops[0]
             if rs.edge == stop.location:

@@ -22,6 +22,7 @@ from ueta_sumo.errors import ScenarioError
 from ueta_sumo.roadnet import RoadNetwork, load_network
 from ueta_sumo.scenario.manifest import ORDERS, RIDERS, load_scenario
 from ueta_sumo.scenario.tables import read_orders, read_riders
+from ueta_sumo.sim.planning import Planner
 from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths
 from ueta_sumo.traffic.travel_times import TravelTimes, travel_times_from_traces
 
@@ -36,9 +37,14 @@ class World:
     network: RoadNetwork
     orders: tuple[Order, ...]
     riders: tuple[Rider, ...]
-    planning: SlotPaths
+    planning: SlotPaths  # the historical average of the training days (also the fall-back)
     truth: TravelTimes
     horizon_s: float
+    planner: Planner | None = None  # a time-dependent belief (a learned ETA model); None: ``planning``
+
+    def paths_at(self, t_s: float) -> SlotPaths:
+        """The tables the dispatcher believes at time ``t_s``."""
+        return self.planning if self.planner is None else self.planner.paths_at(t_s)
 
 
 def orders_from_table(frame: pd.DataFrame, network: RoadNetwork) -> tuple[Order, ...]:
