@@ -124,12 +124,28 @@ def cmd_eval_eta(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    """The main job on one scale: network, days, SUMO traces, then every experiment."""
-    code = simulate_days(args.scale, args.seeds, args.out / "days" / args.scale, args.jobs, None)
-    if code:
-        return code
-    args.experiment, args.scales, args.days, args.out = "all", args.scale, args.out / "days", args.out / "eval"
-    return cmd_evaluate(args)
+    """The main job on one scale: the world, every experiment, the ETA model, and dispatch on it."""
+    from ueta_sumo.eta.pipeline import train_eta
+    from ueta_sumo.experiments.evaluate import evaluate
+    from ueta_sumo.experiments.spec import select
+    from ueta_sumo.pipeline import parse_seeds
+
+    root, days = args.out, args.out / "days"
+    simulate_days(args.scale, args.seeds, days / args.scale, args.jobs, None)
+    seeds = parse_seeds(args.seeds)
+    print("1/3 dispatch on the historical average: experiments A-E")
+    evaluate(select("all"), [args.scale], seeds, root / "eval", days, args.train_days, args.jobs)
+    print((root / "eval" / "tables.md").read_text())
+    print("2/3 the GNN ETA ensemble against free flow and the historical average")
+    metrics = train_eta(args.scale, root / "eta", days, jobs=args.jobs)
+    at = metrics[(metrics.regime == "peak") & (metrics.horizon_min == 10.0) & ~metrics.model.str.contains("indep")]
+    print(at[["model", "level", "mae_s", "rmse_s", "nll", "picp90"]].to_string(index=False))
+    print("3/3 dispatch planning on the GNN ensemble: experiment A")
+    evaluate(select("final"), [args.scale], seeds, root / "eval_gnn", days, args.train_days, args.jobs,
+             eta_model=root / "eta")  # fmt: skip
+    print((root / "eval_gnn" / "tables.md").read_text())
+    print(f"results in {root}: eval/ (HA planner), eta/ (ETA model report), eval_gnn/ (GNN planner)")
+    return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
