@@ -1,4 +1,4 @@
-"""Hand-made road networks small enough to check by hand."""
+"""Hand-made road networks small enough to check by hand, and random travel-time tables on them."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from ueta_sumo.roadnet import RoadNetwork
+from ueta_sumo.traffic.travel_times import TravelTimes, enforce_fifo
 
 
 def network(edges: list[tuple[str, int, int, float]], n_nodes: int, speed_mps: float = 10.0) -> RoadNetwork:
@@ -34,3 +35,9 @@ def square() -> RoadNetwork:
     sides = [("s01", 0, 1, 100.0), ("s12", 1, 2, 100.0), ("s23", 2, 3, 100.0), ("in0", 3, 0, 100.0)]
     back = [(f"r{n[1:]}", b, a, length) for n, a, b, length in sides]
     return network([*sides, *back, ("d02", 0, 2, 150.0), ("d20", 2, 0, 150.0)], 4)
+
+
+def random_table(net: RoadNetwork, rng: np.random.Generator, n_slots: int = 10, slot_s: float = 60.0) -> TravelTimes:
+    ff = net.free_flow_s
+    mean = enforce_fifo(ff[:, None] * rng.uniform(1.0, 3.0, (net.n_edges, n_slots)), slot_s)
+    return TravelTimes(mean, mean * rng.uniform(0.0, 0.3, mean.shape), np.ones(mean.shape, np.int64), slot_s, ff)

@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from tests.test_traffic import random_table
+from tests.hand_graphs import random_table
 from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.domain import Order, Route
 from ueta_sumo.dispatch.kernel import fast_candidates, insertion_candidates, nearest_rider_mask

@@ -12,6 +12,7 @@ from gymnasium.utils.env_checker import check_env
 
 from ueta_sumo.dispatch.domain import Order
 from ueta_sumo.dispatch.kernel import fast_candidates
+from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError, ScenarioError
@@ -160,6 +161,8 @@ def test_bad_env_config_and_world(simulated_day: Path) -> None:
         EnvConfig(noise="loud")
     with pytest.raises(ConfigError, match="field 'top_k'"):
         EnvConfig(top_k=0)
+    with pytest.raises(ConfigError, match="field 'kernel.nearest_riders'"):
+        EnvConfig(kernel=KernelParams(nearest_riders=3))
     with pytest.raises(ScenarioError, match="its own training days"):
         load_world(simulated_day, [simulated_day])
 

@@ -12,7 +12,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from tests.hand_graphs import network, square
+from tests.hand_graphs import network, random_table, square
 from ueta_sumo.errors import ScenarioError
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths, td_dijkstra
@@ -26,12 +26,6 @@ def day(rows: list[tuple[str, float, float, float, int]], slot_s: float = 60.0) 
     frame["speed_mps"] = 5.0
     frame["density"] = 1.0
     return frame
-
-
-def random_table(net: RoadNetwork, rng: np.random.Generator, n_slots: int = 10, slot_s: float = 60.0) -> TravelTimes:
-    ff = net.free_flow_s
-    mean = enforce_fifo(ff[:, None] * rng.uniform(1.0, 3.0, (net.n_edges, n_slots)), slot_s)
-    return TravelTimes(mean, mean * rng.uniform(0.0, 0.3, mean.shape), np.ones(mean.shape, np.int64), slot_s, ff)
 
 
 # --- TravelTimes ----------------------------------------------------------------------------------

@@ -53,6 +53,11 @@ class EnvConfig:
             raise ConfigError("<env>", "top_k", "an integer >= 1", self.top_k)
         if self.dispatch_period_s <= 0:
             raise ConfigError("<env>", "dispatch_period_s", "a period > 0 s", self.dispatch_period_s)
+        if self.kernel.nearest_riders:
+            # the candidate cache keeps rows across steps; a nearest-rider set that moves with the
+            # riders would make them stale, so the environment always evaluates every rider
+            raise ConfigError("<env>", "kernel.nearest_riders", "0 (the environment evaluates every rider)",
+                              self.kernel.nearest_riders)  # fmt: skip
         if self.horizon_s < 0:
             raise ConfigError("<env>", "horizon_s", "0 (the world's) or a horizon > 0 s", self.horizon_s)
         noise_delta(self.noise)
