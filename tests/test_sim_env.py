@@ -161,7 +161,7 @@ def test_bad_env_config_and_world(simulated_day: Path) -> None:
         EnvConfig(noise="loud")
     with pytest.raises(ConfigError, match="field 'top_k'"):
         EnvConfig(top_k=0)
-    with pytest.raises(ConfigError, match="field 'kernel.nearest_riders'"):
+    with pytest.raises(ConfigError, match=r"field 'kernel\.nearest_riders'"):
         EnvConfig(kernel=KernelParams(nearest_riders=3))
     with pytest.raises(ScenarioError, match="its own training days"):
         load_world(simulated_day, [simulated_day])
