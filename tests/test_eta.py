@@ -18,7 +18,7 @@ from ueta_sumo.eta.dataset import DYNAMIC_FEATURES, STATIC_FEATURES, Snapshots, 
 from ueta_sumo.eta.ensemble import Ensemble, EnsembleConfig, train_member  # noqa: E402
 from ueta_sumo.eta.metrics import gaussian_metrics  # noqa: E402
 from ueta_sumo.eta.model import SIGMA_FLOOR_S, EdgeGNN, batched_edge_index, cell_beta_nll, line_graph  # noqa: E402
-from ueta_sumo.eta.pipeline import edge_rows, predict_days, trip_sigma  # noqa: E402
+from ueta_sumo.eta.scoring import edge_rows, predict_days, trip_sigma  # noqa: E402
 from ueta_sumo.roadnet import RoadNetwork  # noqa: E402
 from ueta_sumo.scenario.build import make_scenario  # noqa: E402
 from ueta_sumo.sumo.run import simulate_scenario  # noqa: E402

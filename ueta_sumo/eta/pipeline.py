@@ -20,15 +20,23 @@ import pandas as pd
 
 from ueta_sumo.config import ScaleConfig, load_config
 from ueta_sumo.eta.dataset import Days, Snapshots, historical, load_days, snapshots
-from ueta_sumo.eta.metrics import gaussian_metrics, reliability
-from ueta_sumo.eta.model import SIGMA_FLOOR_S
+from ueta_sumo.eta.metrics import reliability
+from ueta_sumo.eta.scoring import (
+    EVAL_HORIZONS,
+    Predictions,
+    conformal_scale,
+    edge_rows,
+    fit_rho,
+    free_flow_cv,
+    predict_days,
+    trip_predictions,
+    trip_rows,
+)
 from ueta_sumo.fileio import atomic_path, write_csv_atomic, write_text_atomic
 from ueta_sumo.pipeline import day_folder, make_days
 from ueta_sumo.roadnet import RoadNetwork, load_network
 from ueta_sumo.sumo.network import build_network, default_network_path
-from ueta_sumo.traffic.travel_times import TravelTimes, travel_times_from_traces
-
-EVAL_HORIZONS = tuple(range(7))  # slots ahead scored (0 … 30 min at 5-min slots)
+from ueta_sumo.traffic.travel_times import travel_times_from_traces
 
 
 @dataclass(frozen=True)
@@ -62,164 +70,6 @@ def training_snapshots(days: Days, network: RoadNetwork, horizons: Sequence[int]
                       var=days.var[d : d + 1], edges=(days.edges[d],), traversals=(days.traversals[d],))  # fmt: skip
         parts.append(snapshots(one, ha, network, horizons))
     return _concat(parts)
-
-
-@dataclass(frozen=True)
-class Predictions:
-    """μ, σ of every model for (day, horizon, decision slot, edge)."""
-
-    mu: dict[str, np.ndarray]  # model → (D, H, S, E)
-    sigma: dict[str, np.ndarray]
-
-
-def predict_days(
-    days: Days, ha: TravelTimes, network: RoadNetwork, ensemble: object | None, ff_cv: float
-) -> Predictions:
-    """Predictions of free flow, the historical average and (if given) the GNN ensemble."""
-    n_d, n_e, n_s = days.count.shape
-    shape = (n_d, len(EVAL_HORIZONS), n_s, n_e)
-    mu = {m: np.full(shape, np.nan) for m in ("free_flow", "historical_average")}
-    sigma = {m: np.full(shape, np.nan) for m in mu}
-    if ensemble is not None:
-        mu["gnn_ensemble"], sigma["gnn_ensemble"] = np.full(shape, np.nan), np.full(shape, np.nan)
-    snaps = snapshots(days, ha, network, EVAL_HORIZONS)
-    keys = np.array(snaps.keys)
-    d, k, h = keys[:, 0], keys[:, 1], keys[:, 2]
-    ff = network.free_flow_s
-    mu["free_flow"][d, h, k] = ff
-    sigma["free_flow"][d, h, k] = ff * ff_cv
-    mu["historical_average"][d, h, k] = snaps.ha_mean
-    sigma["historical_average"][d, h, k] = np.maximum(snaps.ha_std, SIGMA_FLOOR_S)  # the GNN's floor too
-    if ensemble is not None:
-        m, s = ensemble.predict(snaps)  # type: ignore[attr-defined]
-        mu["gnn_ensemble"][d, h, k] = m
-        sigma["gnn_ensemble"][d, h, k] = s
-    return Predictions(mu, sigma)
-
-
-def _regime(slot: np.ndarray, slot_s: float, config: ScaleConfig) -> np.ndarray:
-    centre = (slot + 0.5) * slot_s
-    return np.abs(centre - config.profile.peak_center_s) <= config.profile.peak_width_s
-
-
-def edge_rows(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig) -> list[dict[str, object]]:
-    """Edge-level metrics per model, horizon and regime over the days' traversals."""
-    index = network.edge_index()
-    rows = []
-    for d, trav in enumerate(days.traversals):
-        trav = trav.assign(e=trav.edge_id.map(index), s=(trav.t_enter_s // days.slot_s).astype(np.int64))
-        trav = trav[trav.s < days.n_slots]
-        days_rows = trav.assign(d=d, y=trav.t_exit_s - trav.t_enter_s)
-        rows.append(days_rows[["d", "e", "s", "y"]])
-    table = pd.concat(rows, ignore_index=True)
-    out = []
-    for h in EVAL_HORIZONS:
-        t = table[table.s - h >= 0]
-        d, e, s, y = (t[c].to_numpy() for c in ("d", "e", "s", "y"))  # type: ignore[assignment]
-        peak = _regime(s, days.slot_s, config)
-        for model in preds.mu:
-            mu, sig = preds.mu[model][d, h, s - h, e], preds.sigma[model][d, h, s - h, e]
-            for regime, mask in (("all", np.ones_like(peak)), ("peak", peak), ("free", ~peak)):
-                out.append({"model": model, "level": "edge", "regime": regime, "horizon_min": h * days.slot_s / 60,
-                            **gaussian_metrics(y[mask], mu[mask], sig[mask])})  # fmt: skip
-    return out
-
-
-def trips(days: Days, network: RoadNetwork, min_edges: int = 3) -> pd.DataFrame:
-    """Vehicles' runs of consecutive interior edges as trips: (d, vehicle, e, s, y) rows with a trip id."""
-    index = network.edge_index()
-    parts = []
-    for d, trav in enumerate(days.traversals):
-        t = trav.sort_values(["vehicle_id", "t_enter_s"]).assign(d=d)
-        t = t.assign(
-            e=t.edge_id.map(index), s=(t.t_enter_s // days.slot_s).astype(np.int64), y=t.t_exit_s - t.t_enter_s
-        )
-        sizes = t.groupby("vehicle_id").size()
-        t = t[t.vehicle_id.map(sizes) >= min_edges]
-        parts.append(t.assign(trip=t.vehicle_id.astype(str) + f"@{d}"))
-    return pd.concat(parts, ignore_index=True)
-
-
-def trip_predictions(days: Days, preds: Predictions, network: RoadNetwork, model: str, h: int) -> pd.DataFrame:
-    """Per trip: realised time, Σμ, Σσ², Σσ and the start slot, predicted ``h`` slots before it starts."""
-    t = trips(days, network)
-    start = t.groupby("trip").s.transform("min")
-    k = start - h
-    hi = (t.s - k).clip(upper=max(EVAL_HORIZONS))
-    ok = k >= 0
-    t, k, hi = t[ok], k[ok], hi[ok]
-    d, e, s = t.d.to_numpy(), t.e.to_numpy(), k.to_numpy()
-    mu = preds.mu[model][d, hi.to_numpy(), s, e]
-    sig = preds.sigma[model][d, hi.to_numpy(), s, e]
-    frame = pd.DataFrame({"trip": t.trip.to_numpy(), "y": t.y.to_numpy(), "mu": mu, "s2": sig**2, "s1": sig,
-                          "start": start[ok].to_numpy()})  # fmt: skip
-    return frame.groupby("trip").agg(
-        y=("y", "sum"), mu=("mu", "sum"), s2=("s2", "sum"), s1=("s1", "sum"), start=("start", "first")
-    )
-
-
-def trip_sigma(g: pd.DataFrame, rho: float) -> pd.Series:
-    """Trip σ with a common correlation ρ between its edges: Σσ² + ρ((Σσ)² − Σσ²)."""
-    return pd.Series(np.sqrt(g.s2 + rho * (g.s1**2 - g.s2)), index=g.index)
-
-
-def fit_rho(g: pd.DataFrame) -> float:
-    """The ρ in [0, 1] with the lowest Gaussian NLL on validation trips."""
-    grid = np.linspace(0.0, 1.0, 51)
-    nll = [gaussian_metrics(g.y.to_numpy(), g.mu.to_numpy(), trip_sigma(g, r).to_numpy())["nll"] for r in grid]
-    return float(grid[int(np.argmin(nll))])
-
-
-def trip_rows(
-    days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig, rho: dict[str, float]
-) -> list[dict[str, object]]:
-    out = []
-    for h in EVAL_HORIZONS:
-        for model in preds.mu:
-            g = trip_predictions(days, preds, network, model, h)
-            peak = _regime(g.start.to_numpy(), days.slot_s, config)
-            for label, r in ((model, rho.get(model, 0.0)), (f"{model} (independent σ)", 0.0)):
-                if label != model and rho.get(model, 0.0) == 0.0:
-                    continue
-                sig = trip_sigma(g, r).to_numpy()
-                for regime, mask in (("all", np.ones_like(peak)), ("peak", peak), ("free", ~peak)):
-                    scores = gaussian_metrics(g.y.to_numpy()[mask], g.mu.to_numpy()[mask], sig[mask])
-                    out.append({"model": label, "level": "trip", "regime": regime,
-                                "horizon_min": h * days.slot_s / 60, **scores})  # fmt: skip
-    return out
-
-
-def conformal_scale(days: Days, preds: Predictions, network: RoadNetwork, level: float = 0.9) -> float:
-    """σ scale that makes the central ``level`` interval cover exactly ``level`` of the validation traversals.
-
-    Split-conformal on the standardised error |y − μ| / σ of the ensemble, pooled over
-    horizons. Traversal times are skewed and heavy-tailed (traffic lights), so the
-    NLL-optimal scale over-covers at 90%; this one targets the coverage instead.
-    """
-    from scipy import stats
-
-    index = network.edge_index()
-    z = []
-    for d, trav in enumerate(days.traversals):
-        s = (trav.t_enter_s // days.slot_s).astype(np.int64).to_numpy()
-        e = trav.edge_id.map(index).to_numpy()
-        y = (trav.t_exit_s - trav.t_enter_s).to_numpy()
-        for h in EVAL_HORIZONS:
-            ok = (s - h >= 0) & (s < days.n_slots)
-            mu = preds.mu["gnn_ensemble"][d, h, s[ok] - h, e[ok]]
-            sigma = preds.sigma["gnn_ensemble"][d, h, s[ok] - h, e[ok]]
-            z.append(np.abs(y[ok] - mu) / sigma)
-    q = float(np.quantile(np.concatenate(z), level))
-    return q / float(stats.norm.ppf(0.5 + level / 2))
-
-
-def free_flow_cv(days: Days, network: RoadNetwork) -> float:
-    """Free flow's σ as a fraction of free flow: the RMS relative error of free flow on training traversals."""
-    index = network.edge_index()
-    t = pd.concat(days.traversals)
-    ff = network.free_flow_s[t.edge_id.map(index).to_numpy()]
-    rel = ((t.t_exit_s - t.t_enter_s).to_numpy() - ff) / ff
-    return float(np.sqrt(np.mean(rel**2)))
 
 
 def prepare_days(config: ScaleConfig, split: Split, days_root: Path, jobs: int) -> tuple[RoadNetwork, Days, Days, Days]:
