@@ -172,3 +172,26 @@ def test_learned_planner_drives_the_dispatcher(tiny_days: list[Path], grid3: Roa
     while not done:
         _, _, done, _, _ = env.step(policy.act(env.decision()))
     assert env.sim is not None and env.sim.delivered > 0
+
+
+def test_conformal_scale_hits_the_coverage_on_its_own_data() -> None:
+    """Errors twice as wide as σ claims: the scale comes out near 2 and makes 90% intervals cover 90%."""
+    from ueta_sumo.eta.dataset import Days
+    from ueta_sumo.eta.scoring import EVAL_HORIZONS, Predictions, conformal_scale
+
+    net = square()
+    rng = np.random.default_rng(0)
+    n_slots, n = 8, 4000
+    edge = rng.integers(0, net.n_edges, n)
+    enter = rng.uniform(0, n_slots * 60.0, n)
+    y = 20.0 + 2.0 * 3.0 * rng.standard_normal(n)  # true spread 6 s, claimed σ 3 s
+    trav = pd.DataFrame({"vehicle_id": "v", "edge_id": [net.edge_ids[e] for e in edge], "t_enter_s": enter,
+                         "t_exit_s": enter + y})  # fmt: skip
+    shape = (1, net.n_edges, n_slots)
+    days = Days(("d",), np.ones(shape), np.ones(shape), np.zeros(shape), 60.0, (), (trav,))
+    full = (1, len(EVAL_HORIZONS), n_slots, net.n_edges)
+    preds = Predictions({"gnn_ensemble": np.full(full, 20.0)}, {"gnn_ensemble": np.full(full, 3.0)})
+    c = conformal_scale(days, preds, net)
+    assert c == pytest.approx(2.0, rel=0.05)
+    z = np.abs(y - 20.0) / (3.0 * c)
+    assert np.mean(z <= stats.norm.ppf(0.95)) == pytest.approx(0.9, abs=0.01)
