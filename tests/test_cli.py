@@ -86,3 +86,13 @@ def test_malformed_network_from_the_cli(tmp_path: Path, capsys: pytest.CaptureFi
     assert main(argv) == 2
     assert "bad.net.xml: not a valid SUMO network" in one_line_error(capsys)
     assert not (tmp_path / "d").exists()
+
+
+def test_missing_learning_stack_is_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import sys
+
+    monkeypatch.setitem(sys.modules, "torch_geometric", None)  # as if the learn extra were not installed
+    assert main(["train-eta", "--scale", "small", "--out", str(tmp_path / "m"), "--days", str(tmp_path)]) == 2
+    assert "needs the 'learn' extra" in one_line_error(capsys)

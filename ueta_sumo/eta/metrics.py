@@ -10,6 +10,7 @@ import numpy as np
 from scipy import stats
 
 LEVELS = (0.5, 0.9, 0.95)
+SIGMA_FLOOR_S = 0.5  # no model may claim a traversal time is known better than this
 
 
 def gaussian_metrics(y: np.ndarray, mu: np.ndarray, sigma: np.ndarray) -> dict[str, float]:

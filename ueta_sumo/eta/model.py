@@ -12,9 +12,8 @@ import torch
 from torch import nn
 from torch_geometric.nn import SAGEConv
 
+from ueta_sumo.eta.metrics import SIGMA_FLOOR_S
 from ueta_sumo.roadnet import RoadNetwork
-
-SIGMA_FLOOR_S = 0.5
 
 
 def line_graph(network: RoadNetwork) -> torch.Tensor:

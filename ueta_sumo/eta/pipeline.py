@@ -89,6 +89,9 @@ def prepare_days(config: ScaleConfig, split: Split, days_root: Path, jobs: int) 
 
 def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: int = 2) -> pd.DataFrame:
     """Train the ensemble of ``scale``, evaluate every model on the test days, write everything to ``out``."""
+    from ueta_sumo.eta import require_learn
+
+    require_learn()
     import torch
     from tqdm import tqdm
 
@@ -134,6 +137,9 @@ def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs:
 
 def evaluate_eta(model_dir: Path, scale: str, days_root: Path, quick: bool = False, jobs: int = 2) -> pd.DataFrame:
     """Score free flow, the historical average and the saved ensemble on the test days; write the report."""
+    from ueta_sumo.eta import require_learn
+
+    require_learn()
     from ueta_sumo.eta.dataset import DYNAMIC_FEATURES, STATIC_FEATURES
     from ueta_sumo.eta.ensemble import Ensemble
     from ueta_sumo.eta.model import line_graph

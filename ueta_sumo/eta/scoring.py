@@ -15,8 +15,7 @@ import pandas as pd
 
 from ueta_sumo.config import ScaleConfig
 from ueta_sumo.eta.dataset import Days, snapshots
-from ueta_sumo.eta.metrics import gaussian_metrics
-from ueta_sumo.eta.model import SIGMA_FLOOR_S
+from ueta_sumo.eta.metrics import SIGMA_FLOOR_S, gaussian_metrics
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.traffic.travel_times import TravelTimes
 

@@ -64,6 +64,9 @@ def build_world(day: Path, training: Sequence[Path], eta_model: Path | None = No
     world = load_world(day, training)
     if eta_model is None:
         return world
+    from ueta_sumo.eta import require_learn
+
+    require_learn()
     from ueta_sumo.eta.provider import GnnPlanner  # torch only when a model is asked for
 
     return replace(world, planner=GnnPlanner.from_folder(eta_model, day, world.network))
