@@ -58,7 +58,11 @@ class CandidateCache:
         changed = [r for r, route in enumerate(routes) if self._routes.get(r) != route]
         unchanged = [r for r in range(len(routes)) if r not in set(changed)]
         new_orders = [o for o in pending if o not in self._orders]
-        keep = np.isin(self.rows.order, list(pending_set)) & ~np.isin(self.rows.rider, changed)
+        alive = np.zeros(len(world), dtype=np.bool_)
+        alive[list(pending)] = True
+        stale = np.zeros(len(routes), dtype=np.bool_)
+        stale[changed] = True
+        keep = alive[self.rows.order] & ~stale[self.rows.rider]
         self.rows = _concat([
             self.rows.take(np.flatnonzero(keep)),
             self._kernel(changed, routes, list(pending), world),
