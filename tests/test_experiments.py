@@ -12,7 +12,7 @@ from scipy import stats
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.experiments.evaluate import episode_keys
-from ueta_sumo.experiments.report import _test, write_report
+from ueta_sumo.experiments.report import paired_test, write_report
 from ueta_sumo.experiments.runner import read_episodes, run_episodes
 from ueta_sumo.experiments.spec import EXPERIMENTS, parse_scales, select
 
@@ -35,7 +35,7 @@ def test_selection_errors() -> None:
 def test_paired_test_matches_scipy() -> None:
     rng = np.random.default_rng(0)
     d = rng.normal(1.0, 1.0, 8)
-    out = _test(d, stats)
+    out = paired_test(d)
     assert out["ttest_p"] == pytest.approx(stats.ttest_1samp(d, 0.0).pvalue)
     assert out["wilcoxon_p"] == pytest.approx(stats.wilcoxon(d).pvalue)
     assert out["effect_size_dz"] == pytest.approx(d.mean() / d.std(ddof=1))

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from scipy import stats
 
 from ueta_sumo.experiments.spec import Experiment
 from ueta_sumo.fileio import atomic_path, write_csv_atomic, write_text_atomic
@@ -38,16 +39,14 @@ def episodes_table(rows: Sequence[dict[str, float | str]], experiments: Sequence
 def summary_table(episodes: pd.DataFrame) -> pd.DataFrame:
     """``<metric>_mean``, ``<metric>_std`` (ddof=1) and ``n`` over seeds."""
     grouped = episodes.groupby(KEYS, sort=False)
-    stats = grouped[list(METRICS)].agg(["mean", "std"])
-    stats.columns = ["_".join(map(str, pair)) for pair in stats.columns.to_list()]
-    stats["n"] = grouped.size()
-    return stats.reset_index()
+    table = grouped[list(METRICS)].agg(["mean", "std"])
+    table.columns = ["_".join(map(str, pair)) for pair in table.columns.to_list()]
+    table["n"] = grouped.size()
+    return table.reset_index()
 
 
 def paired_tests(episodes: pd.DataFrame, experiments: Sequence[Experiment]) -> pd.DataFrame:
     """Wilcoxon signed-rank and paired t-test of each comparison, on the same seeds, with effect sizes."""
-    from scipy import stats
-
     rows: list[dict[str, object]] = []
     for exp in experiments:
         ep = episodes[episodes.experiment == exp.name]
@@ -59,13 +58,14 @@ def paired_tests(episodes: pd.DataFrame, experiments: Sequence[Experiment]) -> p
                 for metric in TESTED:
                     d = (a.loc[seeds, metric] - b.loc[seeds, metric]).dropna().to_numpy(dtype=float)
                     rows.append({"experiment": exp.name, "setting": setting, "scale": scale, "method": method,
-                                 "baseline": baseline, "metric": metric, **_test(d, stats)})  # fmt: skip
+                                 "baseline": baseline, "metric": metric, **paired_test(d)})  # fmt: skip
     if exp_noise := [e for e in experiments if e.name == "noise"]:
-        rows += _noise_effect(episodes[episodes.experiment == "noise"], exp_noise[0], stats)
+        rows += _noise_effect(episodes[episodes.experiment == "noise"], exp_noise[0])
     return pd.DataFrame(rows)
 
 
-def _test(d: np.ndarray, stats: object) -> dict[str, float]:
+def paired_test(d: np.ndarray) -> dict[str, float]:
+    """Tests of paired differences ``d`` (method − baseline, one per seed) against zero."""
     n = int(d.size)
     mean = float(d.mean()) if n else math.nan
     sd = float(d.std(ddof=1)) if n > 1 else math.nan
@@ -73,14 +73,14 @@ def _test(d: np.ndarray, stats: object) -> dict[str, float]:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         try:
-            out["wilcoxon_p"] = float(stats.wilcoxon(d).pvalue) if n > 0 and np.any(d != 0) else 1.0  # type: ignore[attr-defined]
+            out["wilcoxon_p"] = float(stats.wilcoxon(d).pvalue) if n > 0 and np.any(d != 0) else 1.0
         except ValueError:
             out["wilcoxon_p"] = math.nan
-        out["ttest_p"] = float(stats.ttest_rel(d, np.zeros_like(d)).pvalue) if n > 1 and sd > 0 else math.nan  # type: ignore[attr-defined]
+        out["ttest_p"] = float(stats.ttest_rel(d, np.zeros_like(d)).pvalue) if n > 1 and sd > 0 else math.nan
     return out
 
 
-def _noise_effect(episodes: pd.DataFrame, exp: Experiment, stats: object) -> list[dict[str, object]]:
+def _noise_effect(episodes: pd.DataFrame, exp: Experiment) -> list[dict[str, object]]:
     """Does noise change outcomes? Each noisy setting against the noise-free one, per method."""
     rows: list[dict[str, object]] = []
     for (scale, method), group in episodes.groupby(["scale", "method"], sort=False):
@@ -91,7 +91,7 @@ def _noise_effect(episodes: pd.DataFrame, exp: Experiment, stats: object) -> lis
             for metric in TESTED:
                 d = (noisy.loc[seeds, metric] - base.loc[seeds, metric]).dropna().to_numpy(dtype=float)
                 rows.append({"experiment": "noise_effect", "setting": setting, "scale": scale, "method": method,
-                             "baseline": f"{method}@final", "metric": metric, **_test(d, stats)})  # fmt: skip
+                             "baseline": f"{method}@final", "metric": metric, **paired_test(d)})  # fmt: skip
     return rows
 
 
