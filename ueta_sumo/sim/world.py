@@ -1,12 +1,14 @@
 """A World: one simulated day as the dispatcher sees it and as it really happens.
 
 * The **planning** tables (what the kernel and the policies believe) are the
-  historical average over *training* days — other seeds than the evaluated day.
+  historical average over *training* days — other seeds than the evaluated day —
+  or, with a :class:`~ueta_sumo.sim.planning.Planner`, whatever it predicts at the
+  time (a learned ETA model that sees the day's traces only up to now).
 * The **truth** is the evaluated day's own SUMO traces: a rider entering edge ``e``
   at ``t`` takes a time drawn from that cell's distribution (lognormal with the
   cell's mean and std), then perturbed by the experiment's noise.
 
-So the dispatcher never sees the day it is judged on, as in reality.
+So the dispatcher never sees the future of the day it is judged on, as in reality.
 """
 
 from __future__ import annotations
