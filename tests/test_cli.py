@@ -96,3 +96,11 @@ def test_missing_learning_stack_is_one_line(
     monkeypatch.setitem(sys.modules, "torch_geometric", None)  # as if the learn extra were not installed
     assert main(["train-eta", "--scale", "small", "--out", str(tmp_path / "m"), "--days", str(tmp_path)]) == 2
     assert "needs the 'learn' extra" in one_line_error(capsys)
+
+
+def test_eta_model_folder_is_checked_first(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    argv = ["evaluate", "--scales", "small", "--out", str(tmp_path / "e"), "--days", str(tmp_path / "d"),
+            "--eta-model", str(tmp_path / "no-model")]  # fmt: skip
+    assert main(argv) == 2
+    assert "expected a folder written by `ueta train-eta`" in one_line_error(capsys)
+    assert not (tmp_path / "d").exists()  # nothing was simulated before the check

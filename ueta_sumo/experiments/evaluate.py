@@ -14,6 +14,7 @@ import pandas as pd
 
 from ueta_sumo.config import REPO_ROOT, load_config
 from ueta_sumo.env.dispatch_env import EnvConfig
+from ueta_sumo.errors import ScenarioError
 from ueta_sumo.experiments.report import write_report
 from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, EpisodeKey, read_episodes, run_episodes
 from ueta_sumo.experiments.spec import Experiment
@@ -71,6 +72,10 @@ def evaluate(
     come from ``train_days`` other days (seeds 1000, 1001, ...).
     """
     base = base or EnvConfig()
+    if eta_model is not None:
+        for name in ("ensemble.pt", "ensemble.json"):
+            if not (eta_model / name).is_file():
+                raise ScenarioError(f"{eta_model / name}: --eta-model: expected a folder written by `ueta train-eta`")
     started = dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
     training_seeds = [TRAINING_SEED_BASE + k for k in range(train_days)]
     days: dict[tuple[str, int], Path] = {}
