@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from ueta_sumo.config import ScaleConfig, load_config
+from ueta_sumo.errors import ScenarioError
 from ueta_sumo.eta.dataset import Days, Snapshots, historical, load_days, snapshots
 from ueta_sumo.eta.metrics import reliability
 from ueta_sumo.eta.scoring import (
@@ -132,10 +133,10 @@ def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs:
              "sigma_scale_nll_optimal": nll_scale,
              "free_flow_cv": ff_cv, "history": [h.__dict__ for h in histories]}  # fmt: skip
     ensemble.save(out, extra)
-    return evaluate_eta(out, scale, days_root, quick=quick, jobs=jobs)
+    return evaluate_eta(out, scale, days_root, jobs=jobs)
 
 
-def evaluate_eta(model_dir: Path, scale: str, days_root: Path, quick: bool = False, jobs: int = 2) -> pd.DataFrame:
+def evaluate_eta(model_dir: Path, scale: str, days_root: Path, jobs: int = 2) -> pd.DataFrame:
     """Score free flow, the historical average and the saved ensemble on the test days; write the report."""
     from ueta_sumo.eta import require_learn
 
@@ -145,8 +146,11 @@ def evaluate_eta(model_dir: Path, scale: str, days_root: Path, quick: bool = Fal
     from ueta_sumo.eta.model import line_graph
 
     config = load_config(scale)
-    meta = json.loads((model_dir / "ensemble.json").read_text()) if (model_dir / "ensemble.json").exists() else {}
-    split = Split(*(tuple(meta["split"][k]) for k in ("train", "val", "test"))) if meta else Split.default(quick)
+    for name in ("ensemble.pt", "ensemble.json"):
+        if not (model_dir / name).is_file():
+            raise ScenarioError(f"{model_dir / name}: --model: expected a folder written by `ueta train-eta`")
+    meta = json.loads((model_dir / "ensemble.json").read_text())
+    split = Split(*(tuple(meta["split"][k]) for k in ("train", "val", "test")))
     network, train, val, test = prepare_days(config, split, days_root, jobs)
     ha = historical(train, network)
     ensemble = Ensemble.load(model_dir, line_graph(network), len(STATIC_FEATURES) + len(DYNAMIC_FEATURES))
