@@ -195,3 +195,17 @@ def test_conformal_scale_hits_the_coverage_on_its_own_data() -> None:
     assert c == pytest.approx(2.0, rel=0.05)
     z = np.abs(y - 20.0) / (3.0 * c)
     assert np.mean(z <= stats.norm.ppf(0.95)) == pytest.approx(0.9, abs=0.01)
+
+
+def test_recalibrated_intervals_cover_every_level() -> None:
+    """Skewed errors (a shifted exponential): Gaussian intervals miss, PIT-recalibrated ones hit every level."""
+    from ueta_sumo.eta.metrics import pit_quantiles
+
+    rng = np.random.default_rng(1)
+    val, test = (rng.exponential(4.0, 20000) - 4.0 for _ in range(2))  # mean 0, std 4, skewed
+    mu, sigma = np.zeros_like(test), np.full_like(test, 4.0)
+    plain = gaussian_metrics(test, mu, sigma)
+    fixed = gaussian_metrics(test, mu, sigma, pit_quantiles(val / 4.0))
+    assert max(abs(plain[f"picp{level}"] - level / 100) for level in (50, 90, 95)) > 0.02  # the premise
+    for level in (50, 90, 95):
+        assert fixed[f"picp{level}"] == pytest.approx(level / 100, abs=0.01)

@@ -21,7 +21,7 @@ import pandas as pd
 from ueta_sumo.config import ScaleConfig, load_config
 from ueta_sumo.errors import ScenarioError
 from ueta_sumo.eta.dataset import Days, Snapshots, historical, load_days, snapshots
-from ueta_sumo.eta.metrics import reliability
+from ueta_sumo.eta.metrics import pit_quantiles, reliability
 from ueta_sumo.eta.scoring import (
     EVAL_HORIZONS,
     Predictions,
@@ -30,6 +30,7 @@ from ueta_sumo.eta.scoring import (
     fit_rho,
     free_flow_cv,
     predict_days,
+    standardised_errors,
     trip_predictions,
     trip_rows,
 )
@@ -159,6 +160,8 @@ def evaluate_eta(model_dir: Path, scale: str, days_root: Path, jobs: int = 2) ->
     test_preds = predict_days(test, ha, network, ensemble, ff_cv)
     infer_s = time.perf_counter() - started
     val_preds = predict_days(val, ha, network, ensemble, ff_cv)
+    # edge intervals recalibrated on the validation days' PIT values (NLL and CRPS stay Gaussian)
+    test_preds.pit["gnn_ensemble"] = pit_quantiles(standardised_errors(val, val_preds, network, "gnn_ensemble"))
     rho = {m: fit_rho(trip_predictions(val, val_preds, network, m, 2)) for m in test_preds.mu}
     rows = edge_rows(test, test_preds, network, config) + trip_rows(test, test_preds, network, config, rho)
     metrics = pd.DataFrame(rows)
@@ -180,7 +183,8 @@ def report_markdown(metrics: pd.DataFrame, meta: dict[str, object], latency: dic
     lines = [f"# ETA models on {scale}: test days {test_days}", "",
              f"Training wall time {meta.get('train_wall_s', float('nan')):.1f} s; σ calibration factor "
              f"{meta.get('sigma_scale', float('nan')):.3f}; inference {infer:.2f} ms per network snapshot "
-             f"(all edges, one horizon); trip correlation ρ {latency['rho']}.", "",
+             f"(all edges, one horizon); trip correlation ρ {latency['rho']}. The ensemble's edge-level intervals "
+             "are recalibrated on the validation days' PIT values; NLL and CRPS are those of its Gaussian.", "",
              "| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]  # fmt: skip
     for r in pick[cols].to_dict("records"):
         lines.append("| " + " | ".join(f"{v:.3f}" if isinstance(v, float) else str(v) for v in r.values()) + " |")
@@ -204,7 +208,8 @@ def plot_reliability(days: Days, preds: Predictions, network: RoadNetwork, out: 
     fig, ax = plt.subplots(figsize=(4.6, 4.4))
     ax.plot([0, 1], [0, 1], color="grey", ls="--", lw=0.8)
     for model in preds.mu:
-        cover = reliability(y, preds.mu[model][d, 2, s - 2, e], preds.sigma[model][d, 2, s - 2, e], levels)
+        mu, sigma = preds.mu[model][d, 2, s - 2, e], preds.sigma[model][d, 2, s - 2, e]
+        cover = reliability(y, mu, sigma, levels, preds.pit.get(model))
         ax.plot(levels, cover, marker=".", label=model)
     ax.set_xlabel("nominal central-interval level")
     ax.set_ylabel("observed coverage")

@@ -8,7 +8,7 @@ validation days; with ρ = 0 (independent edges) trips under-cover.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
@@ -28,6 +28,7 @@ class Predictions:
 
     mu: dict[str, np.ndarray]  # model → (D, H, S, E)
     sigma: dict[str, np.ndarray]
+    pit: dict[str, np.ndarray] = field(default_factory=dict)  # model → recalibrated intervals (edge level)
 
 
 def predict_days(
@@ -79,7 +80,7 @@ def edge_rows(days: Days, preds: Predictions, network: RoadNetwork, config: Scal
             mu, sig = preds.mu[model][d, h, s - h, e], preds.sigma[model][d, h, s - h, e]
             for regime, mask in (("all", np.ones_like(peak)), ("peak", peak), ("free", ~peak)):
                 out.append({"model": model, "level": "edge", "regime": regime, "horizon_min": h * days.slot_s / 60,
-                            **gaussian_metrics(y[mask], mu[mask], sig[mask])})  # fmt: skip
+                            **gaussian_metrics(y[mask], mu[mask], sig[mask], preds.pit.get(model))})  # fmt: skip
     return out
 
 
@@ -147,6 +148,22 @@ def trip_rows(
     return out
 
 
+def standardised_errors(days: Days, preds: Predictions, network: RoadNetwork, model: str) -> np.ndarray:
+    """(y − μ)/σ of ``model`` over every traversal of ``days``, pooled over horizons."""
+    index = network.edge_index()
+    z = []
+    for d, trav in enumerate(days.traversals):
+        s = (trav.t_enter_s // days.slot_s).astype(np.int64).to_numpy()
+        e = trav.edge_id.map(index).to_numpy()
+        y = (trav.t_exit_s - trav.t_enter_s).to_numpy()
+        for h in EVAL_HORIZONS:
+            ok = (s - h >= 0) & (s < days.n_slots)
+            mu = preds.mu[model][d, h, s[ok] - h, e[ok]]
+            sigma = preds.sigma[model][d, h, s[ok] - h, e[ok]]
+            z.append((y[ok] - mu) / sigma)
+    return np.concatenate(z)
+
+
 def conformal_scale(days: Days, preds: Predictions, network: RoadNetwork, level: float = 0.9) -> float:
     """σ scale that makes the central ``level`` interval cover exactly ``level`` of the validation traversals.
 
@@ -156,18 +173,7 @@ def conformal_scale(days: Days, preds: Predictions, network: RoadNetwork, level:
     """
     from scipy import stats
 
-    index = network.edge_index()
-    z = []
-    for d, trav in enumerate(days.traversals):
-        s = (trav.t_enter_s // days.slot_s).astype(np.int64).to_numpy()
-        e = trav.edge_id.map(index).to_numpy()
-        y = (trav.t_exit_s - trav.t_enter_s).to_numpy()
-        for h in EVAL_HORIZONS:
-            ok = (s - h >= 0) & (s < days.n_slots)
-            mu = preds.mu["gnn_ensemble"][d, h, s[ok] - h, e[ok]]
-            sigma = preds.sigma["gnn_ensemble"][d, h, s[ok] - h, e[ok]]
-            z.append(np.abs(y[ok] - mu) / sigma)
-    q = float(np.quantile(np.concatenate(z), level))
+    q = float(np.quantile(np.abs(standardised_errors(days, preds, network, "gnn_ensemble")), level))
     return q / float(stats.norm.ppf(0.5 + level / 2))
 
 
