@@ -26,8 +26,8 @@ from ueta_sumo.report.congestion import (
 )
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.scenario.build import make_scenario
-from ueta_sumo.scenario.manifest import MANIFEST, load_scenario
-from ueta_sumo.sumo.run import EDGES_FILE, DaySummary, simulate_scenario
+from ueta_sumo.scenario.manifest import MANIFEST, TRACES, load_scenario
+from ueta_sumo.sumo.run import EDGES_FILE, SUMMARY_FILE, DaySummary, read_summary, simulate_scenario
 
 
 def parse_seeds(text: str) -> list[int]:
@@ -62,12 +62,19 @@ def make_days(
     """Make and simulate one day per seed under ``out``; returns the summaries in seed order."""
     from tqdm import tqdm
 
+    results: dict[int, DaySummary] = {}
+    for s in seeds:  # finished days are read, not handed to a worker
+        if (day_folder(out, s) / TRACES / SUMMARY_FILE).exists():
+            results[s] = read_summary(load_scenario(day_folder(out, s)))
+    todo = [s for s in seeds if s not in results]
+    if not todo:
+        return [results[s] for s in sorted(results)]
     # one fresh process per day: libsumo holds one simulation per process
     context = multiprocessing.get_context("spawn")
-    results: dict[int, DaySummary] = {}
     with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=context, max_tasks_per_child=1) as pool:
-        futures = {pool.submit(make_day, config, network_path, s, day_folder(out, s)): s for s in seeds}
-        bar = tqdm(total=len(futures), desc=f"{config.name} days", unit="day", disable=not show_progress)
+        futures = {pool.submit(make_day, config, network_path, s, day_folder(out, s)): s for s in todo}
+        bar = tqdm(total=len(seeds), initial=len(results), desc=f"{config.name} days", unit="day",
+                   disable=not show_progress)  # fmt: skip
         for future in as_completed(futures):
             summary = future.result()
             results[futures[future]] = summary
