@@ -134,11 +134,11 @@ def test_invalid_action_costs_r_inv_and_waits(tiny_world: World) -> None:
     env = DispatchEnv(tiny_world, EnvConfig(reward=RewardConfig(r_inv=-3.0, b_backlog=0.0, b_rep=0.0)))
     env.reset(seed=0)
     n = int(env.action_masks()[:-1].sum())
-    if n < env.config.top_k:
-        before = env.decision().now_s
-        _, reward, _, _, info = env.step(env.config.top_k - 1)  # a padding slot
-        assert reward == pytest.approx(-3.0)
-        assert info["now_s"] > before
+    assert n < env.config.top_k, "the tiny world must leave a padding slot to test"
+    before = env.decision().now_s
+    _, reward, _, _, info = env.step(env.config.top_k - 1)  # a padding slot
+    assert reward == pytest.approx(-3.0)
+    assert info["now_s"] > before
 
 
 def test_noise_changes_realised_outcomes(tiny_world: World) -> None:

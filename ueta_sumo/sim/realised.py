@@ -36,10 +36,7 @@ class RealisedTimes:
     def draw(self, edge: int, t_enter_s: float, z: tuple[float, float]) -> float:
         """One traversal time in seconds from two standard normals ``z`` (see :func:`traversal_normals`)."""
         tt = self.truth
-        x = min(max(t_enter_s / tt.slot_s - 0.5, 0.0), tt.n_slots - 1.0)
-        k0 = int(x)
-        k1 = min(k0 + 1, tt.n_slots - 1)
-        w = x - k0
+        k0, k1, w = tt.slot_weights_one(t_enter_s)
         mean = (1.0 - w) * float(tt.mean_s[edge, k0]) + w * float(tt.mean_s[edge, k1])
         std = (1.0 - w) * float(tt.std_s[edge, k0]) + w * float(tt.std_s[edge, k1])
         s2 = math.log1p((std / max(mean, 1e-9)) ** 2)

@@ -156,11 +156,7 @@ class SlotPaths:
         """:meth:`eta` for one query, in plain floats (same arithmetic; for loops over stops)."""
         if u == v:
             return 0.0, 0.0
-        n_slots = self.tt.n_slots
-        x = min(max(t_s / self.tt.slot_s - 0.5, 0.0), n_slots - 1.0)
-        k0 = math.floor(x)
-        k1 = min(k0 + 1, n_slots - 1)
-        w = x - k0
+        k0, k1, w = self.tt.slot_weights_one(t_s)
         a, b = int(self.graph.to_node[u]), int(self.graph.from_node[v])
         mean_s, std_s = self.tt.mean_s, self.tt.std_s
         m0 = float(self.time_s[k0, a, b] + mean_s[v, k0])

@@ -16,6 +16,7 @@ than one second per second; :func:`enforce_fifo` makes sure of it.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -70,6 +71,12 @@ class TravelTimes:
         k0 = np.floor(x).astype(np.int64)
         k1 = np.minimum(k0 + 1, self.n_slots - 1)
         return k0, k1, x - k0
+
+    def slot_weights_one(self, t_s: float) -> tuple[int, int, float]:
+        """:meth:`slot_weights` for one time, in plain Python numbers (for per-event loops)."""
+        x = min(max(t_s / self.slot_s - 0.5, 0.0), self.n_slots - 1.0)
+        k0 = math.floor(x)
+        return k0, min(k0 + 1, self.n_slots - 1), x - k0
 
     def mean_at(self, edges: IntArray | int, t_s: FloatArray | float) -> FloatArray:
         """Mean traversal time of ``edges`` entered at ``t_s`` (broadcast), seconds."""
