@@ -104,7 +104,8 @@ def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs:
     config = load_config(scale)
     split = Split.default(quick)
     eta_config = EnsembleConfig(members=2, epochs=8, patience=3) if quick else EnsembleConfig()
-    network, train, val, _ = prepare_days(config, split, days_root, jobs)
+    loaded = prepare_days(config, split, days_root, jobs)
+    network, train, val, _ = loaded
     ha = historical(train, network)
     started = time.perf_counter()
     train_snaps = training_snapshots(train, network, eta_config.horizons)
@@ -134,11 +135,20 @@ def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs:
              "sigma_scale_nll_optimal": nll_scale,
              "free_flow_cv": ff_cv, "history": [h.__dict__ for h in histories]}  # fmt: skip
     ensemble.save(out, extra)
-    return evaluate_eta(out, scale, days_root, jobs=jobs)
+    return evaluate_eta(out, scale, days_root, jobs=jobs, loaded=loaded)
 
 
-def evaluate_eta(model_dir: Path, scale: str, days_root: Path, jobs: int = 2) -> pd.DataFrame:
-    """Score free flow, the historical average and the saved ensemble on the test days; write the report."""
+def evaluate_eta(
+    model_dir: Path,
+    scale: str,
+    days_root: Path,
+    jobs: int = 2,
+    loaded: tuple[RoadNetwork, Days, Days, Days] | None = None,
+) -> pd.DataFrame:
+    """Score free flow, the historical average and the saved ensemble on the test days; write the report.
+
+    ``loaded`` (network, train, val, test days) saves reading the days again right after training.
+    """
     from ueta_sumo.eta import require_learn
 
     require_learn()
@@ -152,7 +162,7 @@ def evaluate_eta(model_dir: Path, scale: str, days_root: Path, jobs: int = 2) ->
             raise ScenarioError(f"{model_dir / name}: --model: expected a folder written by `ueta train-eta`")
     meta = json.loads((model_dir / "ensemble.json").read_text())
     split = Split(*(tuple(meta["split"][k]) for k in ("train", "val", "test")))
-    network, train, val, test = prepare_days(config, split, days_root, jobs)
+    network, train, val, test = loaded or prepare_days(config, split, days_root, jobs)
     ha = historical(train, network)
     ensemble = Ensemble.load(model_dir, line_graph(network), len(STATIC_FEATURES) + len(DYNAMIC_FEATURES))
     ff_cv = free_flow_cv(train, network)
