@@ -16,14 +16,14 @@ $(VENV)/.installed: pyproject.toml | $(BIN)/python
 	touch $@
 
 $(VENV)/.installed-dev: pyproject.toml | $(BIN)/python
-	$(BIN)/pip install --quiet -e ".[dev,learn]"
+	$(BIN)/pip install --quiet -e ".[dev,learn,rl]"
 	touch $@ $(VENV)/.installed
 
 install: $(VENV)/.installed
 install-dev: $(VENV)/.installed-dev
 
 demo: install
-	$(BIN)/ueta run --scale small --seeds 0-4 --out runs/small
+	$(BIN)/ueta run --scale small --seeds 0-9 --out runs/small
 
 lint: install-dev
 	$(BIN)/ruff check ueta_sumo tests benchmarks

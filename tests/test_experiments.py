@@ -13,8 +13,10 @@ from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.experiments.evaluate import episode_keys
 from ueta_sumo.experiments.report import paired_test, write_report
-from ueta_sumo.experiments.runner import read_episodes, run_episodes
+from ueta_sumo.experiments.runner import read_episodes, run_episode, run_episodes
 from ueta_sumo.experiments.spec import EXPERIMENTS, parse_scales, select
+from ueta_sumo.sim.outcome import OutcomeConfig
+from ueta_sumo.sim.world import World
 
 
 def test_episodes_are_shared_between_experiments() -> None:
@@ -59,15 +61,33 @@ def test_run_is_resumable_and_the_report_is_complete(tmp_path: Path, simulated_d
 
     summary = write_report(tmp_path, read_episodes(out, keys), experiments)
     episodes = pd.read_csv(tmp_path / "episodes.csv")
-    for column in ("experiment", "setting", "scale", "method", "seed", "reward", "delivered", "on_time_rate",
-                   "mean_click_to_door_s", "p95_lateness_s", "rejected", "eta_mae_s", "eta_rmse_s", "eta_nll",
-                   "eta_picp90", "decision_ms_p50", "decision_ms_p99"):  # fmt: skip
+    for column in ("experiment", "setting", "scale", "method", "seed", "outcome_return", "reward", "delivered",
+                   "on_time_rate", "mean_click_to_door_s", "p95_lateness_s", "rejected", "promise_kept_rate",
+                   "eta_mae_s", "eta_rmse_s", "eta_nll", "eta_picp90", "eta_mae_s_lead_0_10",
+                   "decision_ms_p50", "decision_ms_p99", "env_step_ms_p50"):  # fmt: skip
         assert column in episodes.columns, column
     assert (summary.n == 2).all()
     assert {"reward_mean", "reward_std", "n"} <= set(summary.columns)
     tests = pd.read_csv(tmp_path / "stats.csv")
-    assert {"wilcoxon_p", "ttest_p", "effect_size_dz", "mean_diff"} <= set(tests.columns)
+    assert {"wilcoxon_p", "ttest_p", "wilcoxon_p_holm", "ttest_p_holm", "effect_size_dz", "mean_diff"} <= set(
+        tests.columns
+    )
+    valid = tests.dropna(subset=["ttest_p"])
+    assert (valid.ttest_p_holm >= valid.ttest_p - 1e-15).all()  # correction never lowers a p value
     assert "noise_effect" in set(tests.experiment)
     tables = (tmp_path / "tables.md").read_text()
     assert "Table I" in tables and "Table III" in tables and "±" in tables
+    assert "Outcome return" in tables and "primary yardstick" in tables
+    assert "cannot reach p < 0.05" in tables  # two seeds
     assert (tmp_path / "plots" / "final.png").exists()
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("method", ["greedy", "pareto", "random", "ablation"])
+def test_every_method_is_scored_with_both_yardsticks(tiny_world: World, method: str) -> None:
+    """run_episode checks that the summed step credits equal the outcome return from the records."""
+    row = run_episode(tiny_world, EnvConfig(), method, seed=0)
+    assert row["delivered"] > 0
+    assert row["outcome_return"] <= row["delivered"] * OutcomeConfig().delivery
+    assert row["decision_ms_p50"] > 0 and row["env_step_ms_p50"] >= 0
+    assert row["decisions"] == row["steps"]

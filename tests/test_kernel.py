@@ -34,7 +34,24 @@ def paths(grid3: RoadNetwork) -> SlotPaths:
 def instance(seed: int, n_edges: int) -> Workload:
     rng = np.random.default_rng(seed)
     n_riders, n_orders, max_stops = int(rng.integers(1, 5)), int(rng.integers(1, 4)), int(rng.integers(0, 6))
-    return random_workload(n_edges, n_riders, n_orders, max_stops, rng, t_now_s=120.0, sla_s=900.0)
+    # shifts end within 15 min, so the shift constraint cuts some insertions in many instances
+    return random_workload(
+        n_edges, n_riders, n_orders, max_stops, rng, t_now_s=120.0, sla_s=900.0, max_shift_left_s=900.0
+    )
+
+
+def test_the_property_workloads_exercise_shift_ends(paths: SlotPaths) -> None:
+    """Over the instances the property tests draw from, the shift end removes candidates in many of them."""
+    cut = 0
+    for seed in range(40):
+        w = instance(seed, paths.tt.n_edges)
+        params = KernelParams(top_k=0)
+        endless = [Route(r.location, r.t_start_s, r.onboard, r.capacity, 1e9, r.stops) for r in w.routes]
+        with_shift = len(fast_candidates(w.routes, w.orders, paths, params))
+        without = len(fast_candidates(endless, w.orders, paths, params))
+        assert with_shift <= without
+        cut += with_shift < without
+    assert cut >= 5
 
 
 params_strategy = st.builds(

@@ -8,7 +8,7 @@ import pytest
 from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.env.dispatch_env import Decision
 from ueta_sumo.env.reward import RewardConfig
-from ueta_sumo.policies.base import non_dominated, reward_score
+from ueta_sumo.policies.base import kernel_beta_of, non_dominated, reward_score
 from ueta_sumo.policies.heuristics import Ablation, EtaGreedy, Fallback, Greedy, Pareto, RandomPolicy, Wait
 
 
@@ -30,10 +30,16 @@ def test_non_dominated_by_hand() -> None:
     assert non_dominated(objectives).tolist() == [True, False, True, True, True]
 
 
-def test_greedy_takes_the_best_reward_score() -> None:
-    d = decision([(300, -900, 200, 20, 900, 30), (100, -1200, 80, 10, 1200, 20), (200, -600, 150, 40, 600, 60)])
-    scores = reward_score(d, d.reward.alpha, d.reward.beta)
-    assert Greedy().act(d) == int(np.argmax(scores))
+def test_greedy_takes_the_best_reward_score_by_hand() -> None:
+    """Scores with the default weights (0.01 per minute of ΔC, μ and σ), worked out on paper.
+
+    0: 1 − 0.01 (300 + 900 + 30) / 60 = 0.795;  1: 1 − 0.01 (100 + 500 + 400) / 60 = 0.8333;
+    2: 1 − 0.01 (250 + 600 + 60) / 60 = 0.8483.  Candidate 1 has the lowest ΔC and the earliest
+    delivery, 0 the smallest σ: only the sum makes 2 the best.
+    """
+    d = decision([(300, -900, 200, 20, 900, 30), (100, -1200, 80, 10, 500, 400), (250, -600, 150, 40, 600, 60)])
+    np.testing.assert_allclose(reward_score(d, d.reward.alpha, d.reward.beta), [0.795, 1 - 10 / 60, 1 - 9.1 / 60])
+    assert Greedy().act(d) == 2
 
 
 def test_pareto_never_picks_a_dominated_candidate() -> None:
@@ -44,15 +50,18 @@ def test_pareto_never_picks_a_dominated_candidate() -> None:
     assert Pareto().act(d) == 1
 
 
-def test_ablation_ignores_uncertainty() -> None:
-    """Two candidates alike but for σ: Pareto prefers the calmer one, the Ablation cannot tell them apart."""
-    risky = (100 + 0.5 * 80, -600, 100, 80, 600, 300)
-    calm = (100 + 0.5 * 5, -600, 100, 5, 600, 10)
-    d = decision([risky, calm])
-    assert Pareto().act(d) == 1
-    ablation_scores = reward_score(d, 0.0, 0.0, risk_in_cost=False)
+def test_ablation_ignores_uncertainty_but_keeps_the_mean() -> None:
+    """The Ablation's kernel ranks with β = 0, so ΔC carries no σ; its filter and score drop σ, keep μ."""
+    risky = (100, -600, 100, 80, 600, 300)  # ΔC at β = 0: the same for both
+    calm = (100, -600, 100, 5, 600, 10)
+    d = decision([risky, calm], beta=0.0)
+    assert Pareto().act(d) == 1  # Δσ: the calm one dominates
+    ablation_scores = reward_score(d, d.reward.alpha, 0.0, risk_in_cost=False)
     assert ablation_scores[0] == pytest.approx(ablation_scores[1])
     assert Ablation().act(d) == 0  # a tie: the first (lowest ΔC order) wins
+    late, early = (100, -600, 100, 5, 900, 10), (100, -600, 100, 80, 600, 300)  # only μ (and σ) differ
+    assert Ablation().act(decision([late, early], beta=0.0)) == 1  # μ still counts
+    assert kernel_beta_of(Ablation()) == 0.0 and kernel_beta_of(Pareto()) is None and kernel_beta_of(Greedy()) is None
 
 
 def test_eta_greedy_and_fallback() -> None:

@@ -10,14 +10,15 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from ueta_sumo.dispatch.domain import Order
+from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError, ScenarioError
-from ueta_sumo.policies.heuristics import Greedy, RandomPolicy, make_policy
+from ueta_sumo.policies.heuristics import RandomPolicy, make_policy
 from ueta_sumo.sim.kpis import episode_kpis, eta_metrics, gini
+from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, load_world
 
@@ -58,22 +59,37 @@ def test_orders_nobody_can_carry_are_rejected(tiny_world: World) -> None:
     rollout(env, "greedy", seed=0)
     assert env.sim is not None
     assert all(r.status == OrderStatus.REJECTED for r in env.sim.records)
-    kpis = episode_kpis(env.sim, [])
+    kpis = episode_kpis(env.sim)
     assert kpis["rejected"] == len(heavy) and kpis["delivered"] == 0
+    assert kpis["on_time_rate"] == 0.0
+    assert kpis["outcome_return"] == pytest.approx(-2.0 * len(heavy))
 
 
 def test_passes_the_gymnasium_checker(tiny_world: World) -> None:
     check_env(DispatchEnv(tiny_world), skip_render_check=True)
 
 
-def test_registered_with_gymnasium(simulated_day: Path, training_day: Path) -> None:
+def test_registered_with_gymnasium_and_masks_reach_sb3_through_the_wrappers(
+    simulated_day: Path, training_day: Path
+) -> None:
+    pytest.importorskip("sb3_contrib", reason="the rl extra is not installed")
+    from sb3_contrib.common.maskable.utils import get_action_masks, is_masking_supported
+
     import ueta_sumo.env  # noqa: F401 — registers ueta/Dispatch-v0
 
     env = gym.make("ueta/Dispatch-v0", day=str(simulated_day), training_days=[str(training_day)])
+    assert env.unwrapped is not env  # gym.make wraps it (order enforcing, checker)
     obs, info = env.reset(seed=0)
     assert obs["candidates"].shape == (16, 10)
     assert env.action_space.n == 17  # type: ignore[attr-defined]
-    assert info["action_mask"].shape == (17,)
+    assert is_masking_supported(env)
+    for _ in range(20):
+        mask = get_action_masks(env)
+        np.testing.assert_array_equal(mask, info["action_mask"])
+        np.testing.assert_array_equal(mask, env.unwrapped.action_masks())  # type: ignore[attr-defined]
+        obs, _, done, _, info = env.step(int(np.flatnonzero(mask)[0]))
+        if done:
+            break
 
 
 def test_same_seed_same_rollout_other_seed_other_times(tiny_world: World) -> None:
@@ -88,46 +104,83 @@ def test_same_seed_same_rollout_other_seed_other_times(tiny_world: World) -> Non
     assert first != [r.t_delivered_s for r in env.sim.records]  # type: ignore[union-attr]
 
 
-def test_cached_candidates_equal_a_fresh_computation(tiny_world: World) -> None:
-    """After every assignment the env's top-K equal the kernel run from scratch on every rider."""
+def _fresh(env: DispatchEnv, world: World, top_k: int) -> Candidates:
+    """The kernel from scratch on every rider and pending order, rows in world indices."""
+    sim = env.sim
+    assert sim is not None
+    pending = sim.pending()
+    routes = [sim.route(r) for r in range(len(sim.riders))]
+    params = replace(env.config.kernel, service_s=env.config.sim.service_s, top_k=top_k)
+    found = fast_candidates(routes, [world.orders[k] for k in pending], world.planning, params)
+    return replace(found, order=np.asarray(pending, dtype=np.int64)[found.order])
+
+
+def test_cached_candidates_equal_a_fresh_computation_row_by_row(tiny_world: World) -> None:
+    """After every step the env's rows (rider, order, i, j, ΔC) equal the kernel run from scratch."""
     env = DispatchEnv(tiny_world)
     env.reset(seed=1)
-    policy = Greedy()
+    policy = RandomPolicy(seed=4)  # assignments and waits, so routes, clocks and pending orders all change
     done = False
     checked = 0
     while not done:
-        sim = env.sim
-        assert sim is not None
-        pending = sim.pending()
-        if pending:
-            routes = [sim.route(r) for r in range(len(sim.riders))]
-            params = replace(env.config.kernel, service_s=env.config.sim.service_s, top_k=env.config.top_k)
-            fresh = fast_candidates(routes, [tiny_world.orders[k] for k in pending], tiny_world.planning, params)
+        if env.sim is not None and env.sim.pending():
+            everything, top = _fresh(env, tiny_world, 0).by_insertion(), _fresh(env, tiny_world, env.config.top_k)
+            cached = env._cache.rows.by_insertion()
+            assert cached.rows() == everything.rows()
+            np.testing.assert_allclose(cached.delta_cost, everything.delta_cost, rtol=1e-12, atol=1e-9)
             mine = env.decision().candidates
-            assert len(mine) == len(fresh)
-            np.testing.assert_allclose(mine.delta_cost, fresh.delta_cost, rtol=1e-9, atol=1e-9)
+            assert mine.rows() == top.rows()
+            np.testing.assert_array_equal(mine.delta_cost, top.delta_cost)
             checked += 1
         _, _, done, _, _ = env.step(policy.act(env.decision()))
-    assert checked > 2
+    assert checked > 5
 
 
-def test_dispatch_reward_is_algorithm_1(tiny_world: World) -> None:
-    config = EnvConfig(reward=RewardConfig(delta_cost_weight=0.01, alpha=0.02, beta=0.03, b_disp=0.5))
-    env = DispatchEnv(tiny_world, config)
+@pytest.mark.parametrize("kernel_beta", [0.5, 0.0])
+def test_dispatch_reward_is_algorithm_1_at_the_yardsticks_beta(tiny_world: World, kernel_beta: float) -> None:
+    """Advance terms off, so the step reward is the dispatch term alone; ΔC is re-priced at cost_beta = 0.5."""
+    reward = RewardConfig(delta_cost_weight=0.01, alpha=0.02, beta=0.03, b_disp=0.5, b_backlog=0.0, b_rep=0.0)
+    env = DispatchEnv(tiny_world, EnvConfig(reward=reward, kernel=KernelParams(beta=kernel_beta)))
     env.reset(seed=2)
     decision = env.decision()
     assert len(decision.candidates) > 0
     c = decision.candidates
-    expected = 1 - 0.01 * c.delta_cost[0] / 60 - 0.02 * (c.eta_mu_s[0] - decision.now_s) / 60
+    delta_cost = c.delta_cost[0] + (0.5 - kernel_beta) * c.delta_sigma[0]
+    expected = 1 - 0.01 * delta_cost / 60 - 0.02 * (c.eta_mu_s[0] - decision.now_s) / 60
     expected += -0.03 * c.eta_sigma_s[0] / 60 + 0.5
-    pending_before = len(env.sim.pending())  # type: ignore[union-attr]
-    _, reward, _, _, info = env.step(0)
-    # if the assignment left no candidate, time moved on and the backlog term was charged too
-    if info["now_s"] == decision.now_s:
-        assert reward == pytest.approx(expected)
-        assert info["pending"] == pending_before - 1
-    else:
-        assert reward <= expected + 1e-9
+    _, r, _, _, info = env.step(0)
+    assert r == pytest.approx(expected, rel=1e-12)
+    assert info["reward_algorithm1"] == r
+
+
+@pytest.mark.parametrize("policy", ["greedy", "random"])
+def test_outcome_credit_arrives_when_an_order_is_resolved(tiny_world: World, policy: str) -> None:
+    """Each step pays exactly the outcomes of the orders delivered or rejected in it; the sum is the return."""
+    outcome = OutcomeConfig()
+    env = DispatchEnv(tiny_world, EnvConfig(reward_mode="outcome", outcome=outcome))
+    env.reset(seed=3)
+    chooser = make_policy(policy, 3)
+    total, done = 0.0, False
+    resolved = (OrderStatus.DELIVERED, OrderStatus.REJECTED)
+    before = [r.status for r in env.sim.records]  # type: ignore[union-attr]
+    while not done:
+        _, r, done, _, info = env.step(chooser.act(env.decision()))
+        assert r == info["reward_outcome"]
+        expected = 0.0
+        for k, (old, record) in enumerate(zip(before, env.sim.records, strict=True)):  # type: ignore[union-attr]
+            if old not in resolved and record.status == OrderStatus.DELIVERED:
+                o = tiny_world.orders[k]
+                expected += outcome.delivered(record.t_delivered_s - o.t_placed_s, record.t_delivered_s - o.deadline_s)
+            elif old not in resolved and record.status == OrderStatus.REJECTED:
+                expected -= outcome.rejection
+            elif done and record.status not in resolved:
+                expected -= outcome.undelivered
+        assert r == pytest.approx(expected, abs=1e-12)
+        before = [rec.status for rec in env.sim.records]  # type: ignore[union-attr]
+        total += r
+    kpis = episode_kpis(env.sim)  # type: ignore[arg-type]
+    assert kpis["delivered"] > 0
+    assert total == pytest.approx(kpis["outcome_return"], abs=1e-9)
 
 
 def test_invalid_action_costs_r_inv_and_waits(tiny_world: World) -> None:
@@ -142,14 +195,14 @@ def test_invalid_action_costs_r_inv_and_waits(tiny_world: World) -> None:
 
 
 def test_noise_changes_realised_outcomes(tiny_world: World) -> None:
-    """High noise moves delivery times and makes the replanned ETA worse, on the same seeds."""
+    """High noise moves delivery times and makes the leg ETA worse, on the same seeds."""
     outcomes = {}
     for noise in ("none", "high"):
         mae, times = [], []
         for seed in range(3):
             env = DispatchEnv(tiny_world, EnvConfig(noise=noise))
             rollout(env, "greedy", seed)
-            mae.append(episode_kpis(env.sim, [])["eta_replanned_mae_s"])  # type: ignore[arg-type]
+            mae.append(episode_kpis(env.sim)["eta_mae_s"])  # type: ignore[arg-type]
             times.append([r.t_delivered_s for r in env.sim.records])  # type: ignore[union-attr]
         outcomes[noise] = (float(np.mean(mae)), times)
     assert outcomes["high"][1] != outcomes["none"][1]
@@ -182,21 +235,20 @@ def test_gini() -> None:
     assert gini([0, 0, 9]) == pytest.approx(2 / 3)
 
 
-def test_random_policy_only_takes_valid_actions(tiny_world: World) -> None:
+def test_random_policy_only_takes_valid_actions_as_the_state_changes(tiny_world: World) -> None:
     env = DispatchEnv(tiny_world)
     env.reset(seed=0)
     policy = RandomPolicy(seed=0)
-    seen = set()
-    for _ in range(200):
+    seen, valid_counts, done = set(), set(), False
+    while not done:
+        mask = env.action_masks()
         action = policy.act(env.decision())
-        assert env.action_masks()[action]
+        assert mask[action]
         seen.add(action)
-    assert env.config.top_k in seen and len(seen) > 1
-
-
-def test_orders_view_matches_world(tiny_world: World) -> None:
-    assert all(isinstance(o, Order) for o in tiny_world.orders)
-    assert len(tiny_world.riders) == 3
+        valid_counts.add(int(mask.sum()))
+        _, _, done, _, _ = env.step(action)
+    assert env.config.top_k in seen and len(seen) > 2
+    assert len(valid_counts) > 2  # it saw states with different numbers of candidates
 
 
 def test_a_shorter_horizon_drops_the_later_orders(tiny_world: World) -> None:
@@ -205,4 +257,4 @@ def test_a_shorter_horizon_drops_the_later_orders(tiny_world: World) -> None:
     assert env.sim is not None
     kept = [o for o in tiny_world.orders if o.t_placed_s < tiny_world.horizon_s / 2]
     assert 0 < len(env.sim.world.orders) == len(kept) < len(tiny_world.orders)
-    assert episode_kpis(env.sim, [])["orders"] == len(kept)
+    assert episode_kpis(env.sim)["orders"] == len(kept)

@@ -179,10 +179,15 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("evaluate", help="run experiment groups A-E and write tables, tests and plots")
     p.add_argument("--experiment", default="all", help="all, or some of final,runtime,noise,ablation,random")
     p.add_argument("--scales", default="small", help="comma-separated scales (default small)")
-    p.add_argument("--seeds", default="0-4", help="evaluated days, e.g. 0-9 (default 0-4)")
+    p.add_argument("--seeds", default="0-9", help="evaluated days (default 0-9; never train on these)")
     p.add_argument("--out", type=Path, required=True, help="results folder")
     p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are made (default runs/days)")
-    p.add_argument("--train-days", type=int, default=3, help="days behind the planning tables (default 3)")
+    p.add_argument(
+        "--train-days",
+        type=int,
+        default=8,
+        help="days behind the planning tables, seeds 1000… (default 8, the ETA model's)",
+    )
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     p.add_argument("--eta-model", type=Path, help="plan on this trained ETA model (a train-eta folder)")
     p.set_defaults(func=cmd_evaluate)
@@ -204,8 +209,13 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("run", help="the main job for one scale, end to end")
     p.add_argument("--scale", default="small", help=scale_help)
-    p.add_argument("--seeds", default="0-4", help="evaluated days (default 0-4)")
-    p.add_argument("--train-days", type=int, default=3, help="days behind the planning tables (default 3)")
+    p.add_argument("--seeds", default="0-9", help="evaluated days (default 0-9)")
+    p.add_argument(
+        "--train-days",
+        type=int,
+        default=8,
+        help="days behind the planning tables, seeds 1000… (default 8, the ETA model's)",
+    )
     p.add_argument("--out", type=Path, default=Path("runs/small"), help="output folder (default runs/small)")
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     p.set_defaults(func=cmd_run)

@@ -31,7 +31,14 @@ def random_order(order_id: str, n_edges: int, t_now_s: float, rng: np.random.Gen
 
 
 def random_route(
-    n_edges: int, n_stops: int, capacity: int, t_now_s: float, rng: np.random.Generator, tag: str, sla_s: float
+    n_edges: int,
+    n_stops: int,
+    capacity: int,
+    t_now_s: float,
+    rng: np.random.Generator,
+    tag: str,
+    sla_s: float,
+    shift_left_s: float = 4 * HOUR_S,
 ) -> Route:
     """A route of about ``n_stops`` stops: some orders on board (drop-off only), some still to pick up."""
     stops: list[Stop] = []
@@ -63,7 +70,7 @@ def random_route(
             break
         stops = [s for s in stops if s.order_id != worst]
     location = int(rng.integers(0, n_edges))
-    return Route(location, t_now_s, onboard, capacity, t_now_s + 4 * HOUR_S, tuple(stops))
+    return Route(location, t_now_s, onboard, capacity, t_now_s + shift_left_s, tuple(stops))
 
 
 def random_workload(
@@ -75,11 +82,19 @@ def random_workload(
     t_now_s: float = 1800.0,
     capacity: int = 3,
     sla_s: float = 2400.0,
+    max_shift_left_s: float | None = None,
 ) -> Workload:
-    """``n_riders`` routes of 0..``max_stops`` stops and ``n_orders`` pending orders at ``t_now_s``."""
+    """``n_riders`` routes of 0..``max_stops`` stops and ``n_orders`` pending orders at ``t_now_s``.
+
+    Shifts end 4 h from now, or — with ``max_shift_left_s`` — after a uniform draw in
+    ``[0, max_shift_left_s]``, so that shift ends cut some insertions.
+    """
     routes = tuple(
-        random_route(n_edges, int(rng.integers(0, max_stops + 1)), capacity, t_now_s, rng, f"r{r}", sla_s)
+        random_route(
+            n_edges, int(rng.integers(0, max_stops + 1)), capacity, t_now_s, rng, f"r{r}", sla_s,
+            4 * HOUR_S if max_shift_left_s is None else float(rng.uniform(0.0, max_shift_left_s)),
+        )
         for r in range(n_riders)
-    )
+    )  # fmt: skip
     orders = tuple(random_order(f"o{o}", n_edges, t_now_s, rng, sla_s) for o in range(n_orders))
     return Workload(routes, orders)

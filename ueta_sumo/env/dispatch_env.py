@@ -8,6 +8,13 @@ contract) and ``info["action_mask"]``.
 
 Candidates are kept in a :class:`CandidateCache`: only riders whose route changed
 are recomputed, and unchanged riders only against newly placed orders.
+
+Two rewards are computed at every step and both are in ``info``
+(``reward_algorithm1``, ``reward_outcome``); ``EnvConfig.reward_mode`` says which one
+``step`` returns. ``outcome`` pays each order's realised outcome at the step in which
+it is delivered or rejected (and the undelivered penalty at the last step): the
+reward a learned dispatcher should train on. ``algorithm1`` is the thesis's reward
+from planned quantities, unchanged.
 """
 
 from __future__ import annotations
@@ -28,11 +35,14 @@ from ueta_sumo.env.candidate_cache import CandidateCache
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, FEATURE_BOUND, GLOBAL_FEATURES, encode_candidates
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError
+from ueta_sumo.sim.kpis import OPEN
+from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.realised import RealisedTimes, noise_delta
-from ueta_sumo.sim.simulator import DispatchSimulator, SimParams
+from ueta_sumo.sim.simulator import AdvanceEvents, DispatchSimulator, SimParams
 from ueta_sumo.sim.world import World, load_world
 
 Obs = dict[str, npt.NDArray[np.float32]]
+REWARD_MODES = ("algorithm1", "outcome")
 
 
 @dataclass(frozen=True)
@@ -44,6 +54,8 @@ class EnvConfig:
     kernel: KernelParams = field(default_factory=KernelParams)
     sim: SimParams = field(default_factory=SimParams)
     reward: RewardConfig = field(default_factory=RewardConfig)
+    outcome: OutcomeConfig = field(default_factory=OutcomeConfig)
+    reward_mode: str = "algorithm1"  # which reward step() returns; both are in info
     noise: str = "none"
     horizon_s: float = 0.0  # 0: the world's horizon; less: a shorter episode (runtime setting)
     debug: bool = False  # check the order-state invariant after every step
@@ -61,6 +73,8 @@ class EnvConfig:
         if self.horizon_s < 0:
             raise ConfigError("<env>", "horizon_s", "0 (the world's) or a horizon > 0 s", self.horizon_s)
         noise_delta(self.noise)
+        if self.reward_mode not in REWARD_MODES:
+            raise ConfigError("<env>", "reward_mode", f"one of {', '.join(REWARD_MODES)}", self.reward_mode)
 
 
 @dataclass(frozen=True)
@@ -100,6 +114,9 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._top = Candidates.empty()
         self._rejected = 0
         self.kernel_ms: list[float] = []
+        self.candidates_ms = 0.0  # the refresh that produced the current decision's candidates
+        self.step_candidates_ms = 0.0  # every refresh during the last step (not the env's own time)
+        self._outcome = 0.0  # outcome credit earned since the last step returned
 
     # --- gymnasium API ------------------------------------------------------------------------
 
@@ -111,29 +128,39 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._cache = CandidateCache(self._world.planning, self._kernel)
         self._rejected = 0
         self.kernel_ms = []
+        self._outcome = 0.0
         self._to_next_decision()
         return self._obs(), self._info()
 
     def step(self, action: int) -> tuple[Obs, float, bool, bool, dict[str, Any]]:
         sim = self._require_sim()
         k = self.config.top_k
+        yardstick = self.config.reward
         reward = 0.0
+        self.step_candidates_ms = 0.0
         action = int(action)
         if action == k:
-            reward += self.config.reward.r_wait + self._advance_epoch()
+            reward += yardstick.r_wait + self._advance_epoch()
         elif not 0 <= action < min(len(self._top), k):
-            reward += self.config.reward.r_inv + self._advance_epoch()
+            reward += yardstick.r_inv + self._advance_epoch()
         else:
             c = self._top.take(np.array([action]))
             rider, order = int(c.rider[0]), int(c.order[0])
-            reward += self.config.reward.dispatch(
-                float(c.delta_cost[0]), float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0])
-            )
+            # ΔC re-priced at the yardstick's β, whatever β the kernel ranked with
+            delta_cost = float(c.delta_cost[0]) + (yardstick.cost_beta - self._kernel.beta) * float(c.delta_sigma[0])
+            reward += yardstick.dispatch(delta_cost, float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0]))
             sim.assign(rider, order, int(c.i[0]), int(c.j[0]), float(c.eta_mu_s[0]), float(c.eta_sigma_s[0]))
         reward += self._to_next_decision()
+        done = sim.done()
+        if done:  # what is still open when the episode ends will not be delivered
+            self._outcome -= self.config.outcome.undelivered * sum(r.status in OPEN for r in sim.records)
         if self.config.debug:
             sim.check_invariants()
-        return self._obs(), reward, sim.done(), False, self._info()
+        # outcome credit earned before the first decision (rejections during reset) is paid here too
+        outcome, self._outcome = self._outcome, 0.0
+        info = {**self._info(), "reward_algorithm1": reward, "reward_outcome": outcome}
+        returned = outcome if self.config.reward_mode == "outcome" else reward
+        return self._obs(), returned, done, False, info
 
     def action_masks(self) -> npt.NDArray[np.bool_]:
         """Valid actions: the first ``n`` candidate slots and ``wait`` (always)."""
@@ -164,8 +191,20 @@ class DispatchEnv(gym.Env[Obs, int]):
             upcoming = sim.next_placement_s()
             t_next = sim.end_s if upcoming == float("inf") else max(t_next, math.ceil(upcoming / period) * period)
         events = sim.advance(min(t_next, sim.end_s))
-        self._rejected += events.rejected
-        return self.config.reward.advance(events.rejected, len(sim.pending()))
+        self._rejected += len(events.rejected)
+        self._outcome += self._outcome_credit(events)
+        return self.config.reward.advance(len(events.rejected), len(sim.pending()))
+
+    def _outcome_credit(self, events: AdvanceEvents) -> float:
+        """The outcome terms of the orders delivered or rejected in one advance."""
+        sim = self._require_sim()
+        credit = -self.config.outcome.rejection * len(events.rejected)
+        for k in events.delivered:
+            order, record = self._world.orders[k], sim.records[k]
+            credit += self.config.outcome.delivered(
+                record.t_delivered_s - order.t_placed_s, record.t_delivered_s - order.deadline_s
+            )
+        return credit
 
     def _to_next_decision(self) -> float:
         """Refresh candidates; while there are none, let time run on. Returns the advance rewards."""
@@ -180,13 +219,17 @@ class DispatchEnv(gym.Env[Obs, int]):
     def _candidates(self) -> Candidates:
         sim = self._require_sim()
         pending = sim.pending()
+        self.candidates_ms = 0.0
         if not pending or sim.now >= sim.end_s:
             return Candidates.empty()
         started = time.perf_counter()
         routes = [sim.route(r) for r in range(len(sim.riders))]
         rows = self._cache.refresh(routes, pending, self._world.orders, sim.paths)
-        self.kernel_ms.append(1e3 * (time.perf_counter() - started))
-        return rows.best(self.config.top_k)
+        best = rows.best(self.config.top_k)
+        self.candidates_ms = 1e3 * (time.perf_counter() - started)
+        self.step_candidates_ms += self.candidates_ms
+        self.kernel_ms.append(self.candidates_ms)
+        return best
 
     def _obs(self) -> Obs:
         sim = self._require_sim()

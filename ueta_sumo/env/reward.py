@@ -8,8 +8,13 @@ seconds the thesis's ``0.01 ΔC`` would swamp the ``+1`` of a dispatch.
 * wait: ``r = r_wait``; an invalid action: ``r = r_inv`` (and it acts as wait);
 * whenever time advances: ``− b_rep × (orders rejected) − b_backlog × (orders still pending)``.
 
-Every method is scored with the same :class:`RewardConfig` (the yardstick). A
-method's own *decision* weights — the Ablation's α = β = 0 — live in the policy.
+Every method is scored with the same :class:`RewardConfig`. ΔC enters it with the
+yardstick's own risk weight ``cost_beta``, whatever β the method's kernel ranked its
+candidates with (ΔC is linear in Δσ, so the environment re-prices it exactly): a
+method's *decision* weights — the Ablation's β = 0 — live in the policy and its kernel.
+
+This is the thesis's reward, built from *planned* quantities at dispatch time; the
+primary yardstick is the outcome return (:mod:`ueta_sumo.sim.outcome`).
 """
 
 from __future__ import annotations
@@ -30,9 +35,10 @@ class RewardConfig:
     r_wait: float = 0.0
     r_inv: float = -1.0
     time_unit_s: float = 60.0
+    cost_beta: float = 0.5  # β of the ΔC in the reward (the kernel's default risk weight)
 
     def __post_init__(self) -> None:
-        for name in ("delta_cost_weight", "alpha", "beta", "b_rep", "b_backlog"):
+        for name in ("delta_cost_weight", "alpha", "beta", "b_rep", "b_backlog", "cost_beta"):
             if getattr(self, name) < 0:
                 raise ConfigError("<reward>", name, "a weight >= 0", getattr(self, name))
         if self.time_unit_s <= 0:

@@ -6,6 +6,11 @@ At time ``t`` (slot ``k``) the ensemble predicts μ, σ of every edge for the sl
 clipped to ``[0.5, 1.5] ×`` the historical average — Algorithm 1, line 17, applied
 per edge against the fall-back. The tables and their shortest paths are built once
 per slot and cached.
+
+σ is the ensemble's own (``predict_raw``), without the validation-fitted scale: the
+historical-average planner's σ is not recalibrated either, and dispatch-level ETA
+metrics must treat every model alike. Its history is the model's training days, the
+same days the historical-average planner uses by default (seeds 1000–1007).
 """
 
 from __future__ import annotations
@@ -58,7 +63,7 @@ class GnnPlanner:
         ha = self.ha
         mean, std = ha.mean_s.copy(), ha.std_s.copy()
         snaps = snapshots(self.day, ha, self.network, self.horizons, slots=[k])
-        mu, sigma = self.ensemble.predict(snaps)
+        mu, sigma = self.ensemble.predict_raw(snaps)
         for row, (_, _, h) in enumerate(snaps.keys):
             target = k + h
             mean[:, target] = np.clip(mu[row], CLIP_LOW * ha.mean_s[:, target], CLIP_HIGH * ha.mean_s[:, target])

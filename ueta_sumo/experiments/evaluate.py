@@ -61,7 +61,7 @@ def evaluate(
     seeds: Sequence[int],
     out: Path,
     days_root: Path,
-    train_days: int = 3,
+    train_days: int = 8,
     jobs: int = 2,
     base: EnvConfig | None = None,
     eta_model: Path | None = None,

@@ -1,4 +1,11 @@
-"""From episode results to the files a reader opens: CSVs, paired tests, tables and plots."""
+"""From episode results to the files a reader opens: CSVs, paired tests, tables and plots.
+
+The **outcome return** (:mod:`ueta_sumo.sim.outcome`) is the primary yardstick and
+comes first everywhere; Algorithm 1's reward (``reward``, from planned quantities)
+is reported next to it as the thesis's column. Paired tests compare methods on the
+same days (and the same common random numbers); their p values are Holm-corrected
+over the distinct comparisons of the run (``*_p_holm``).
+"""
 
 from __future__ import annotations
 
@@ -15,13 +22,19 @@ from ueta_sumo.experiments.spec import Experiment
 from ueta_sumo.fileio import atomic_path, write_csv_atomic, write_text_atomic
 
 METRICS = (
-    "reward", "delivered", "on_time_rate", "mean_click_to_door_s", "p95_lateness_s", "rejected", "undelivered",
-    "utilisation", "workload_gini", "eta_mae_s", "eta_rmse_s", "eta_nll", "eta_picp90", "eta_bias_s",
-    "eta_replanned_mae_s", "eta_replanned_rmse_s", "eta_replanned_nll", "eta_replanned_picp90",
-    "decision_ms_p50", "decision_ms_p99",
+    "outcome_return", "outcome_delivery", "outcome_lateness", "outcome_delay", "outcome_rejection",
+    "outcome_undelivered", "outcome_share_lateness", "outcome_share_delay", "outcome_share_rejection",
+    "reward", "delivered", "on_time_rate", "mean_click_to_door_s", "mean_lateness_s", "p95_lateness_s",
+    "rejected", "undelivered", "utilisation", "workload_gini",
+    "promise_kept_rate", "quote_mae_s", "quote_bias_s",
+    "eta_mae_s", "eta_rmse_s", "eta_nll", "eta_picp90", "eta_bias_s", "eta_legs",
+    "eta_mae_s_lead_0_10", "eta_mae_s_lead_10_20", "eta_mae_s_lead_20_40",
+    "eta_picp90_lead_0_10", "eta_picp90_lead_10_20", "eta_picp90_lead_20_40",
+    "decision_ms_p50", "decision_ms_p99", "env_step_ms_p50", "env_step_ms_p99",
 )  # fmt: skip
-TESTED = ("reward", "on_time_rate", "mean_click_to_door_s", "eta_mae_s", "eta_replanned_mae_s")
+TESTED = ("outcome_return", "reward", "on_time_rate", "mean_click_to_door_s", "promise_kept_rate", "eta_mae_s")
 KEYS = ["experiment", "setting", "scale", "method"]
+WILCOXON_MIN_SEEDS = 6  # with 5 or fewer pairs the two-sided Wilcoxon p is at least 0.0625
 
 
 def episodes_table(rows: Sequence[dict[str, float | str]], experiments: Sequence[Experiment]) -> pd.DataFrame:
@@ -61,7 +74,37 @@ def paired_tests(episodes: pd.DataFrame, experiments: Sequence[Experiment]) -> p
                                  "baseline": baseline, "metric": metric, **paired_test(d)})  # fmt: skip
     if exp_noise := [e for e in experiments if e.name == "noise"]:
         rows += _noise_effect(episodes[episodes.experiment == "noise"], exp_noise[0])
-    return pd.DataFrame(rows)
+    return holm_correct(pd.DataFrame(rows))
+
+
+def holm(p: np.ndarray) -> np.ndarray:
+    """Holm–Bonferroni adjusted p values (NaN stays NaN and does not count in the family)."""
+    p = np.asarray(p, dtype=float)
+    out = np.full_like(p, np.nan)
+    ok = np.flatnonzero(~np.isnan(p))
+    order = ok[np.argsort(p[ok], kind="stable")]
+    m = len(order)
+    running = 0.0
+    for rank, idx in enumerate(order):
+        running = max(running, min(1.0, (m - rank) * p[idx]))
+        out[idx] = running
+    return out
+
+
+def holm_correct(frame: pd.DataFrame) -> pd.DataFrame:
+    """Add ``wilcoxon_p_holm`` and ``ttest_p_holm``, the family being the run's distinct comparisons.
+
+    An episode shared by two experiments (final's Pareto vs Greedy is also the noise
+    group's noise-free row) is one comparison, not two.
+    """
+    if frame.empty:
+        return frame
+    ident = ["setting", "scale", "method", "baseline", "metric"]
+    distinct = frame.drop_duplicates(ident)
+    for test in ("wilcoxon_p", "ttest_p"):
+        adjusted = distinct[ident].assign(**{f"{test}_holm": holm(distinct[test].to_numpy())})
+        frame = frame.merge(adjusted, on=ident, how="left")
+    return frame
 
 
 def paired_test(d: np.ndarray) -> dict[str, float]:
@@ -102,11 +145,14 @@ def _pm(mean: float, std: float, digits: int) -> str:
 
 
 TABLE_COLUMNS = (
-    ("reward", "Reward (↑)", 2), ("on_time_rate", "On-time (↑)", 3), ("mean_click_to_door_s", "Click-to-door s (↓)", 0),
-    ("rejected", "Rejected (↓)", 1), ("eta_mae_s", "ETA MAE s (↓)", 1), ("eta_rmse_s", "ETA RMSE s (↓)", 1),
-    ("eta_nll", "ETA NLL (↓)", 2), ("eta_picp90", "PICP90", 3),
-    ("eta_replanned_mae_s", "replanned MAE s (↓)", 1), ("eta_replanned_picp90", "replanned PICP90", 3),
+    ("outcome_return", "**Outcome return** (↑)", 1), ("reward", "Alg. 1 reward (↑)", 1),
+    ("on_time_rate", "On-time (↑)", 3), ("mean_click_to_door_s", "Click-to-door s (↓)", 0),
+    ("rejected", "Rejected (↓)", 1), ("promise_kept_rate", "Promise kept (↑)", 3),
+    ("eta_mae_s", "Leg ETA MAE s (↓)", 1), ("eta_rmse_s", "Leg ETA RMSE s (↓)", 1),
+    ("eta_nll", "Leg ETA NLL (↓)", 2), ("eta_picp90", "Leg PICP90", 3),
+    ("decision_ms_p50", "Decision ms p50", 2),
 )  # fmt: skip
+TESTS_SHOWN = ("outcome_return", "reward", "on_time_rate")
 
 
 def tables_markdown(summary: pd.DataFrame, stats_frame: pd.DataFrame) -> str:
@@ -118,7 +164,15 @@ def tables_markdown(summary: pd.DataFrame, stats_frame: pd.DataFrame) -> str:
         "ablation": "Table D. Ablation without risk terms (same yardstick)",
         "random": "Table E. Random baseline",
     }
-    lines: list[str] = []
+    lines: list[str] = [
+        "The **outcome return** is the primary yardstick: per delivered order +1 − 0.1/min of realised lateness "
+        "− 0.02/min of click-to-door; −2 per rejected and per undelivered order (``OutcomeConfig``). "
+        "Alg. 1 reward is the thesis's reward from planned quantities, reported beside it. "
+        "Leg ETA: each leg as planned at assignment against its realised time; promise kept: delivered "
+        "≤ quote + 5 min (method-dependent by design).",
+        "",
+    ]
+    lines += _shares(summary)
     for exp, title in titles.items():
         part = summary[summary.experiment == exp]
         if part.empty:
@@ -132,27 +186,42 @@ def tables_markdown(summary: pd.DataFrame, stats_frame: pd.DataFrame) -> str:
             lines.append("| " + " | ".join(str(c) for c in cells) + " |")
         n = int(part.n.min())
         lines += ["", f"n = {n} seeds per row.", ""]
-        tests = stats_frame[(stats_frame.experiment == exp) & (stats_frame.metric == "reward")]
+        if n < WILCOXON_MIN_SEEDS:
+            lines += [f"With {n} seeds the two-sided Wilcoxon test cannot reach p < 0.05 (its smallest p is "
+                      f"{2 / 2**n:.4g}); use at least {WILCOXON_MIN_SEEDS} seeds.", ""]  # fmt: skip
+        tests = stats_frame[(stats_frame.experiment == exp) & stats_frame.metric.isin(TESTS_SHOWN)]
         if not tests.empty:
-            lines += ["Paired tests on reward (same seeds):", "",
-                      "| Setting | Scale | Method vs baseline | mean diff | d_z | Wilcoxon p | t-test p |",
-                      "|---|---|---|---|---|---|---|"]  # fmt: skip
-            for t in tests.itertuples(index=False):
-                lines.append(f"| {t.setting} | {t.scale} | {t.method} vs {t.baseline} | {t.mean_diff:+.3f} | "
-                             f"{t.effect_size_dz:.2f} | {t.wilcoxon_p:.3g} | {t.ttest_p:.3g} |")  # fmt: skip
-            lines.append("")
+            lines += _tests_table("Paired tests (same days, same random numbers; p Holm-corrected over the run):",
+                                  tests)  # fmt: skip
     effect = stats_frame[stats_frame.experiment == "noise_effect"]
     if not effect.empty:
         lines += ["## Noise effect: each noise level against no noise, same method and seeds", ""]
-        lines += [
-            "| Noise | Scale | Method | Metric | diff | d_z | Wilcoxon p | t-test p |",
-            "|---|---|---|---|---|---|---|---|",
-        ]
-        for t in effect.itertuples(index=False):
-            lines.append(f"| {t.setting} | {t.scale} | {t.method} | {t.metric} | {t.mean_diff:+.3f} | "
-                         f"{t.effect_size_dz:.2f} | {t.wilcoxon_p:.3g} | {t.ttest_p:.3g} |")  # fmt: skip
-        lines.append("")
+        lines += _tests_table("", effect[effect.metric.isin(TESTS_SHOWN)])
     return "\n".join(lines)
+
+
+def _shares(summary: pd.DataFrame) -> list[str]:
+    """How much of the outcome return's mass lateness, delay and rejections carry, per scale (final setting)."""
+    part = summary[(summary.experiment == "final") & (summary.setting == "final")]
+    if part.empty or "outcome_share_lateness_mean" not in part:
+        return []
+    lines = ["Share of the outcome return's mass (final setting, mean over methods and seeds):", "",
+             "| Scale | lateness | delay (click-to-door) | rejections |", "|---|---|---|---|"]  # fmt: skip
+    for scale, rows in part.groupby("scale", sort=False):
+        cells = [f"{rows[f'outcome_share_{t}_mean'].mean():.1%}" for t in ("lateness", "delay", "rejection")]
+        lines.append(f"| {scale} | " + " | ".join(cells) + " |")
+    return [*lines, ""]
+
+
+def _tests_table(title: str, tests: pd.DataFrame) -> list[str]:
+    lines = [title, ""] if title else []
+    head = "| Setting | Scale | Method vs baseline | Metric | mean diff | d_z | Wilcoxon p (Holm) | t-test p (Holm) |"
+    lines += [head, "|---|---|---|---|---|---|---|---|"]
+    for t in tests.itertuples(index=False):
+        lines.append(f"| {t.setting} | {t.scale} | {t.method} vs {t.baseline} | {t.metric} | {t.mean_diff:+.3f} | "
+                     f"{t.effect_size_dz:.2f} | {t.wilcoxon_p:.3g} ({t.wilcoxon_p_holm:.3g}) | "
+                     f"{t.ttest_p:.3g} ({t.ttest_p_holm:.3g}) |")  # fmt: skip
+    return [*lines, ""]
 
 
 def plot_summary(summary: pd.DataFrame, out_dir: Path) -> list[Path]:
@@ -164,7 +233,7 @@ def plot_summary(summary: pd.DataFrame, out_dir: Path) -> list[Path]:
 
     written = []
     for exp, part in summary.groupby("experiment", sort=False):
-        metrics = ("reward", "on_time_rate", "mean_click_to_door_s", "eta_mae_s")
+        metrics = ("outcome_return", "reward", "on_time_rate", "mean_click_to_door_s")
         fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 3.6))
         groups = [f"{s}\n{sc}" for s, sc in part[["setting", "scale"]].drop_duplicates().itertuples(index=False)]
         methods = list(dict.fromkeys(part.method))

@@ -19,6 +19,7 @@ from pathlib import Path
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.experiments.spec import Setting
 from ueta_sumo.fileio import write_text_atomic
+from ueta_sumo.policies.base import kernel_beta_of
 from ueta_sumo.policies.heuristics import make_policy
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.world import World, load_world
@@ -39,20 +40,37 @@ class EpisodeKey:
 
 
 def run_episode(world: World, config: EnvConfig, method: str, seed: int) -> dict[str, float]:
-    """One episode of ``method`` on ``world``; the reward is the yardstick's, the same for all methods."""
+    """One episode of ``method`` on ``world``, scored with both yardsticks (the same for every method).
+
+    ``seed`` keys the day's common random numbers, so every method evaluated with it
+    shares its draws. A policy that ranks candidates with its own kernel β (the
+    Ablation) gets an environment whose kernel uses it; the yardsticks do not change.
+    """
+    policy = make_policy(method, seed)
+    beta = kernel_beta_of(policy)
+    if beta is not None:
+        config = replace(config, kernel=replace(config.kernel, beta=beta))
     env = DispatchEnv(world, config)
     env.reset(seed=seed)
-    policy = make_policy(method, seed)
-    total, steps, decision_ms = 0.0, 0, []
+    algorithm1, outcome, steps = 0.0, 0.0, 0
+    decision_ms: list[float] = []
+    env_step_ms: list[float] = []
     done = False
     while not done:
         started = time.perf_counter()
         action = policy.act(env.decision())
-        _, reward, done, _, _ = env.step(action)
-        decision_ms.append(1e3 * (time.perf_counter() - started))
-        total += reward
+        decision_ms.append(env.candidates_ms + 1e3 * (time.perf_counter() - started))
+        started = time.perf_counter()
+        _, _, done, _, info = env.step(action)
+        env_step_ms.append(1e3 * (time.perf_counter() - started) - env.step_candidates_ms)
+        algorithm1 += info["reward_algorithm1"]
+        outcome += info["reward_outcome"]
         steps += 1
-    return {"reward": total, "steps": float(steps), **episode_kpis(env.sim, decision_ms)}  # type: ignore[arg-type]
+    assert env.sim is not None
+    kpis = episode_kpis(env.sim, decision_ms, env_step_ms, config.outcome)
+    # the step credits and the return computed from the records are the same number, two ways
+    assert abs(outcome - kpis["outcome_return"]) < 1e-6 * max(1.0, abs(outcome)), (outcome, kpis["outcome_return"])
+    return {"reward": algorithm1, "steps": float(steps), **kpis}
 
 
 def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig:

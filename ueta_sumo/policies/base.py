@@ -11,18 +11,28 @@ from ueta_sumo.env.dispatch_env import Decision
 
 
 class Policy(Protocol):
-    """Chooses an action index (a candidate, or ``decision.wait_action``) for a decision."""
+    """Chooses an action index (a candidate, or ``decision.wait_action``) for a decision.
+
+    A policy may also have ``kernel_beta``: the risk weight β its kernel ranks the top-K
+    with (see :func:`kernel_beta_of`); without it the environment's kernel β is used.
+    """
 
     name: str
 
     def act(self, decision: Decision) -> int: ...
 
 
+def kernel_beta_of(policy: Policy) -> float | None:
+    """The β a policy's candidates are ranked with, or None for the environment's."""
+    beta = getattr(policy, "kernel_beta", None)
+    return None if beta is None else float(beta)
+
+
 def reward_score(decision: Decision, alpha: float, beta: float, risk_in_cost: bool = True) -> npt.NDArray[np.float64]:
     """The reward-shaped score of each candidate (Algorithm 1, l.20) under the *policy's* α and β.
 
     With ``risk_in_cost=False`` the kernel's risk term ``β_kernel Δσ`` is taken out of ΔC
-    too, so that the score sees no uncertainty at all (the Ablation).
+    too (nothing to take when the kernel already ranked with β = 0, as the Ablation's does).
     """
     c = decision.candidates
     r = decision.reward

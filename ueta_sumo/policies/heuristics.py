@@ -2,9 +2,10 @@
 
 * :class:`Greedy` — the best reward-shaped score (Algorithm 1, l.20).
 * :class:`Pareto` — non-dominated candidates on (ΔUtility ↑, Δμ ↓, Δσ ↓), then the best score.
-* :class:`Ablation` — Pareto without risk terms: the filter drops Δσ, the score uses
-  α = β = 0 and a ΔC without the kernel's β σ. Only its *decision* changes; it is
-  judged by the same reward as the others (the thesis changed the yardstick instead).
+* :class:`Ablation` — Pareto with β = 0 everywhere it decides: its kernel ranks the
+  top-K by ΔC without β σ (``kernel_beta = 0``), its filter drops Δσ and its score
+  drops the β σ term; the mean-ETA term α μ stays. Only its *decision* changes; it is
+  judged by the same yardsticks as the others (the thesis changed the yardstick instead).
 * :class:`RandomPolicy` — uniform over the valid actions (every candidate and ``wait``).
 * :class:`EtaGreedy` — the earliest predicted delivery (a fall-back rule).
 * :class:`Fallback` — asks a primary policy, and when its answer is not a valid action,
@@ -38,8 +39,15 @@ class Greedy:
 
 @dataclass
 class Pareto:
+    """Non-dominated candidates on (ΔU ↑, Δμ ↓, Δσ ↓), then the best reward-shaped score.
+
+    ``risk_terms=False`` is the Ablation: no Δσ objective, β = 0 in the score and, through
+    ``kernel_beta = 0``, in the kernel that ranks its top-K.
+    """
+
     name: str = "pareto"
     risk_terms: bool = True
+    kernel_beta: float | None = None  # None: the environment's kernel β
 
     def act(self, decision: Decision) -> int:
         n = _n(decision)
@@ -48,14 +56,16 @@ class Pareto:
         c = decision.candidates
         columns = [-c.delta_utility[:n], c.delta_mu[:n]] + ([c.delta_sigma[:n]] if self.risk_terms else [])
         front = non_dominated(np.stack(columns, axis=1))
-        alpha, beta = (decision.reward.alpha, decision.reward.beta) if self.risk_terms else (0.0, 0.0)
-        score = np.where(front, reward_score(decision, alpha, beta, risk_in_cost=self.risk_terms)[:n], -np.inf)
+        beta = decision.reward.beta if self.risk_terms else 0.0
+        score = np.where(
+            front, reward_score(decision, decision.reward.alpha, beta, risk_in_cost=self.risk_terms)[:n], -np.inf
+        )
         return int(np.argmax(score))
 
 
 def Ablation() -> Pareto:
-    """Pareto with α = β = 0 and no Δσ objective."""
-    return Pareto(name="ablation", risk_terms=False)
+    """Pareto with β = 0 in its kernel, its filter and its score; μ kept."""
+    return Pareto(name="ablation", risk_terms=False, kernel_beta=0.0)
 
 
 @dataclass

@@ -1,14 +1,17 @@
-"""Episode KPIs and ETA metrics, computed from the simulator's order records.
+"""Episode KPIs, the outcome return and ETA metrics, from the simulator's records.
 
-ETA metrics compare, for every delivered order, the delivery time predicted at
-assignment (μ = the candidate's planned drop-off arrival, σ its std) with the
-realised delivery time; the same for every method, Random included. MAE and RMSE
-are computed separately (they differ unless every error has the same size).
+ETA metrics mean the same for every method, Random included:
 
-The prediction at assignment is a *promise*: orders inserted later into the same
-route delay it, so its error mixes travel-time error with the dispatcher's own later
-decisions. ``eta_replanned_*`` uses the prediction as of the last change of the
-order's route instead, which isolates the travel-time prediction.
+* ``eta_*`` — **travel-time accuracy**: every leg of a route as planned at an
+  assignment (μ, σ from the dispatcher's tables), scored against the leg's realised
+  time when it was driven as planned, overall and by lead time (planned departure
+  minus the time of the forecast: 0–10, 10–20, 20–40 min). MAE and RMSE are
+  computed separately (they differ unless every error has the same size).
+* ``quote_*`` and ``promise_kept_rate`` — the **quote**, the delivery time promised
+  at assignment, against the realised delivery; a product KPI that depends on the
+  method by design (its later insertions move the delivery). An order counts as a
+  kept promise when delivered no later than quote + 5 min; the denominator is every
+  quoted (assigned) order.
 """
 
 from __future__ import annotations
@@ -18,10 +21,14 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ueta_sumo.sim.outcome import OUTCOME_TERMS, OutcomeConfig
 from ueta_sumo.sim.simulator import DispatchSimulator, OrderStatus
 
 SIGMA_FLOOR_S = 1.0  # σ below this is treated as this in the NLL and the intervals
 Z90 = 1.6448536269514722
+PROMISE_GRACE_S = 300.0
+LEAD_BINS_MIN = ((0, 10), (10, 20), (20, 40))
+OPEN = (OrderStatus.PENDING, OrderStatus.ASSIGNED, OrderStatus.PICKED_UP)
 
 
 def gini(values: Sequence[float]) -> float:
@@ -36,7 +43,7 @@ def gini(values: Sequence[float]) -> float:
 def eta_metrics(
     predicted_s: np.ndarray, sigma_s: np.ndarray, realised_s: np.ndarray, prefix: str = "eta"
 ) -> dict[str, float]:
-    """MAE, RMSE, Gaussian NLL, mean bias and 90% interval coverage of delivery-time predictions."""
+    """MAE, RMSE, Gaussian NLL, mean bias and 90% interval coverage of time predictions."""
     names = [f"{prefix}_{m}" for m in ("mae_s", "rmse_s", "nll", "picp90", "bias_s")]
     if predicted_s.size == 0:
         return dict.fromkeys(names, math.nan)
@@ -53,8 +60,74 @@ def eta_metrics(
     return {name: float(v) for name, v in zip(names, values, strict=True)}
 
 
-def episode_kpis(sim: DispatchSimulator, decision_ms: Sequence[float]) -> dict[str, float]:
-    """The KPIs of a finished episode (see ``episodes.csv`` in DESIGN.md)."""
+def outcome_terms(sim: DispatchSimulator, config: OutcomeConfig) -> dict[str, float]:
+    """The outcome return of a finished episode and its terms (``outcome_<term>``), from the records."""
+    orders = sim.world.orders
+    parts = dict.fromkeys(OUTCOME_TERMS, 0.0)
+    for order, record in zip(orders, sim.records, strict=True):
+        if record.status == OrderStatus.DELIVERED:
+            terms = config.delivered_terms(
+                record.t_delivered_s - order.t_placed_s, record.t_delivered_s - order.deadline_s
+            )
+            for name, value in zip(("delivery", "lateness", "delay"), terms, strict=True):
+                parts[name] += value
+        elif record.status == OrderStatus.REJECTED:
+            parts["rejection"] -= config.rejection
+        elif record.status in OPEN:
+            parts["undelivered"] -= config.undelivered
+    mass = sum(abs(v) for v in parts.values())
+    out = {f"outcome_{k}": v for k, v in parts.items()}
+    out["outcome_return"] = math.fsum(parts.values())
+    for name in ("lateness", "delay", "rejection"):
+        out[f"outcome_share_{name}"] = abs(parts[name]) / mass if mass else 0.0
+    return out
+
+
+def _leg_metrics(sim: DispatchSimulator) -> dict[str, float]:
+    legs = np.array(sim.legs, dtype=np.float64).reshape(-1, 4)  # lead, mu, sigma, realised
+    out = eta_metrics(legs[:, 1], legs[:, 2], legs[:, 3])
+    out["eta_legs"] = float(len(legs))
+    out["eta_legs_broken"] = float(sim.legs_broken)
+    for lo, hi in LEAD_BINS_MIN:
+        part = legs[(legs[:, 0] >= lo * 60) & (legs[:, 0] < hi * 60)]
+        m = eta_metrics(part[:, 1], part[:, 2], part[:, 3])
+        tag = f"lead_{lo}_{hi}"
+        out[f"eta_mae_s_{tag}"] = m["eta_mae_s"]
+        out[f"eta_picp90_{tag}"] = m["eta_picp90"]
+        out[f"eta_legs_{tag}"] = float(len(part))
+    return out
+
+
+def _quote_metrics(sim: DispatchSimulator) -> dict[str, float]:
+    quoted = [(o, r) for o, r in zip(sim.world.orders, sim.records, strict=True) if not math.isnan(r.quote_s)]
+    done = [(o, r) for o, r in quoted if r.status == OrderStatus.DELIVERED]
+    err = np.array([r.t_delivered_s - r.quote_s for _, r in done])
+    kept = sum(r.t_delivered_s <= r.quote_s + PROMISE_GRACE_S for _, r in done)
+    return {
+        "quote_mae_s": float(np.mean(np.abs(err))) if err.size else math.nan,
+        "quote_bias_s": float(np.mean(err)) if err.size else math.nan,
+        "promise_kept_rate": kept / len(quoted) if quoted else math.nan,
+    }
+
+
+def _percentiles(name: str, ms: Sequence[float]) -> dict[str, float]:
+    a = np.asarray(ms, dtype=np.float64)
+    p50, p99 = (float(np.percentile(a, q)) for q in (50, 99)) if a.size else (math.nan, math.nan)
+    return {f"{name}_p50": p50, f"{name}_p99": p99}
+
+
+def episode_kpis(
+    sim: DispatchSimulator,
+    decision_ms: Sequence[float] = (),
+    env_step_ms: Sequence[float] = (),
+    outcome: OutcomeConfig | None = None,
+) -> dict[str, float]:
+    """The KPIs of a finished episode (see ``episodes.csv`` in the README).
+
+    ``decision_ms``: per decision, the policy's time alone (its candidates plus its
+    choice); ``env_step_ms``: per step, the environment's own time (simulation,
+    observation), reported separately.
+    """
     orders, records = sim.world.orders, sim.records
     placed = [k for k, r in enumerate(records) if r.status != OrderStatus.FUTURE]
     delivered = [k for k in placed if records[k].status == OrderStatus.DELIVERED]
@@ -71,24 +144,22 @@ def episode_kpis(sim: DispatchSimulator, decision_ms: Sequence[float]) -> dict[s
         max(0.0, min(rs.shift_end_s, end) - r.shift_start_s) for r, rs in zip(sim.world.riders, sim.riders, strict=True)
     )
     busy = sum(rs.busy_s for rs in sim.riders)
-    ms = np.asarray(decision_ms, dtype=np.float64)
     kpis = {
         "orders": float(len(placed)),
         "delivered": float(len(delivered)),
-        "on_time_rate": on_time / max(1, len(placed)),
+        "on_time_rate": on_time / max(1, len(placed)),  # rejected and undelivered orders are not on time
         "mean_click_to_door_s": float(click_to_door.mean()) if delivered else math.nan,
+        "mean_lateness_s": float(lateness.mean()) if delivered else math.nan,
         "p95_lateness_s": float(np.percentile(lateness, 95)) if delivered else math.nan,
         "rejected": float(sum(records[k].status == OrderStatus.REJECTED for k in placed)),
-        "undelivered": float(sum(records[k].status in (OrderStatus.ASSIGNED, OrderStatus.PICKED_UP) for k in placed)),
+        "undelivered": float(sum(records[k].status in OPEN for k in placed)),
         "utilisation": busy / shift if shift > 0 else math.nan,
         "workload_gini": gini(sim.rider_orders()),
-        "decision_ms_p50": float(np.percentile(ms, 50)) if ms.size else math.nan,
-        "decision_ms_p99": float(np.percentile(ms, 99)) if ms.size else math.nan,
-        "decisions": float(ms.size),
+        **outcome_terms(sim, outcome or OutcomeConfig()),
+        **_quote_metrics(sim),
+        **_leg_metrics(sim),
+        **_percentiles("decision_ms", decision_ms),
+        **_percentiles("env_step_ms", env_step_ms),
+        "decisions": float(len(decision_ms)),
     }
-    for prefix, mu, sigma in (("eta", "predicted_delivery_s", "predicted_sigma_s"),
-                              ("eta_replanned", "replanned_delivery_s", "replanned_sigma_s")):  # fmt: skip
-        mus = np.array([getattr(records[k], mu) for k in delivered])
-        sigmas = np.array([getattr(records[k], sigma) for k in delivered])
-        kpis.update(eta_metrics(mus, sigmas, t_del, prefix))
     return kpis

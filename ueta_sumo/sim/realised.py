@@ -5,16 +5,21 @@ the truth's (e, slot(t)) cell (interpolated like every τ lookup), then
 ``τ̃ = τ (1 + ε)`` with ``ε ~ N(0, δ²)`` clipped to ``[-0.5, 2]`` (experiment C; δ = 0
 without noise).
 
-The draws of one traversal are a pure function of (episode key, rider, edge, entry
-time in 0.1 s): *common random numbers*. Two methods whose riders make
-the same traversal see the same time, which makes paired comparisons sharper, and
-the same episode key gives the same episode bit for bit.
+**Common random numbers.** The standard normals behind a traversal come from
+:class:`CommonDraws`: the n-th traversal of edge ``e`` whose entry falls in bucket
+``k`` (``bucket_s`` wide, the truth's slot) takes the n-th pair of a counter-based
+stream keyed on (day key, e, k) — whichever rider makes it, at whatever second of
+the bucket. Two methods evaluated on the same day therefore see the same draw
+whenever their riders cross the same edge in the same bucket the same number of
+times before, which is what makes paired comparisons pair (the earlier key, on
+rider and entry time to 0.1 s, matched about 5% of traversals between two methods).
+The same day key gives the same episode bit for bit.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.traffic.travel_times import TravelTimes
@@ -34,7 +39,7 @@ class RealisedTimes:
             raise ConfigError("<noise>", "noise_delta", "a spread δ in [0, 1]", self.noise_delta)
 
     def draw(self, edge: int, t_enter_s: float, z: tuple[float, float]) -> float:
-        """One traversal time in seconds from two standard normals ``z`` (see :func:`traversal_normals`)."""
+        """One traversal time in seconds from two standard normals ``z`` (see :class:`CommonDraws`)."""
         tt = self.truth
         k0, k1, w = tt.slot_weights_one(t_enter_s)
         mean = (1.0 - w) * float(tt.mean_s[edge, k0]) + w * float(tt.mean_s[edge, k1])
@@ -56,20 +61,41 @@ def _splitmix64(x: int) -> int:
     return x ^ (x >> 31)
 
 
-def traversal_normals(episode_key: int, rider: int, edge: int, t_enter_s: float) -> tuple[float, float]:
-    """Two independent standard normals for one traversal, a pure function of its key.
+def stream_normals(day_key: int, edge: int, bucket: int, n: int) -> tuple[float, float]:
+    """The n-th pair of independent standard normals of the stream (day key, edge, bucket).
 
-    A counter-based generator (SplitMix64 over the key, then Box–Muller): cheap, and
-    the same traversal in two episodes with the same key gets the same numbers.
+    A counter-based generator (SplitMix64 over the key, then Box–Muller): any element
+    of any stream in O(1), without state shared between streams.
     """
-    h = _splitmix64(episode_key & _MASK64)
-    for part in (rider, edge, round(t_enter_s * 10)):
+    h = _splitmix64(day_key & _MASK64)
+    for part in (edge, bucket, n):
         h = _splitmix64(h ^ (part & _MASK64))
     h2 = _splitmix64(h)
     u1 = ((h >> 11) + 0.5) / 2**53  # in (0, 1)
     u2 = ((h2 >> 11) + 0.5) / 2**53
     r = math.sqrt(-2.0 * math.log(u1))
     return r * math.cos(2 * math.pi * u2), r * math.sin(2 * math.pi * u2)
+
+
+@dataclass
+class CommonDraws:
+    """The per-episode counters of the common-random-number streams (see the module docstring)."""
+
+    day_key: int
+    bucket_s: float
+    _seen: dict[tuple[int, int], int] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if not self.bucket_s > 0:
+            raise ConfigError("<realised>", "bucket_s", "a bucket width > 0 s", self.bucket_s)
+
+    def next(self, edge: int, t_enter_s: float) -> tuple[float, float, int]:
+        """The normals of the next traversal of ``edge`` entered at ``t_enter_s``, and its index n in its cell."""
+        cell = (edge, int(t_enter_s // self.bucket_s))
+        n = self._seen.get(cell, 0)
+        self._seen[cell] = n + 1
+        z0, z1 = stream_normals(self.day_key, edge, cell[1], n)
+        return z0, z1, n
 
 
 def noise_delta(level: str) -> float:

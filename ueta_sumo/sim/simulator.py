@@ -5,7 +5,18 @@ Time advances only through :meth:`DispatchSimulator.advance`. A rider is always
 to act from there; an edge once entered, or a stop once reached, is finished
 (so a rider's anchor may lie a little in the future). Riders follow the planning
 tables' shortest path of each leg, edge by edge, each edge's time drawn from the
-truth when the rider enters it.
+truth when the rider enters it (common random numbers: :class:`CommonDraws`).
+
+What the dispatcher predicted is kept next to what happened, so that ETA metrics
+mean the same for every method:
+
+* the **quote** — the order's delivery time promised at assignment (a product KPI:
+  later insertions into the same route move the delivery, by the method's choice);
+* **leg forecasts** — every leg of a route as planned at an assignment (from where,
+  after which stop, to which stop, departing when, μ and σ), scored against the
+  leg's realised time when the rider drives that leg as planned (same stop before
+  it). No later insertion can move a leg's realised time: an insertion into the leg
+  breaks it, and a broken leg is not scored.
 
 Invariant (checked by :meth:`check_invariants`, and after every step in debug
 mode): every order is in exactly one state, and the state agrees with where the
@@ -18,6 +29,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from enum import IntEnum
+from typing import NamedTuple
 
 import numpy as np
 
@@ -25,7 +37,7 @@ from ueta_sumo.dispatch.domain import Route, Stop, StopKind
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.errors import ConfigError
-from ueta_sumo.sim.realised import RealisedTimes, traversal_normals
+from ueta_sumo.sim.realised import CommonDraws, RealisedTimes
 from ueta_sumo.sim.world import World
 
 
@@ -60,12 +72,41 @@ class OrderRecord:
     status: OrderStatus = OrderStatus.FUTURE
     rider: int = -1
     t_assigned_s: float = float("nan")
-    predicted_delivery_s: float = float("nan")  # promised at assignment
-    predicted_sigma_s: float = float("nan")
-    replanned_delivery_s: float = float("nan")  # as of the last change of its rider's plan
-    replanned_sigma_s: float = float("nan")
+    quote_s: float = float("nan")  # the delivery time promised at assignment
+    quote_sigma_s: float = float("nan")
     t_picked_up_s: float = float("nan")
     t_delivered_s: float = float("nan")
+
+
+StopKey = tuple[str, StopKind]  # (order id, pickup or drop-off)
+
+
+@dataclass(frozen=True)
+class LegForecast:
+    """One leg of a route as planned at an assignment (seconds)."""
+
+    origin: int  # the edge the leg starts from (a stop's location, or the rider's anchor)
+    after: StopKey | None  # the stop served before the leg (None: none yet this episode)
+    stop: StopKey  # the stop the leg ends at
+    t_forecast_s: float
+    t_depart_s: float  # planned departure
+    mu_s: float
+    sigma_s: float
+
+
+class LegOutcome(NamedTuple):
+    lead_s: float  # planned departure minus the time of the forecast
+    mu_s: float
+    sigma_s: float
+    realised_s: float
+
+
+class Traversal(NamedTuple):
+    rider: int
+    edge: int
+    t_enter_s: float
+    tau_s: float
+    draw: int  # n: the traversal's index in its (edge, bucket) stream
 
 
 @dataclass
@@ -79,12 +120,17 @@ class RiderState:
     path: list[int] = field(default_factory=list)  # remaining edges of the current leg
     busy_s: float = 0.0
     delivered: int = 0
+    last_stop: StopKey | None = None
+    left_at: dict[int, float] = field(default_factory=dict)  # edge -> when the rider last left its end
+    forecasts: list[LegForecast] = field(default_factory=list)  # legs planned, not yet driven
 
 
 @dataclass(frozen=True)
 class AdvanceEvents:
-    delivered: int
-    rejected: int
+    """Orders delivered and rejected during one advance (order indices)."""
+
+    delivered: tuple[int, ...]
+    rejected: tuple[int, ...]
 
 
 class DispatchSimulator:
@@ -95,6 +141,10 @@ class DispatchSimulator:
         self.realised = realised
         self.params = params
         self.episode_key = episode_key
+        self.draws = CommonDraws(episode_key, world.truth.slot_s)
+        self.traversals: list[Traversal] = []
+        self.legs: list[LegOutcome] = []  # leg forecasts scored against what happened
+        self.legs_broken = 0  # leg forecasts whose leg was not driven as planned
         self._plan_params = KernelParams(service_s=params.service_s)
         self.paths = world.paths_at(0.0)  # the dispatcher's tables now; refreshed as time advances
         self._order_index = {o.order_id: k for k, o in enumerate(world.orders)}
@@ -152,7 +202,7 @@ class DispatchSimulator:
     # --- transitions --------------------------------------------------------------------------
 
     def assign(self, rider: int, order: int, i: int, j: int, eta_mu_s: float, eta_sigma_s: float) -> None:
-        """Insert ``order`` into ``rider``'s plan at positions (i, j) and record its predicted delivery."""
+        """Insert ``order`` into ``rider``'s plan at positions (i, j); record its quote and the plan's legs."""
         record = self.records[order]
         if record.status != OrderStatus.PENDING:
             raise ValueError(f"order {order} is {record.status.name}, not PENDING")
@@ -166,24 +216,27 @@ class DispatchSimulator:
         self._pending.remove(order)
         record.rider = rider
         record.t_assigned_s = self.now
-        record.predicted_delivery_s = eta_mu_s
-        record.predicted_sigma_s = eta_sigma_s
-        self._replan(new)
+        record.quote_s = eta_mu_s
+        record.quote_sigma_s = eta_sigma_s
+        self._forecast_legs(rs, new)
 
-    def _replan(self, route: Route) -> None:
-        """Update the predicted delivery of every order in a changed plan (the latest promise)."""
+    def _forecast_legs(self, rs: RiderState, route: Route) -> None:
+        """Record every leg of the new plan, as the dispatcher's tables predict it now."""
         plan = simulate_route(route, self.paths, self._plan_params)
-        for stop, arrive, sigma in zip(route.stops, plan.arrival_s, plan.arrival_sigma_s, strict=True):
-            if stop.kind == StopKind.DROPOFF:
-                record = self.records[self._order_index[stop.order_id]]
-                record.replanned_delivery_s = arrive
-                record.replanned_sigma_s = sigma
+        origin, after, depart = route.location, rs.last_stop, route.t_start_s
+        for m, stop in enumerate(route.stops):
+            key = (stop.order_id, stop.kind)
+            if origin != stop.location:  # a zero-length leg has nothing to predict
+                rs.forecasts.append(
+                    LegForecast(origin, after, key, self.now, depart, plan.leg_mu_s[m], plan.leg_sigma_s[m])
+                )
+            origin, after, depart = stop.location, key, plan.depart_s[m]
 
     def advance(self, t_to_s: float) -> AdvanceEvents:
         """Move every rider to ``t_to_s``, reveal new orders and reject those that waited too long."""
-        delivered_before = self.delivered
+        delivered: list[int] = []
         for r, rs in enumerate(self.riders):
-            self._move(r, rs, t_to_s)
+            self._move(r, rs, t_to_s, delivered)
         self.now = t_to_s
         self.paths = self.world.paths_at(self.now)
         self._reveal()
@@ -191,8 +244,7 @@ class DispatchSimulator:
         for k in expired:
             self.records[k].status = OrderStatus.REJECTED
             self._pending.remove(k)
-        rejected = len(expired)
-        return AdvanceEvents(delivered=self.delivered - delivered_before, rejected=rejected)
+        return AdvanceEvents(delivered=tuple(delivered), rejected=tuple(expired))
 
     def _reveal(self) -> None:
         while self._next_reveal < len(self._placed):
@@ -203,14 +255,15 @@ class DispatchSimulator:
             self._pending.append(k)
             self._next_reveal += 1
 
-    def _move(self, rider: int, rs: RiderState, t_to_s: float) -> None:
+    def _move(self, rider: int, rs: RiderState, t_to_s: float, delivered: list[int]) -> None:
         planning = self.paths
         while rs.stops and rs.t_free_s < t_to_s:
             stop = rs.stops[0]
             if rs.edge == stop.location:
                 arrive = rs.t_free_s
                 done = max(arrive, stop.ready_s) + self.params.service_s
-                record = self.records[self._order_index[stop.order_id]]
+                k = self._order_index[stop.order_id]
+                record = self.records[k]
                 if stop.kind == StopKind.PICKUP:
                     record.status = OrderStatus.PICKED_UP
                     record.t_picked_up_s = arrive
@@ -219,6 +272,8 @@ class DispatchSimulator:
                     record.t_delivered_s = arrive
                     rs.delivered += 1
                     self.delivered += 1
+                    delivered.append(k)
+                self._score_legs(rs, (stop.order_id, stop.kind), arrive)
                 rs.onboard += stop.load
                 rs.busy_s += done - arrive
                 rs.t_free_s = done
@@ -227,14 +282,32 @@ class DispatchSimulator:
                 continue
             if not rs.path:
                 rs.path = planning.path(rs.edge, stop.location, rs.t_free_s)
+                rs.left_at[rs.edge] = rs.t_free_s  # the leg (re)starts here, now
             edge = rs.path.pop(0)
-            z = traversal_normals(self.episode_key, rider, edge, rs.t_free_s)
-            tau = self.realised.draw(edge, rs.t_free_s, z)
+            z0, z1, n = self.draws.next(edge, rs.t_free_s)
+            tau = self.realised.draw(edge, rs.t_free_s, (z0, z1))
+            self.traversals.append(Traversal(rider, edge, rs.t_free_s, tau, n))
             rs.busy_s += tau
             rs.t_free_s += tau
             rs.edge = edge
+            rs.left_at[edge] = rs.t_free_s
         if not rs.stops:
             rs.t_free_s = max(rs.t_free_s, t_to_s)  # idle: waiting where it is
+
+    def _score_legs(self, rs: RiderState, stop: StopKey, arrive_s: float) -> None:
+        """The rider reached ``stop``: score the forecasts of legs that end there and were driven as planned."""
+        keep = []
+        for f in rs.forecasts:
+            if f.stop != stop:
+                keep.append(f)
+            elif f.after == rs.last_stop and f.origin in rs.left_at:
+                realised = arrive_s - rs.left_at[f.origin]
+                self.legs.append(LegOutcome(f.t_depart_s - f.t_forecast_s, f.mu_s, f.sigma_s, realised))
+            else:
+                self.legs_broken += 1
+        rs.forecasts = keep
+        rs.last_stop = stop
+        rs.left_at = {}
 
     # --- checks -------------------------------------------------------------------------------
 
