@@ -65,10 +65,11 @@ def test_kpis_and_outcome_by_hand_on_a_three_order_day() -> None:
     assert k["mean_click_to_door_s"] == pytest.approx(150.0)
     assert k["mean_lateness_s"] == pytest.approx(35.0)
     assert k["p95_lateness_s"] == pytest.approx(66.5)  # numpy's linear percentile of [0, 70]
-    # +1 per delivery, −0.1/min × 70 s late, −0.02/min × (80 + 220) s, −2 for the rejection
-    assert k["outcome_return"] == pytest.approx(2 - 0.1 * 70 / 60 - 0.02 * 300 / 60 - 2)
-    assert k["outcome_lateness"] == pytest.approx(-0.1 * 70 / 60)
-    assert k["outcome_share_rejection"] == pytest.approx(2 / (2 + 0.1 * 70 / 60 + 0.1 + 2))
+    # +1 per delivery, B late: refunded (−1) and −0.1/min × 70 s, −0.02/min × (80 + 220) s, −2 for the rejection
+    late = 1 + 0.1 * 70 / 60
+    assert k["outcome_return"] == pytest.approx(2 - late - 0.02 * 300 / 60 - 2)
+    assert k["outcome_lateness"] == pytest.approx(-late)
+    assert k["outcome_share_rejection"] == pytest.approx(2 / (2 + late + 0.1 + 2))
     # quotes 80 and 200 against 80 and 220: both kept within 5 min
     assert k["quote_mae_s"] == pytest.approx(10.0)
     assert k["quote_bias_s"] == pytest.approx(10.0)

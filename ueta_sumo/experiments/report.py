@@ -4,7 +4,7 @@ The **outcome return** (:mod:`ueta_sumo.sim.outcome`) is the primary yardstick a
 comes first everywhere; Algorithm 1's reward (``reward``, from planned quantities)
 is reported next to it as the thesis's column. Paired tests compare methods on the
 same days (and the same common random numbers); their p values are Holm-corrected
-over the distinct comparisons of the run (``*_p_holm``).
+over the distinct comparisons of the run, one family per metric (``*_p_holm``).
 """
 
 from __future__ import annotations
@@ -92,19 +92,22 @@ def holm(p: np.ndarray) -> np.ndarray:
 
 
 def holm_correct(frame: pd.DataFrame) -> pd.DataFrame:
-    """Add ``wilcoxon_p_holm`` and ``ttest_p_holm``, the family being the run's distinct comparisons.
+    """Add ``wilcoxon_p_holm`` and ``ttest_p_holm``: per metric, the family is every distinct comparison of the run.
 
-    An episode shared by two experiments (final's Pareto vs Greedy is also the noise
-    group's noise-free row) is one comparison, not two.
+    An episode pair shared by two experiments (final's Pareto vs Greedy is also the
+    noise group's noise-free row) is one comparison, not two. Families are per metric
+    because each metric answers its own question (the outcome return is the primary one).
     """
     if frame.empty:
         return frame
     ident = ["setting", "scale", "method", "baseline", "metric"]
     distinct = frame.drop_duplicates(ident)
-    for test in ("wilcoxon_p", "ttest_p"):
-        adjusted = distinct[ident].assign(**{f"{test}_holm": holm(distinct[test].to_numpy())})
-        frame = frame.merge(adjusted, on=ident, how="left")
-    return frame
+    parts = []
+    for _, family in distinct.groupby("metric", sort=False):
+        parts.append(
+            family[ident].assign(**{f"{t}_holm": holm(family[t].to_numpy()) for t in ("wilcoxon_p", "ttest_p")})
+        )
+    return frame.merge(pd.concat(parts), on=ident, how="left")
 
 
 def paired_test(d: np.ndarray) -> dict[str, float]:
@@ -165,8 +168,9 @@ def tables_markdown(summary: pd.DataFrame, stats_frame: pd.DataFrame) -> str:
         "random": "Table E. Random baseline",
     }
     lines: list[str] = [
-        "The **outcome return** is the primary yardstick: per delivered order +1 − 0.1/min of realised lateness "
-        "− 0.02/min of click-to-door; −2 per rejected and per undelivered order (``OutcomeConfig``). "
+        "The **outcome return** is the primary yardstick: per delivered order +1 − 0.02/min of click-to-door, "
+        "and if late −1 (refunded) − 0.1/min of lateness; −2 per rejected and per undelivered order "
+        "(``OutcomeConfig``). "
         "Alg. 1 reward is the thesis's reward from planned quantities, reported beside it. "
         "Leg ETA: each leg as planned at assignment against its realised time; promise kept: delivered "
         "≤ quote + 5 min (method-dependent by design).",

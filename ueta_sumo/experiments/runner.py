@@ -40,7 +40,12 @@ class EpisodeKey:
 
 
 def run_episode(world: World, config: EnvConfig, method: str, seed: int) -> dict[str, float]:
-    """One episode of ``method`` on ``world``, scored with both yardsticks (the same for every method).
+    """One episode of ``method`` on ``world``, scored with both yardsticks (the same for every method)."""
+    return play_episode(world, config, method, seed)[1]
+
+
+def play_episode(world: World, config: EnvConfig, method: str, seed: int) -> tuple[DispatchEnv, dict[str, float]]:
+    """:func:`run_episode`, also returning the finished environment (its simulator's records and traversals).
 
     ``seed`` keys the day's common random numbers, so every method evaluated with it
     shares its draws. A policy that ranks candidates with its own kernel β (the
@@ -70,7 +75,7 @@ def run_episode(world: World, config: EnvConfig, method: str, seed: int) -> dict
     kpis = episode_kpis(env.sim, decision_ms, env_step_ms, config.outcome)
     # the step credits and the return computed from the records are the same number, two ways
     assert abs(outcome - kpis["outcome_return"]) < 1e-6 * max(1.0, abs(outcome)), (outcome, kpis["outcome_return"])
-    return {"reward": algorithm1, "steps": float(steps), **kpis}
+    return env, {"reward": algorithm1, "steps": float(steps), **kpis}
 
 
 def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig:

@@ -1,15 +1,19 @@
 """The outcome return: the primary yardstick, computed from what actually happened.
 
-Per delivered order ``+ delivery − lateness_per_min × realised lateness − click_to_door_per_min ×
-realised click-to-door``; per rejected order ``− rejection``; per order still open when
-the episode ends ``− undelivered``. Times enter in minutes. Nothing in it is a
+Per delivered order ``+ delivery − click_to_door_per_min × realised click-to-door``, and
+if it arrived after its deadline also ``− late_order − lateness_per_min × realised
+lateness``; per rejected order ``− rejection``; per order still open when the episode
+ends ``− undelivered``. Times enter in minutes. Nothing in it is a
 prediction — no method's own beliefs can move it — and noise reaches it through the
 realised times.
 
 The weights are fixed once, from the product's point of view, not tuned to any
-method's result: a delivery is worth 1; ten minutes late cost a delivery's worth; a
-25-minute click-to-door costs half a delivery; a rejected or undelivered order costs
-two (the delivery lost, and as much again for the customer turned away). The report
+method's result: a delivery is worth 1; a late delivery is refunded (−1) and each
+minute late costs a tenth more; a 25-minute click-to-door costs half a delivery; a
+rejected or undelivered order costs two (the delivery lost, and as much again for the
+customer turned away). Per-minute lateness alone would carry about 1% of the mass:
+late orders here are mostly a minute or two late, and the refund is what makes
+lateness weigh (about 7% at main). The report
 gives each term's share of the total mass, so a reader sees that lateness and delay
 weigh in.
 
@@ -32,23 +36,21 @@ OUTCOME_TERMS = ("delivery", "lateness", "delay", "rejection", "undelivered")
 @dataclass(frozen=True)
 class OutcomeConfig:
     delivery: float = 1.0
+    late_order: float = 1.0  # a late delivery is refunded
     lateness_per_min: float = 0.1
     click_to_door_per_min: float = 0.02
     rejection: float = 2.0
     undelivered: float = 2.0
 
     def __post_init__(self) -> None:
-        for name in ("delivery", "lateness_per_min", "click_to_door_per_min", "rejection", "undelivered"):
+        for name in ("delivery", "late_order", "lateness_per_min", "click_to_door_per_min", "rejection", "undelivered"):
             if getattr(self, name) < 0:
                 raise ConfigError("<outcome>", name, "a weight >= 0", getattr(self, name))
 
     def delivered_terms(self, click_to_door_s: float, lateness_s: float) -> tuple[float, float, float]:
         """(delivery, lateness, delay) terms of one delivered order (the last two <= 0)."""
-        return (
-            self.delivery,
-            -self.lateness_per_min * max(0.0, lateness_s) / MINUTE_S,
-            -self.click_to_door_per_min * click_to_door_s / MINUTE_S,
-        )
+        late = -(self.late_order + self.lateness_per_min * lateness_s / MINUTE_S) if lateness_s > 0.0 else 0.0
+        return self.delivery, late, -self.click_to_door_per_min * click_to_door_s / MINUTE_S
 
     def delivered(self, click_to_door_s: float, lateness_s: float) -> float:
         return sum(self.delivered_terms(click_to_door_s, lateness_s))
