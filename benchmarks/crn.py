@@ -10,7 +10,8 @@ On day ``--day`` (default 0) of ``--days/<scale>``, planning on days 1000–1007
    share that the earlier key (rider, edge, entry time to 0.1 s) would have paired.
 2. ``--reps`` day keys: the std over keys of Pareto − Greedy paired on the key, against
    unpaired (Pareto of key r − Greedy of key r + 1), for the outcome return, the on-time
-   rate and click-to-door; the ratio of variances is the variance reduction.
+   rate and click-to-door; the ratio of variances is the variance reduction. The same for
+   Greedy under low noise against Greedy without noise (the noise group's comparison).
 
 The last line is JSON.
 """
@@ -20,6 +21,7 @@ from __future__ import annotations
 import argparse
 import sys
 from collections import Counter
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -67,26 +69,33 @@ def main() -> None:
     training = [day_folder(folder, TRAINING_SEED_BASE + k) for k in range(args.train_days)]
     world = load_world(day_folder(folder, args.day), training)
     config = EnvConfig()
-    rows: dict[str, list[dict[str, float]]] = {"greedy": [], "pareto": []}
+    runs = {"greedy": ("greedy", config), "pareto": ("pareto", config),
+            "greedy_low": ("greedy", replace(config, noise="low"))}  # fmt: skip
+    rows: dict[str, list[dict[str, float]]] = {name: [] for name in runs}
     logs: dict[str, list[Traversal]] = {}
     for rep in range(args.reps):
-        for method in rows:
-            env, row = play_episode(world, config, method, seed=rep)
-            rows[method].append(row)
+        for name, (method, cfg) in runs.items():
+            env, row = play_episode(world, cfg, method, seed=rep)
+            rows[name].append(row)
             if rep == 0:
                 assert env.sim is not None
-                logs[method] = env.sim.traversals
+                logs[name] = env.sim.traversals
     result: dict[str, object] = {"scale": args.scale, "day": args.day, "reps": args.reps}
     result.update(pairing(logs["greedy"], logs["pareto"], world.truth.slot_s))
-    for metric in METRICS:
-        g = np.array([r[metric] for r in rows["greedy"]])
-        p = np.array([r[metric] for r in rows["pareto"]])
-        paired, unpaired = p - g, p - np.roll(g, -1)
-        result[f"{metric}_paired_std"] = float(paired.std(ddof=1))
-        result[f"{metric}_unpaired_std"] = float(unpaired.std(ddof=1))
-        result[f"{metric}_variance_ratio"] = float(unpaired.var(ddof=1) / max(paired.var(ddof=1), 1e-12))
-        result[f"{metric}_mean_diff"] = float(paired.mean())
-        result[f"{metric}_corr"] = float(np.corrcoef(g, p)[0, 1])
+    for label, (a, b) in {
+        "pareto_vs_greedy": ("pareto", "greedy"),
+        "low_noise_vs_none": ("greedy_low", "greedy"),
+    }.items():
+        for metric in METRICS:
+            base = np.array([r[metric] for r in rows[b]])
+            other = np.array([r[metric] for r in rows[a]])
+            paired, unpaired = other - base, other - np.roll(base, -1)
+            tag = f"{label}.{metric}"
+            result[f"{tag}.paired_std"] = float(paired.std(ddof=1))
+            result[f"{tag}.unpaired_std"] = float(unpaired.std(ddof=1))
+            result[f"{tag}.variance_ratio"] = float(unpaired.var(ddof=1) / max(paired.var(ddof=1), 1e-12))
+            result[f"{tag}.mean_diff"] = float(paired.mean())
+            result[f"{tag}.corr"] = float(np.corrcoef(base, other)[0, 1])
     emit(result, args.out)
 
 

@@ -10,8 +10,8 @@ import pytest
 from scipy import stats
 
 from ueta_sumo.env.dispatch_env import EnvConfig
-from ueta_sumo.errors import ConfigError
-from ueta_sumo.experiments.evaluate import episode_keys
+from ueta_sumo.errors import ConfigError, UetaError
+from ueta_sumo.experiments.evaluate import check_fingerprint, episode_keys, run_fingerprint
 from ueta_sumo.experiments.report import paired_test, write_report
 from ueta_sumo.experiments.runner import read_episodes, run_episode, run_episodes
 from ueta_sumo.experiments.spec import EXPERIMENTS, parse_scales, select
@@ -91,3 +91,18 @@ def test_every_method_is_scored_with_both_yardsticks(tiny_world: World, method: 
     assert row["outcome_return"] <= row["delivered"] * OutcomeConfig().delivery
     assert row["decision_ms_p50"] > 0 and row["env_step_ms_p50"] >= 0
     assert row["decisions"] == row["steps"]
+
+
+def test_resuming_refuses_episodes_made_with_another_planner(tmp_path: Path) -> None:
+    folder = tmp_path / "episodes"
+    made = run_fingerprint(EnvConfig(), [1000, 1001, 1002], None, tmp_path)
+    check_fingerprint(folder, made)
+    (folder / "final__small__greedy__0.json").write_text("{}")
+    check_fingerprint(folder, made)  # the same run resumes
+    with pytest.raises(UetaError, match="field 'training_seeds'"):
+        check_fingerprint(folder, run_fingerprint(EnvConfig(), [1000], None, tmp_path))
+    with pytest.raises(UetaError, match="field 'env_config'"):
+        check_fingerprint(folder, run_fingerprint(EnvConfig(noise="high"), [1000, 1001, 1002], None, tmp_path))
+    (folder / "fingerprint.json").unlink()
+    with pytest.raises(UetaError, match="without a fingerprint"):
+        check_fingerprint(folder, made)

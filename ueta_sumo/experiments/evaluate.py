@@ -14,12 +14,13 @@ import pandas as pd
 
 from ueta_sumo.config import REPO_ROOT, load_config
 from ueta_sumo.env.dispatch_env import EnvConfig
-from ueta_sumo.errors import ScenarioError
+from ueta_sumo.errors import ScenarioError, UetaError
 from ueta_sumo.experiments.report import write_report
 from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, EpisodeKey, read_episodes, run_episodes
 from ueta_sumo.experiments.spec import Experiment
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.pipeline import day_folder, make_days
+from ueta_sumo.scenario.manifest import file_sha256
 from ueta_sumo.sumo.network import build_network, default_network_path
 
 PACKAGES = ("ueta_sumo", "eclipse-sumo", "libsumo", "numpy", "scipy", "pandas", "numba", "gymnasium")
@@ -55,6 +56,44 @@ def _versions() -> dict[str, str]:
     return out
 
 
+FINGERPRINT = "fingerprint.json"
+
+
+def run_fingerprint(
+    base: EnvConfig, training_seeds: Sequence[int], eta_model: Path | None, days_root: Path
+) -> dict[str, object]:
+    """What an episode's result depends on besides its key: resumed episodes must share it."""
+    return {
+        "env_config": json.loads(json.dumps(asdict(base), default=str)),
+        "training_seeds": list(training_seeds),
+        "days_root": str(days_root.resolve()),
+        "planner": "historical average" if eta_model is None else str(eta_model.resolve()),
+        "eta_model_sha256": None if eta_model is None else file_sha256(eta_model / "ensemble.pt"),
+        "git_revision": _git_revision(),
+    }
+
+
+def check_fingerprint(folder: Path, fingerprint: dict[str, object]) -> None:
+    """Refuse to resume into ``folder`` when its episodes were made otherwise; record the fingerprint."""
+    path = folder / FINGERPRINT
+    if path.exists():
+        try:
+            old = json.loads(path.read_text())
+        except (OSError, json.JSONDecodeError) as exc:
+            raise UetaError(f"{path}: unreadable ({exc}); delete {folder} to start over") from None
+        changed = [k for k in fingerprint if old.get(k) != fingerprint[k]]
+        if changed:
+            k = changed[0]
+            raise UetaError(
+                f"{path}: field '{k}': the episodes there were made with {old.get(k)!r}, this run has "
+                f"{fingerprint[k]!r}; use another --out or delete {folder} to start over"
+            )
+    elif any(folder.glob("*.json")):
+        raise UetaError(f"{folder}: episodes without a {FINGERPRINT}; delete {folder} to start over")
+    folder.mkdir(parents=True, exist_ok=True)
+    write_text_atomic(path, json.dumps(fingerprint, indent=2, sort_keys=True) + "\n")
+
+
 def evaluate(
     experiments: Sequence[Experiment],
     scales: Sequence[str],
@@ -78,6 +117,8 @@ def evaluate(
                 raise ScenarioError(f"{eta_model / name}: --eta-model: expected a folder written by `ueta train-eta`")
     started = dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
     training_seeds = [TRAINING_SEED_BASE + k for k in range(train_days)]
+    # before any day is made: results of another planner or configuration must not be resumed as these
+    check_fingerprint(out / "episodes", run_fingerprint(base, training_seeds, eta_model, days_root))
     days: dict[tuple[str, int], Path] = {}
     training: dict[str, list[Path]] = {}
     for scale in scales:
