@@ -13,7 +13,9 @@ from gymnasium.utils.env_checker import check_env
 from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.params import KernelParams
+from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
+from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.policies.heuristics import RandomPolicy, make_policy
@@ -80,7 +82,7 @@ def test_registered_with_gymnasium_and_masks_reach_sb3_through_the_wrappers(
     env = gym.make("ueta/Dispatch-v0", day=str(simulated_day), training_days=[str(training_day)])
     assert env.unwrapped is not env  # gym.make wraps it (order enforcing, checker)
     obs, info = env.reset(seed=0)
-    assert obs["candidates"].shape == (16, 10)
+    assert obs["candidates"].shape == (16, len(CANDIDATE_FEATURES))
     assert env.action_space.n == 17  # type: ignore[attr-defined]
     assert is_masking_supported(env)
     for _ in range(20):
@@ -258,3 +260,65 @@ def test_a_shorter_horizon_drops_the_later_orders(tiny_world: World) -> None:
     kept = [o for o in tiny_world.orders if o.t_placed_s < tiny_world.horizon_s / 2]
     assert 0 < len(env.sim.world.orders) == len(kept) < len(tiny_world.orders)
     assert episode_kpis(env.sim)["orders"] == len(kept)
+
+
+def test_observation_rows_say_what_the_insertion_does(tiny_world: World) -> None:
+    """``valid`` marks the candidate rows; ``added_lateness_others`` equals a re-simulation of the route."""
+    env = DispatchEnv(tiny_world, EnvConfig(candidate_rule="spread"))
+    env.reset(seed=0)
+    col = {name: k for k, name in enumerate(CANDIDATE_FEATURES)}
+    checked = 0
+    policy = make_policy("greedy", 0)
+    done = False
+    while not done and checked < 30:
+        decision = env.decision()
+        obs = decision.observation
+        assert obs is not None
+        n = min(len(decision.candidates), env.config.top_k)
+        assert obs["candidates"][:n, col["valid"]].tolist() == [1.0] * n
+        assert not obs["candidates"][n:].any()
+        sim = env.sim
+        assert sim is not None
+        for row in range(n):
+            c = decision.candidates.take(np.array([row]))
+            route, order = sim.route(int(c.rider[0])), tiny_world.orders[int(c.order[0])]
+            params = env._kernel
+            before, after_route = (
+                simulate_route(route, sim.paths, params),
+                route.insert(order, int(c.i[0]), int(c.j[0])),
+            )
+            after = simulate_route(after_route, sim.paths, params)
+            others = [
+                late
+                for st, late in zip(after_route.stops, after.lateness_s, strict=True)
+                if st.order_id != order.order_id
+            ]
+            expected = sum(others) - before.total_lateness_s
+            got = obs["candidates"][row, col["added_lateness_others"]] * TIME_SCALE_S
+            assert got == pytest.approx(max(0.0, expected), abs=1e-2)
+            checked += 1
+        _, _, done, _, _ = env.step(policy.act(decision))
+    assert checked >= 10
+
+
+def test_spread_candidates_cover_several_orders_with_their_best_riders(tiny_world: World) -> None:
+    env = DispatchEnv(tiny_world, EnvConfig(candidate_rule="spread", riders_per_order=2))
+    env.reset(seed=0)
+    done, seen_multi = False, False
+    policy = make_policy("random", 0)
+    while not done:
+        chosen = env.decision().candidates
+        everything = env._cache.rows
+        pairs = list(zip(chosen.order.tolist(), chosen.rider.tolist(), strict=True))
+        assert len(set(pairs)) == len(pairs)  # one insertion per (order, rider)
+        assert np.all(np.diff(chosen.delta_cost) >= 0)
+        for o in set(chosen.order.tolist()):
+            mine = everything.take(np.flatnonzero(everything.order == o))
+            best_per_rider = {r: mine.delta_cost[mine.rider == r].min() for r in set(mine.rider.tolist())}
+            expected = sorted(best_per_rider.values())[:2]
+            got = sorted(chosen.delta_cost[chosen.order == o].tolist())
+            if len(chosen) < env.config.top_k:  # nothing cut by K: each order keeps its two best riders
+                np.testing.assert_allclose(got, expected)
+        seen_multi |= len(set(chosen.order.tolist())) > 1
+        _, _, done, _, _ = env.step(policy.act(env.decision()))
+    assert seen_multi

@@ -65,6 +65,29 @@ class Candidates:
         order = np.lexsort((self.j, self.i, self.order, self.rider, self.delta_cost))
         return self.take(order)
 
+    def spread(self, k: int, riders_per_order: int) -> Candidates:
+        """Up to ``k`` candidates spanning several orders: each order's best insertion for each of its
+        ``riders_per_order`` best riders, then best ΔC first (the same total order as :meth:`best`).
+
+        The ΔC top-K mostly holds one order's insertions; this set gives a policy a real choice
+        between orders, riders and holding back.
+        """
+        if len(self) == 0:
+            return self
+        ranked = self.best(0)
+        # best insertion per (order, rider): the first row of each pair in the ΔC order
+        pair = ranked.order * (int(ranked.rider.max()) + 1) + ranked.rider
+        _, first = np.unique(pair, return_index=True)
+        per_pair = ranked.take(np.sort(first))
+        # rank of each rider within its order, in ΔC order
+        order_sorted = np.argsort(per_pair.order, kind="stable")
+        orders = per_pair.order[order_sorted]
+        starts = np.flatnonzero(np.r_[True, orders[1:] != orders[:-1]])
+        rank = np.arange(len(orders)) - np.repeat(starts, np.diff(np.r_[starts, len(orders)]))
+        keep = np.sort(order_sorted[rank < riders_per_order])
+        chosen = per_pair.take(keep)
+        return chosen.take(np.arange(min(k, len(chosen)))) if k else chosen
+
     def by_insertion(self) -> Candidates:
         """The same candidates ordered by (rider, order, i, j): for comparing sets of candidates."""
         return self.take(np.lexsort((self.j, self.i, self.order, self.rider)))

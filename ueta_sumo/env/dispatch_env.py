@@ -30,9 +30,19 @@ import numpy as np
 import numpy.typing as npt
 
 from ueta_sumo.dispatch.candidates import Candidates
+from ueta_sumo.dispatch.domain import Route, StopKind
 from ueta_sumo.dispatch.params import KernelParams
+from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.env.candidate_cache import CandidateCache
-from ueta_sumo.env.observation import CANDIDATE_FEATURES, FEATURE_BOUND, GLOBAL_FEATURES, encode_candidates
+from ueta_sumo.env.observation import (
+    CANDIDATE_FEATURES,
+    FEATURE_BOUND,
+    GLOBAL_FEATURES,
+    NEAR_S,
+    SLACK_CAP_S,
+    ObsContext,
+    encode_candidates,
+)
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.sim.kpis import OPEN
@@ -43,6 +53,7 @@ from ueta_sumo.sim.world import World, load_world
 
 Obs = dict[str, npt.NDArray[np.float32]]
 REWARD_MODES = ("algorithm1", "outcome")
+CANDIDATE_RULES = ("best_cost", "spread")
 
 
 @dataclass(frozen=True)
@@ -50,6 +61,8 @@ class EnvConfig:
     """Everything that shapes an episode besides the world: one frozen group per concern."""
 
     top_k: int = 16
+    candidate_rule: str = "best_cost"  # the K best by ΔC, or "spread": the best riders of several orders
+    riders_per_order: int = 3  # with "spread"
     dispatch_period_s: float = 30.0
     kernel: KernelParams = field(default_factory=KernelParams)
     sim: SimParams = field(default_factory=SimParams)
@@ -73,19 +86,24 @@ class EnvConfig:
         if self.horizon_s < 0:
             raise ConfigError("<env>", "horizon_s", "0 (the world's) or a horizon > 0 s", self.horizon_s)
         noise_delta(self.noise)
+        if self.candidate_rule not in CANDIDATE_RULES:
+            raise ConfigError("<env>", "candidate_rule", f"one of {', '.join(CANDIDATE_RULES)}", self.candidate_rule)
+        if self.riders_per_order < 1:
+            raise ConfigError("<env>", "riders_per_order", "an integer >= 1", self.riders_per_order)
         if self.reward_mode not in REWARD_MODES:
             raise ConfigError("<env>", "reward_mode", f"one of {', '.join(REWARD_MODES)}", self.reward_mode)
 
 
 @dataclass(frozen=True)
 class Decision:
-    """What a heuristic policy sees: the valid candidates, best ΔC first, and the yardstick."""
+    """What a policy sees: the valid candidates (best ΔC first), the yardstick, and the observation."""
 
     candidates: Candidates
     now_s: float
     reward: RewardConfig
     kernel_beta: float
     wait_action: int
+    observation: Obs | None = None  # the encoded state, for learned policies
 
 
 class DispatchEnv(gym.Env[Obs, int]):
@@ -117,6 +135,8 @@ class DispatchEnv(gym.Env[Obs, int]):
         self.candidates_ms = 0.0  # the refresh that produced the current decision's candidates
         self.step_candidates_ms = 0.0  # every refresh during the last step (not the env's own time)
         self._outcome = 0.0  # outcome credit earned since the last step returned
+        self._slack: dict[int, tuple[Route, float]] = {}  # rider -> (route, its tightest slack), cached
+        self._ff_mean = float(np.mean(world.network.free_flow_s))
 
     # --- gymnasium API ------------------------------------------------------------------------
 
@@ -129,6 +149,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._rejected = 0
         self.kernel_ms = []
         self._outcome = 0.0
+        self._slack = {}
         self._to_next_decision()
         return self._obs(), self._info()
 
@@ -171,7 +192,7 @@ class DispatchEnv(gym.Env[Obs, int]):
 
     def decision(self) -> Decision:
         sim = self._require_sim()
-        return Decision(self._top, sim.now, self.config.reward, self._kernel.beta, self.config.top_k)
+        return Decision(self._top, sim.now, self.config.reward, self._kernel.beta, self.config.top_k, self._obs())
 
     # --- internals ----------------------------------------------------------------------------
 
@@ -225,19 +246,61 @@ class DispatchEnv(gym.Env[Obs, int]):
         started = time.perf_counter()
         routes = [sim.route(r) for r in range(len(sim.riders))]
         rows = self._cache.refresh(routes, pending, self._world.orders, sim.paths)
-        best = rows.best(self.config.top_k)
+        if self.config.candidate_rule == "spread":
+            best = rows.spread(self.config.top_k, self.config.riders_per_order)
+        else:
+            best = rows.best(self.config.top_k)
         self.candidates_ms = 1e3 * (time.perf_counter() - started)
         self.step_candidates_ms += self.candidates_ms
         self.kernel_ms.append(self.candidates_ms)
         return best
 
+    def _rider_slack(self) -> npt.NDArray[np.float64]:
+        """Per rider, the tightest planned drop-off (deadline − arrival), recomputed only for changed routes."""
+        sim = self._require_sim()
+        out = np.full(len(sim.riders), SLACK_CAP_S)
+        for r in range(len(sim.riders)):
+            route = sim.route(r)
+            cached = self._slack.get(r)
+            if cached is None or cached[0] != route:
+                plan = simulate_route(route, sim.paths, self._kernel)
+                drops = [sl for sl, st in zip(plan.slack_s, route.stops, strict=True) if st.kind == StopKind.DROPOFF]
+                cached = (route, min(min(drops, default=SLACK_CAP_S), SLACK_CAP_S))
+                self._slack[r] = cached
+            out[r] = cached[1]
+        return out
+
+    def _pending_near(self) -> npt.NDArray[np.float64]:
+        """Per order, how many other pending orders have a pickup within NEAR_S of its pickup."""
+        sim = self._require_sim()
+        out = np.zeros(len(self._world.orders))
+        pending = np.array(sim.pending(), dtype=np.int64)
+        if pending.size > 1:
+            pick = np.array([self._world.orders[k].pickup for k in pending], dtype=np.int64)
+            eta, _ = sim.paths.eta(pick[:, None], pick[None, :], np.full((pick.size, pick.size), sim.now))
+            out[pending] = (eta <= NEAR_S).sum(axis=1) - 1  # minus itself
+        return out
+
     def _obs(self) -> Obs:
         sim = self._require_sim()
         load = np.array([rs.onboard / rs.capacity for rs in sim.riders])
         stops = np.array([len(rs.stops) for rs in sim.riders], dtype=np.float64)
-        cands = encode_candidates(
-            self._top, self.config.top_k, sim.now, load, stops, self._placed, self._deadline, self.config.sim.max_wait_s
+        need_rows = len(self._top) > 0
+        ctx = ObsContext(
+            now_s=sim.now,
+            rider_load=load,
+            route_stops=stops,
+            rider_slack_s=self._rider_slack() if need_rows else np.zeros(len(sim.riders)),
+            placed_s=self._placed,
+            deadline_s=self._deadline,
+            pending_near=self._pending_near() if need_rows else np.zeros(len(self._world.orders)),
+            max_wait_s=self.config.sim.max_wait_s,
+            kernel_beta=self._kernel.beta,
+            late_weight=self._kernel.late_weight,
         )
+        cands = encode_candidates(self._top, self.config.top_k, ctx)
+        tt = sim.paths.tt
+        congestion = float(np.mean(tt.mean_at(np.arange(tt.n_edges), sim.now + 900.0))) / self._ff_mean
         idle = np.mean([not rs.stops for rs in sim.riders])
         g = np.array(
             [
@@ -247,6 +310,7 @@ class DispatchEnv(gym.Env[Obs, int]):
                 stops.mean() / 10.0,
                 min(len(self._top), self.config.top_k) / self.config.top_k,
                 self._rejected / max(1, len(self._world.orders)),
+                congestion,
             ],
             dtype=np.float32,
         )

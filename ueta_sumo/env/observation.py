@@ -1,10 +1,18 @@
-"""Observation encoding: fixed-size arrays of the top-K candidates and global features.
+"""Observation encoding: fixed-size arrays of the K candidates and global features.
 
 Times are divided by ``TIME_SCALE_S`` (10 min) so that features are O(1). Rows past
-the number of valid candidates are zero.
+the number of valid candidates are zero, and the ``valid`` column says which rows
+are candidates (a network that pools over candidates needs it).
+
+Besides the kernel's objective vector, each row carries what a heuristic does not use:
+the rider's slack (its tightest planned drop-off before the insertion), the lateness
+the insertion adds to the rider's *other* orders, the number of pending orders whose
+pickup is within 5 min of this one, and the order's age and slack.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
@@ -13,40 +21,64 @@ from ueta_sumo.dispatch.candidates import Candidates
 
 TIME_SCALE_S = 600.0
 FEATURE_BOUND = 1e4  # features are clipped to ±this (they are O(1); the bound keeps the space finite)
+SLACK_CAP_S = 3600.0  # a rider with no drop-off planned has this much slack
+NEAR_S = 300.0  # "near": within 5 min of planned travel
 CANDIDATE_FEATURES = (
-    "delta_cost", "delta_mu", "delta_sigma", "delta_utility", "eta_to_delivery", "eta_sigma",
-    "rider_load", "route_stops", "order_age", "order_slack",
+    "valid", "delta_cost", "delta_mu", "delta_sigma", "delta_utility", "eta_to_delivery", "eta_sigma",
+    "rider_load", "route_stops", "order_age", "order_slack", "rider_slack", "added_lateness_others",
+    "pending_near_pickup",
 )  # fmt: skip
-GLOBAL_FEATURES = ("time_of_day", "pending", "idle_riders", "mean_route_stops", "candidates", "rejected_so_far")
+GLOBAL_FEATURES = (
+    "time_of_day", "pending", "idle_riders", "mean_route_stops", "candidates", "rejected_so_far",
+    "congestion_next_15min",
+)  # fmt: skip
+
+FloatArray = npt.NDArray[np.float64]
 
 
-def encode_candidates(
-    cands: Candidates,
-    k: int,
-    now_s: float,
-    rider_load: npt.NDArray[np.float64],
-    route_stops: npt.NDArray[np.float64],
-    placed_s: npt.NDArray[np.float64],
-    deadline_s: npt.NDArray[np.float64],
-    max_wait_s: float,
-) -> npt.NDArray[np.float32]:
-    """(K, F) features; ``rider_load`` etc. are per rider / per order of the world, indexed by the candidates."""
+@dataclass(frozen=True)
+class ObsContext:
+    """Per-rider and per-order quantities the candidate rows index into (world indices, seconds)."""
+
+    now_s: float
+    rider_load: FloatArray  # onboard / capacity
+    route_stops: FloatArray
+    rider_slack_s: FloatArray  # min over planned drop-offs of deadline − arrival (SLACK_CAP_S when none)
+    placed_s: FloatArray
+    deadline_s: FloatArray
+    pending_near: FloatArray  # per order: other pending orders with a pickup within NEAR_S
+    max_wait_s: float
+    kernel_beta: float
+    late_weight: float
+
+
+def encode_candidates(cands: Candidates, k: int, ctx: ObsContext) -> npt.NDArray[np.float32]:
+    """(K, F) features of the first ``k`` candidates."""
     out = np.zeros((k, len(CANDIDATE_FEATURES)), dtype=np.float32)
     n = min(len(cands), k)
     if n == 0:
         return out
     c = cands.take(np.arange(n))
+    own_late = np.maximum(0.0, c.eta_mu_s - ctx.deadline_s[c.order])
+    # ΔC = Δμ + β Δσ + Ψ Δlateness, so the lateness the insertion adds is recovered exactly
+    added_late = (
+        (c.delta_cost - c.delta_mu - ctx.kernel_beta * c.delta_sigma) / ctx.late_weight if ctx.late_weight else 0
+    )
     cols = (
+        np.ones(n),
         c.delta_cost / TIME_SCALE_S,
         c.delta_mu / TIME_SCALE_S,
         c.delta_sigma / TIME_SCALE_S,
         c.delta_utility / TIME_SCALE_S,
-        (c.eta_mu_s - now_s) / TIME_SCALE_S,
+        (c.eta_mu_s - ctx.now_s) / TIME_SCALE_S,
         c.eta_sigma_s / TIME_SCALE_S,
-        rider_load[c.rider],
-        route_stops[c.rider] / 10.0,
-        (now_s - placed_s[c.order]) / max(max_wait_s, 1.0),
-        (deadline_s[c.order] - c.eta_mu_s) / TIME_SCALE_S,
+        ctx.rider_load[c.rider],
+        ctx.route_stops[c.rider] / 10.0,
+        (ctx.now_s - ctx.placed_s[c.order]) / max(ctx.max_wait_s, 1.0),
+        (ctx.deadline_s[c.order] - c.eta_mu_s) / TIME_SCALE_S,
+        ctx.rider_slack_s[c.rider] / TIME_SCALE_S,
+        np.maximum(0.0, added_late - own_late) / TIME_SCALE_S,
+        ctx.pending_near[c.order] / 5.0,
     )
     out[:n] = np.clip(np.stack(cols, axis=1), -FEATURE_BOUND, FEATURE_BOUND).astype(np.float32)
     return out

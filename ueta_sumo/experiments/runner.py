@@ -19,7 +19,7 @@ from pathlib import Path
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.experiments.spec import Setting
 from ueta_sumo.fileio import write_text_atomic
-from ueta_sumo.policies.base import kernel_beta_of
+from ueta_sumo.policies.base import env_config_for
 from ueta_sumo.policies.heuristics import make_policy
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.world import World, load_world
@@ -48,13 +48,11 @@ def play_episode(world: World, config: EnvConfig, method: str, seed: int) -> tup
     """:func:`run_episode`, also returning the finished environment (its simulator's records and traversals).
 
     ``seed`` keys the day's common random numbers, so every method evaluated with it
-    shares its draws. A policy that ranks candidates with its own kernel β (the
-    Ablation) gets an environment whose kernel uses it; the yardsticks do not change.
+    shares its draws. A policy with its own candidate generation (the Ablation's kernel
+    β, UETA's candidate rule) gets an environment that uses it; the yardsticks do not change.
     """
     policy = make_policy(method, seed)
-    beta = kernel_beta_of(policy)
-    if beta is not None:
-        config = replace(config, kernel=replace(config.kernel, beta=beta))
+    config = env_config_for(policy, config)
     env = DispatchEnv(world, config)
     env.reset(seed=seed)
     algorithm1, outcome, steps = 0.0, 0.0, 0

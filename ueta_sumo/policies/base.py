@@ -2,19 +2,22 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Protocol
 
 import numpy as np
 import numpy.typing as npt
 
-from ueta_sumo.env.dispatch_env import Decision
+from ueta_sumo.env.dispatch_env import Decision, EnvConfig
 
 
 class Policy(Protocol):
     """Chooses an action index (a candidate, or ``decision.wait_action``) for a decision.
 
-    A policy may also have ``kernel_beta``: the risk weight β its kernel ranks the top-K
-    with (see :func:`kernel_beta_of`); without it the environment's kernel β is used.
+    A policy's candidate generation is part of the method: it may have ``kernel_beta``
+    (the risk weight β its kernel ranks candidates with) and ``candidate_rule`` (see
+    :class:`~ueta_sumo.env.dispatch_env.EnvConfig`); :func:`env_config_for` applies them.
+    The yardsticks never change with them.
     """
 
     name: str
@@ -26,6 +29,18 @@ def kernel_beta_of(policy: Policy) -> float | None:
     """The β a policy's candidates are ranked with, or None for the environment's."""
     beta = getattr(policy, "kernel_beta", None)
     return None if beta is None else float(beta)
+
+
+def env_config_for(policy: Policy, base: EnvConfig) -> EnvConfig:
+    """``base`` with the policy's own candidate generation (kernel β, candidate rule)."""
+    config = base
+    beta = kernel_beta_of(policy)
+    if beta is not None:
+        config = replace(config, kernel=replace(config.kernel, beta=beta))
+    rule = getattr(policy, "candidate_rule", None)
+    if rule is not None:
+        config = replace(config, candidate_rule=str(rule))
+    return config
 
 
 def reward_score(decision: Decision, alpha: float, beta: float, risk_in_cost: bool = True) -> npt.NDArray[np.float64]:
