@@ -13,8 +13,8 @@ from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.errors import ConfigError, UetaError
 from ueta_sumo.experiments.evaluate import check_fingerprint, episode_keys, run_fingerprint
 from ueta_sumo.experiments.report import paired_test, write_report
-from ueta_sumo.experiments.runner import read_episodes, run_episode, run_episodes
-from ueta_sumo.experiments.spec import EXPERIMENTS, parse_scales, select
+from ueta_sumo.experiments.runner import read_episodes, run_episode, run_episodes, setting_world
+from ueta_sumo.experiments.spec import EXPERIMENTS, FINAL, TIGHT, parse_scales, select
 from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.world import World
 
@@ -23,8 +23,8 @@ def test_episodes_are_shared_between_experiments() -> None:
     keys = episode_keys(EXPERIMENTS, ["small"], [0, 1])
     names = {(k.setting.name, k.method, k.seed) for k in keys}
     assert len(names) == len(keys)
-    # final: 4 methods; runtime: 2; noise: 3 noisy settings x 2 (its noise-free runs are final's)
-    assert len(keys) == 2 * (4 + 2 + 3 * 2)
+    # final: 4 methods x (normal, tight fleet); runtime: 2; noise: 3 noisy settings x 2 (noise-free: final's)
+    assert len(keys) == 2 * (2 * 4 + 2 + 3 * 2)
 
 
 def test_selection_errors() -> None:
@@ -106,3 +106,12 @@ def test_resuming_refuses_episodes_made_with_another_planner(tmp_path: Path) -> 
     (folder / "fingerprint.json").unlink()
     with pytest.raises(UetaError, match="without a fingerprint"):
         check_fingerprint(folder, made)
+
+
+@pytest.mark.sumo
+def test_the_tight_fleet_keeps_two_thirds_of_the_riders(tiny_world: World) -> None:
+    tight = setting_world(tiny_world, TIGHT)
+    assert tight.riders == tiny_world.riders[:2]  # ceil(2/3 × 3)
+    assert setting_world(tiny_world, FINAL) is tiny_world
+    row = run_episode(tight, EnvConfig(), "greedy", seed=0)
+    assert row["delivered"] > 0

@@ -69,7 +69,6 @@ def run_fingerprint(
         "days_root": str(days_root.resolve()),
         "planner": "historical average" if eta_model is None else str(eta_model.resolve()),
         "eta_model_sha256": None if eta_model is None else file_sha256(eta_model / "ensemble.pt"),
-        "git_revision": _git_revision(),
     }
 
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import json
+import math
 import multiprocessing
 import time
 from collections.abc import Sequence
@@ -80,6 +81,14 @@ def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig
     return replace(base, noise=setting.noise, horizon_s=world.horizon_s * setting.horizon_fraction)
 
 
+def setting_world(world: World, setting: Setting) -> World:
+    """The world of a setting: with a tight fleet, only the first riders of the day work."""
+    if setting.fleet_fraction >= 1.0:
+        return world
+    n = max(1, math.ceil(setting.fleet_fraction * len(world.riders)))
+    return replace(world, riders=world.riders[:n])
+
+
 def build_world(day: Path, training: Sequence[Path], eta_model: Path | None = None) -> World:
     """The world of ``day``; with ``eta_model`` the dispatcher plans on that learned ETA model."""
     world = load_world(day, training)
@@ -104,6 +113,7 @@ def run_and_store(
 ) -> EpisodeKey:
     """One episode (in a worker process); its result file is written atomically when it finishes."""
     world = _cached_world(day, training, eta_model)
+    world = setting_world(world, key.setting)
     result = run_episode(world, setting_config(base, key.setting, world), key.method, key.seed)
     row = {"setting": key.setting.name, "scale": key.scale, "method": key.method, "seed": key.seed, **result}
     write_text_atomic(out / key.file_name, json.dumps(row, sort_keys=True) + "\n")

@@ -3,7 +3,8 @@
 An *episode* is one (setting, scale, method, seed); experiments share episodes (the
 final setting's Greedy run serves A, D and E), which are computed once.
 
-* ``final`` (A): every method, full horizon, no noise.
+* ``final`` (A): every method, full horizon, no noise; and the ``tight`` fleet — the
+  same days with the first two thirds of the riders — where methods differ most.
 * ``runtime`` (B): a short-horizon consistency evaluation — the first half of the
   day only (orders placed in it, then the usual drain), Greedy and Pareto (UETA when
   trained). It checks that the ordering of methods holds on a shorter, cheaper run;
@@ -28,9 +29,11 @@ class Setting:
     name: str
     noise: str = "none"
     horizon_fraction: float = 1.0
+    fleet_fraction: float = 1.0  # the first ceil(fraction × riders) riders work
 
 
 FINAL = Setting("final")
+TIGHT = Setting("tight", fleet_fraction=2 / 3)
 RUNTIME = Setting("runtime", horizon_fraction=0.5)
 NOISE = (Setting("noise_low", noise="low"), Setting("noise_mid", noise="mid"), Setting("noise_high", noise="high"))
 
@@ -44,7 +47,7 @@ class Experiment:
 
 
 EXPERIMENTS: tuple[Experiment, ...] = (
-    Experiment("final", (FINAL,), ("greedy", "pareto", "random", "ablation"),
+    Experiment("final", (FINAL, TIGHT), ("greedy", "pareto", "random", "ablation"),
                (("pareto", "greedy"), ("random", "greedy"), ("ablation", "pareto"))),
     Experiment("runtime", (RUNTIME,), ("greedy", "pareto"), (("pareto", "greedy"),)),
     Experiment("noise", (FINAL, *NOISE), ("greedy", "pareto"), (("pareto", "greedy"),)),
