@@ -7,6 +7,7 @@ status 2; anything else is a bug and keeps its traceback.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -93,15 +94,17 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from ueta_sumo.experiments.evaluate import evaluate
+    from ueta_sumo.experiments.runner import LearnedModels
     from ueta_sumo.experiments.spec import parse_scales, select
     from ueta_sumo.pipeline import parse_seeds
 
     experiments = select(args.experiment)
     scales, seeds = parse_scales(args.scales), parse_seeds(args.seeds)
     eta_model = getattr(args, "eta_model", None)
+    models = LearnedModels(eta_model=eta_model, rl_model=getattr(args, "rl_model", None))
     if eta_model is not None and len(scales) != 1:
         raise UetaError("ueta evaluate: --eta-model is trained for one scale; give exactly one in --scales")
-    evaluate(experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, eta_model=eta_model)
+    evaluate(experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, models=models)
     print((args.out / "tables.md").read_text())
     print(f"results in {args.out}: episodes.csv, summary.csv, stats.csv, tables.md, plots/, manifest.json")
     return 0
@@ -123,10 +126,23 @@ def cmd_eval_eta(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_train_rl(args: argparse.Namespace) -> int:
+    from ueta_sumo.rl.train import train_rl
+
+    overrides = {} if args.timesteps is None else {"timesteps": args.timesteps}
+    if args.eta_lambda is not None:
+        overrides["eta_lambda"] = args.eta_lambda
+    summary = train_rl(args.scale, args.out, args.days, quick=args.quick, jobs=args.jobs, overrides=overrides)
+    print(json.dumps(summary, indent=2))
+    print(f"model in {args.out}: policy.pt, policy.json, learning_curve.png, tb/ (TensorBoard)")
+    return 0
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     """The main job on one scale: the world, every experiment, the ETA model, and dispatch on it."""
     from ueta_sumo.eta.pipeline import train_eta
     from ueta_sumo.experiments.evaluate import evaluate
+    from ueta_sumo.experiments.runner import LearnedModels
     from ueta_sumo.experiments.spec import select
     from ueta_sumo.pipeline import parse_seeds
 
@@ -142,7 +158,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     print(at[["model", "level", "mae_s", "rmse_s", "nll", "picp90"]].to_string(index=False))
     print("3/3 dispatch planning on the GNN ensemble: experiment A")
     evaluate(select("final"), [args.scale], seeds, root / "eval_gnn", days, args.train_days, args.jobs,
-             eta_model=root / "eta")  # fmt: skip
+             models=LearnedModels(eta_model=root / "eta"))  # fmt: skip
     print((root / "eval_gnn" / "tables.md").read_text())
     print(f"results in {root}: eval/ (HA planner), eta/ (ETA model report), eval_gnn/ (GNN planner)")
     return 0
@@ -190,6 +206,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     p.add_argument("--eta-model", type=Path, help="plan on this trained ETA model (a train-eta folder)")
+    p.add_argument("--rl-model", type=Path, help="add the UETA method with this model (a train-rl folder)")
     p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("train-eta", help="train the GNN ETA ensemble and score it against the baselines")
@@ -206,6 +223,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are (default runs/days)")
     p.add_argument("--jobs", type=int, default=2, help="processes and threads (default 2)")
     p.set_defaults(func=cmd_eval_eta)
+
+    p = sub.add_parser("train-rl", help="train UETA (MaskablePPO, warm-started from Pareto) on training days")
+    p.add_argument("--scale", required=True, help=scale_help)
+    p.add_argument("--out", type=Path, required=True, help="model folder (weights, curves, TensorBoard, checkpoints)")
+    p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are made (default runs/days)")
+    p.add_argument("--quick", action="store_true", help="a small, fast configuration (2 days, 2k steps)")
+    p.add_argument("--timesteps", type=int, help="PPO steps after cloning (default 200000)")
+    p.add_argument("--eta-lambda", type=float, help="weight of the joint ETA head's loss (default 0.1; 0: ablation)")
+    p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel when days are made (default 2)")
+    p.set_defaults(func=cmd_train_rl)
 
     p = sub.add_parser("run", help="the main job for one scale, end to end")
     p.add_argument("--scale", default="small", help=scale_help)

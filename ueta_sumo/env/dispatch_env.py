@@ -19,8 +19,10 @@ from planned quantities, unchanged.
 
 from __future__ import annotations
 
+import functools
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -103,7 +105,12 @@ class Decision:
     reward: RewardConfig
     kernel_beta: float
     wait_action: int
-    observation: Obs | None = None  # the encoded state, for learned policies
+    observe: Callable[[], Obs] | None = None
+
+    @functools.cached_property
+    def observation(self) -> Obs | None:
+        """The encoded state (for learned policies), computed only when asked for."""
+        return None if self.observe is None else self.observe()
 
 
 class DispatchEnv(gym.Env[Obs, int]):
@@ -192,7 +199,7 @@ class DispatchEnv(gym.Env[Obs, int]):
 
     def decision(self) -> Decision:
         sim = self._require_sim()
-        return Decision(self._top, sim.now, self.config.reward, self._kernel.beta, self.config.top_k, self._obs())
+        return Decision(self._top, sim.now, self.config.reward, self._kernel.beta, self.config.top_k, self._obs)
 
     # --- internals ----------------------------------------------------------------------------
 

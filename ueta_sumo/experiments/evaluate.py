@@ -7,7 +7,7 @@ import importlib.metadata
 import json
 import subprocess
 from collections.abc import Sequence
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 
 import pandas as pd
@@ -16,8 +16,8 @@ from ueta_sumo.config import REPO_ROOT, load_config
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.errors import ScenarioError, UetaError
 from ueta_sumo.experiments.report import write_report
-from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, EpisodeKey, read_episodes, run_episodes
-from ueta_sumo.experiments.spec import Experiment
+from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, EpisodeKey, LearnedModels, read_episodes, run_episodes
+from ueta_sumo.experiments.spec import Experiment, with_ueta
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.pipeline import day_folder, make_days
 from ueta_sumo.scenario.manifest import file_sha256
@@ -102,14 +102,25 @@ def evaluate(
     train_days: int = 8,
     jobs: int = 2,
     base: EnvConfig | None = None,
-    eta_model: Path | None = None,
+    models: LearnedModels | None = None,
 ) -> pd.DataFrame:
     """Make the days, run every episode not yet done, and write the results into ``out``.
 
     Evaluated days are the scenario seeds ``seeds``; the planning tables of each scale
-    come from ``train_days`` other days (seeds 1000, 1001, ...).
+    come from ``train_days`` other days (seeds 1000, 1001, ...). With ``models.rl_model``
+    every experiment group gains the ``ueta`` method (its episodes are stored under the
+    model's hash, so another model's results are never taken for these).
     """
     base = base or EnvConfig()
+    models = models or LearnedModels()
+    eta_model, rl_model = models.eta_model, models.rl_model
+    variant = ""
+    if rl_model is not None:
+        from ueta_sumo.rl.model import UetaModel
+
+        UetaModel.load(rl_model)  # a clear error now, not in a worker later
+        variant = file_sha256(rl_model / "policy.pt")[:12]
+        experiments = with_ueta(experiments)
     if eta_model is not None:
         for name in ("ensemble.pt", "ensemble.json"):
             if not (eta_model / name).is_file():
@@ -129,8 +140,8 @@ def evaluate(
         make_days(config, network, [*seeds, *training_seeds], folder, jobs=jobs)
         days.update({(scale, s): day_folder(folder, s) for s in seeds})
         training[scale] = [day_folder(folder, s) for s in training_seeds]
-    keys = episode_keys(experiments, scales, seeds)
-    run_episodes(keys, days, training, base, out / "episodes", jobs=jobs, eta_model=eta_model)
+    keys = [replace(k, variant=variant) if k.method == "ueta" else k for k in episode_keys(experiments, scales, seeds)]
+    run_episodes(keys, days, training, base, out / "episodes", jobs=jobs, models=models)
     summary = write_report(out, read_episodes(out / "episodes", keys), experiments)
     manifest = {
         "started_utc": started,
@@ -142,6 +153,7 @@ def evaluate(
         "days_root": str(days_root),
         "env_config": asdict(base),
         "planner": f"GNN ensemble {eta_model}" if eta_model else "historical average of the training days",
+        "rl_model": None if rl_model is None else {"path": str(rl_model), "sha256_12": variant},
         "episodes": len(keys),
         "versions": _versions(),
         "git_revision": _git_revision(),

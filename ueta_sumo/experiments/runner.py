@@ -30,29 +30,45 @@ TRAINING_SEED_BASE = 1000  # training days are seeds 1000, 1001, ... — never a
 
 @dataclass(frozen=True)
 class EpisodeKey:
+    """One episode; ``variant`` tells apart results of different trained models of one method."""
+
     setting: Setting
     scale: str
     method: str
     seed: int
+    variant: str = ""
 
     @property
     def file_name(self) -> str:
-        return f"{self.setting.name}__{self.scale}__{self.method}__{self.seed}.json"
+        method = f"{self.method}-{self.variant}" if self.variant else self.method
+        return f"{self.setting.name}__{self.scale}__{method}__{self.seed}.json"
 
 
-def run_episode(world: World, config: EnvConfig, method: str, seed: int) -> dict[str, float]:
+@dataclass(frozen=True)
+class LearnedModels:
+    """Trained parts an evaluation may use: the ETA model the dispatcher plans on, UETA's policy."""
+
+    eta_model: Path | None = None
+    rl_model: Path | None = None
+
+
+def run_episode(
+    world: World, config: EnvConfig, method: str, seed: int, rl_model: Path | None = None
+) -> dict[str, float]:
     """One episode of ``method`` on ``world``, scored with both yardsticks (the same for every method)."""
-    return play_episode(world, config, method, seed)[1]
+    return play_episode(world, config, method, seed, rl_model)[1]
 
 
-def play_episode(world: World, config: EnvConfig, method: str, seed: int) -> tuple[DispatchEnv, dict[str, float]]:
+def play_episode(
+    world: World, config: EnvConfig, method: str, seed: int, rl_model: Path | None = None
+) -> tuple[DispatchEnv, dict[str, float]]:
     """:func:`run_episode`, also returning the finished environment (its simulator's records and traversals).
 
     ``seed`` keys the day's common random numbers, so every method evaluated with it
     shares its draws. A policy with its own candidate generation (the Ablation's kernel
     β, UETA's candidate rule) gets an environment that uses it; the yardsticks do not change.
     """
-    policy = make_policy(method, seed)
+    policy = make_policy(method, seed, rl_model)
     config = env_config_for(policy, config)
     env = DispatchEnv(world, config)
     env.reset(seed=seed)
@@ -74,7 +90,8 @@ def play_episode(world: World, config: EnvConfig, method: str, seed: int) -> tup
     kpis = episode_kpis(env.sim, decision_ms, env_step_ms, config.outcome)
     # the step credits and the return computed from the records are the same number, two ways
     assert abs(outcome - kpis["outcome_return"]) < 1e-6 * max(1.0, abs(outcome)), (outcome, kpis["outcome_return"])
-    return env, {"reward": algorithm1, "steps": float(steps), **kpis}
+    fallbacks = float(getattr(policy, "fallbacks", 0))
+    return env, {"reward": algorithm1, "steps": float(steps), "fallbacks": fallbacks, **kpis}
 
 
 def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig:
@@ -109,12 +126,12 @@ def _cached_world(day: Path, training: tuple[Path, ...], eta_model: Path | None)
 
 
 def run_and_store(
-    day: Path, training: tuple[Path, ...], key: EpisodeKey, base: EnvConfig, out: Path, eta_model: Path | None = None
+    day: Path, training: tuple[Path, ...], key: EpisodeKey, base: EnvConfig, out: Path, models: LearnedModels
 ) -> EpisodeKey:
     """One episode (in a worker process); its result file is written atomically when it finishes."""
-    world = _cached_world(day, training, eta_model)
+    world = _cached_world(day, training, models.eta_model)
     world = setting_world(world, key.setting)
-    result = run_episode(world, setting_config(base, key.setting, world), key.method, key.seed)
+    result = run_episode(world, setting_config(base, key.setting, world), key.method, key.seed, models.rl_model)
     row = {"setting": key.setting.name, "scale": key.scale, "method": key.method, "seed": key.seed, **result}
     write_text_atomic(out / key.file_name, json.dumps(row, sort_keys=True) + "\n")
     return key
@@ -128,18 +145,19 @@ def run_episodes(
     out: Path,
     jobs: int = 2,
     show_progress: bool = True,
-    eta_model: Path | None = None,
+    models: LearnedModels | None = None,
 ) -> None:
     """Run the episodes that have no result file in ``out`` yet, ``jobs`` at a time, world by world."""
     from tqdm import tqdm
 
+    models = models or LearnedModels()
     out.mkdir(parents=True, exist_ok=True)
     todo = sorted((k for k in keys if not (out / k.file_name).exists()), key=lambda k: (k.scale, k.seed))
     bar = tqdm(total=len(keys), initial=len(keys) - len(todo), desc="episodes", unit="ep", disable=not show_progress)
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=context) as pool:
         futures = [
-            pool.submit(run_and_store, days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, eta_model)
+            pool.submit(run_and_store, days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, models)
             for k in todo
         ]
         for future in as_completed(futures):

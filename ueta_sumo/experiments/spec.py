@@ -17,6 +17,7 @@ final setting's Greedy run serves A, D and E), which are computed once.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ueta_sumo.errors import ConfigError
@@ -54,6 +55,19 @@ EXPERIMENTS: tuple[Experiment, ...] = (
     Experiment("ablation", (FINAL,), ("pareto", "ablation"), (("ablation", "pareto"),)),
     Experiment("random", (FINAL,), ("greedy", "random"), (("random", "greedy"),)),
 )  # fmt: skip
+
+
+def with_ueta(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:
+    """Every group with the learned dispatcher added, tested against Pareto (and Greedy in the final group)."""
+    out = []
+    for exp in experiments:
+        tests = [("ueta", "pareto")] + ([("ueta", "greedy")] if exp.name == "final" else [])
+        methods = exp.methods if "ueta" in exp.methods else (*exp.methods, "ueta")
+        if "pareto" not in methods:
+            methods = (*methods, "pareto")
+        comparisons = exp.comparisons + tuple(t for t in tests if t not in exp.comparisons)
+        out.append(Experiment(exp.name, exp.settings, methods, comparisons))
+    return tuple(out)
 
 
 def select(names: str) -> tuple[Experiment, ...]:

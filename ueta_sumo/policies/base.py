@@ -15,8 +15,9 @@ class Policy(Protocol):
     """Chooses an action index (a candidate, or ``decision.wait_action``) for a decision.
 
     A policy's candidate generation is part of the method: it may have ``kernel_beta``
-    (the risk weight β its kernel ranks candidates with) and ``candidate_rule`` (see
-    :class:`~ueta_sumo.env.dispatch_env.EnvConfig`); :func:`env_config_for` applies them.
+    (the risk weight β its kernel ranks candidates with), ``candidate_rule``,
+    ``riders_per_order`` and ``top_k`` (see :class:`~ueta_sumo.env.dispatch_env.EnvConfig`);
+    :func:`env_config_for` applies them.
     The yardsticks never change with them.
     """
 
@@ -37,9 +38,10 @@ def env_config_for(policy: Policy, base: EnvConfig) -> EnvConfig:
     beta = kernel_beta_of(policy)
     if beta is not None:
         config = replace(config, kernel=replace(config.kernel, beta=beta))
-    rule = getattr(policy, "candidate_rule", None)
-    if rule is not None:
-        config = replace(config, candidate_rule=str(rule))
+    for name in ("candidate_rule", "riders_per_order", "top_k"):  # a learned policy's training settings
+        value = getattr(policy, name, None)
+        if value is not None:
+            config = replace(config, **{name: value})
     return config
 
 

@@ -15,6 +15,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -123,8 +124,8 @@ class Fallback:
 METHODS = ("greedy", "pareto", "ueta", "random", "ablation")
 
 
-def make_policy(name: str, seed: int) -> Policy:
-    """A policy by its method name (the CLI boundary); ``ueta`` needs a trained PPO model."""
+def make_policy(name: str, seed: int, rl_model: Path | None = None) -> Policy:
+    """A policy by its method name (the CLI boundary); ``ueta`` needs a trained model (``rl_model``)."""
     from ueta_sumo.errors import ConfigError
 
     if name == "greedy":
@@ -138,5 +139,12 @@ def make_policy(name: str, seed: int) -> Policy:
     if name == "eta_greedy":
         return EtaGreedy()
     if name == "ueta":
-        raise ConfigError("--methods", "ueta", "a trained MaskablePPO model (the RL issue); not available yet", name)
+        if rl_model is None:
+            raise ConfigError("--rl-model", "rl_model", "a folder written by `ueta train-rl` for method 'ueta'")
+        from ueta_sumo.rl import require_rl
+
+        require_rl()
+        from ueta_sumo.policies.ueta import UetaPolicy  # torch only when UETA is asked for
+
+        return UetaPolicy.from_folder(rl_model)
     raise ConfigError("--methods", "method", f"one of {', '.join(METHODS)}", name)

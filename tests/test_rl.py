@@ -1,0 +1,112 @@
+"""UETA: the candidate-scoring network, its checkpoints, cloning Pareto and the training environment."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("sb3_contrib", reason="the rl extra is not installed")
+
+import torch
+from gymnasium.utils.env_checker import check_env
+
+from ueta_sumo.env.dispatch_env import EnvConfig
+from ueta_sumo.env.observation import CANDIDATE_FEATURES, GLOBAL_FEATURES
+from ueta_sumo.errors import UetaError
+from ueta_sumo.policies.heuristics import make_policy
+from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, save_model
+from ueta_sumo.rl.train import agreement, clone, collect_demos
+from ueta_sumo.rl.training_env import DayPoolEnv
+from ueta_sumo.sim.world import World
+
+K = 16
+F, G = len(CANDIDATE_FEATURES), len(GLOBAL_FEATURES)
+
+
+def meta(top_k: int = K) -> ModelMeta:
+    return ModelMeta(top_k, "spread", 3, 32, (0.0,) * G, (1.0,) * G, {})
+
+
+def random_obs(rng: np.random.Generator, n_valid: int) -> dict[str, np.ndarray]:
+    cands = np.zeros((K, F), dtype=np.float32)
+    cands[:n_valid, 0] = 1.0
+    cands[:n_valid, 1:] = rng.normal(size=(n_valid, F - 1))
+    return {"candidates": cands, "global": rng.normal(size=G).astype(np.float32)}
+
+
+def test_masked_candidates_are_never_chosen_and_get_zero_probability() -> None:
+    rng = np.random.default_rng(0)
+    model = UetaModel(make_policy_net(K, 32), meta())
+    for _ in range(50):
+        n = int(rng.integers(0, K + 1))
+        obs = random_obs(rng, n)
+        mask = np.zeros(K + 1, dtype=bool)
+        mask[: int(rng.integers(0, n + 1))] = True
+        mask[-1] = True
+        assert mask[model.act(obs, mask)]
+        batch = {"candidates": torch.as_tensor(obs["candidates"][None]), "global": torch.as_tensor(obs["global"][None])}
+        probs = model.policy.get_distribution(batch, action_masks=mask[None]).distribution.probs[0].detach().numpy()
+        assert probs.shape == (K + 1,)
+        assert np.all(probs[~mask] == 0.0) and probs.sum() == pytest.approx(1.0, abs=1e-5)
+
+
+def test_scores_are_permutation_equivariant_in_the_candidates() -> None:
+    rng = np.random.default_rng(1)
+    model = UetaModel(make_policy_net(K, 32), meta())
+    obs = random_obs(rng, 9)
+    perm = np.r_[rng.permutation(9), np.arange(9, K)]
+    shuffled = {"candidates": obs["candidates"][perm], "global": obs["global"]}
+    a, b = model.logits(obs), model.logits(shuffled)
+    np.testing.assert_allclose(b[:K], a[:K][perm], rtol=1e-5, atol=1e-6)
+    assert b[K] == pytest.approx(a[K], abs=1e-6)  # wait reads the pooled context only
+
+
+def test_a_saved_model_loads_with_weights_only_and_a_corrupt_one_is_a_clear_error(tmp_path: Path) -> None:
+    rng = np.random.default_rng(2)
+    model = UetaModel(make_policy_net(K, 32), meta())
+    save_model(tmp_path, model.policy, meta())
+    loaded = UetaModel.load(tmp_path)
+    obs = random_obs(rng, 5)
+    np.testing.assert_allclose(loaded.logits(obs), model.logits(obs))
+    (tmp_path / "policy.pt").write_bytes(b"not a checkpoint")
+    with pytest.raises(UetaError, match=r"policy\.pt: corrupt"):
+        UetaModel.load(tmp_path)
+    with pytest.raises(UetaError, match="expected a folder written by `ueta train-rl`"):
+        UetaModel.load(tmp_path / "missing")
+    with pytest.raises(UetaError, match="expected 16 candidates"):
+        loaded.logits({"candidates": np.zeros((8, F), np.float32), "global": np.zeros(G, np.float32)})
+
+
+@pytest.mark.sumo
+def test_the_training_env_draws_days_and_labels_deliveries(simulated_day: Path, training_day: Path) -> None:
+    config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
+    env = DayPoolEnv([simulated_day], [training_day], config)
+    check_env(env, skip_render_check=True)
+    env.reset(seed=0)
+    policy = make_policy("greedy", 0)
+    labels, done = [], False
+    while not done:
+        _, _, done, _, info = env.step(policy.act(env.decision()))
+        labels += info["eta_labels"]
+    delivered = env.env.sim.delivered  # type: ignore[union-attr]
+    assert delivered > 0 and len(labels) == delivered
+    assert all(target > 0 and 0 <= action < K for _, action, target in labels)
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_cloning_agrees_with_pareto_on_a_held_out_day(tiny_world: World) -> None:
+    """Cloned on Pareto's play of the tiny day under several random-number keys, tested on keys never seen."""
+    config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
+    train = collect_demos([tiny_world] * 6, config, gamma=0.999)  # keys 0-5 (collect_demos seeds by position)
+    test = collect_demos([tiny_world] * 12, config, gamma=0.999)
+    held_out = test.day >= 6  # keys 6 to 11
+    torch.manual_seed(0)
+    policy = make_policy_net(K, 64)
+    m = ModelMeta(K, "spread", 3, 64, tuple(train.globals_.mean(0)), tuple(train.globals_.var(0) + 1e-6), {})
+    clone(policy, train, np.ones(len(train.day), bool), m, return_scale=10.0, epochs=60, lr=1e-3, seed=0)
+    share = agreement(UetaModel(policy, m), test, held_out)
+    assert int(held_out.sum()) >= 40
+    assert share >= 0.9, share

@@ -1,0 +1,118 @@
+"""A trained UETA model on disk: the network's weights, its observation normalisation, and acting with it.
+
+``policy.pt`` holds only tensors (loaded with ``weights_only=True``); ``policy.json``
+holds the shapes, the environment settings the model was trained with and the
+running mean and variance of the global features.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import numpy.typing as npt
+import torch
+
+from ueta_sumo.env.observation import CANDIDATE_FEATURES, FEATURE_BOUND, GLOBAL_FEATURES
+from ueta_sumo.errors import UetaError
+from ueta_sumo.rl.network import CandidatePolicy
+
+WEIGHTS, META = "policy.pt", "policy.json"
+CLIP_OBS = 10.0
+
+
+@dataclass(frozen=True)
+class ModelMeta:
+    top_k: int
+    candidate_rule: str
+    riders_per_order: int
+    hidden: int
+    global_mean: tuple[float, ...]
+    global_var: tuple[float, ...]
+    extra: dict[str, Any]
+
+
+def spaces(top_k: int) -> tuple[gym.spaces.Dict, gym.spaces.Discrete]:
+    obs = gym.spaces.Dict(
+        {
+            "candidates": gym.spaces.Box(-FEATURE_BOUND, FEATURE_BOUND, (top_k, len(CANDIDATE_FEATURES)), np.float32),
+            "global": gym.spaces.Box(-FEATURE_BOUND, FEATURE_BOUND, (len(GLOBAL_FEATURES),), np.float32),
+        }
+    )
+    return obs, gym.spaces.Discrete(top_k + 1)
+
+
+def make_policy_net(top_k: int, hidden: int, lr: float = 3e-4) -> CandidatePolicy:
+    obs, act = spaces(top_k)
+    return CandidatePolicy(obs, act, lambda _: lr, hidden=hidden)
+
+
+def normalise_global(glob: npt.NDArray[np.float32], meta: ModelMeta) -> npt.NDArray[np.float32]:
+    mean, var = np.asarray(meta.global_mean), np.asarray(meta.global_var)
+    out: npt.NDArray[np.float32] = np.clip((glob - mean) / np.sqrt(var + 1e-8), -CLIP_OBS, CLIP_OBS).astype(np.float32)
+    return out
+
+
+def save_model(folder: Path, policy: CandidatePolicy, meta: ModelMeta) -> None:
+    from ueta_sumo.fileio import atomic_path, write_text_atomic
+
+    folder.mkdir(parents=True, exist_ok=True)
+    with atomic_path(folder / WEIGHTS) as tmp:
+        torch.save({k: v.detach().cpu() for k, v in policy.state_dict().items()}, tmp)
+    write_text_atomic(folder / META, json.dumps(asdict(meta), indent=2, default=str) + "\n")
+
+
+class UetaModel:
+    """A loaded model: ``act(observation, mask)`` is the masked argmax of its logits."""
+
+    def __init__(self, policy: CandidatePolicy, meta: ModelMeta) -> None:
+        self.policy = policy.eval()
+        self.meta = meta
+
+    @classmethod
+    def load(cls, folder: Path) -> UetaModel:
+        """Raises UetaError (one line, naming the file) for a missing, corrupt or mismatched model."""
+        meta_path, weights_path = folder / META, folder / WEIGHTS
+        for path in (meta_path, weights_path):
+            if not path.is_file():
+                raise UetaError(f"{path}: --rl-model: expected a folder written by `ueta train-rl`")
+        try:
+            meta = ModelMeta(**json.loads(meta_path.read_text()))
+        except (json.JSONDecodeError, TypeError) as exc:
+            raise UetaError(f"{meta_path}: not a UETA model description ({exc})") from None
+        torch.set_num_threads(1)  # one decision at a time: threads only add overhead
+        try:
+            state = torch.load(weights_path, map_location="cpu", weights_only=True)
+            policy = make_policy_net(meta.top_k, meta.hidden)
+            policy.load_state_dict(state)
+        except Exception as exc:  # torch raises many kinds for a damaged or foreign file
+            raise UetaError(f"{weights_path}: corrupt or not this model's weights ({type(exc).__name__})") from None
+        return cls(policy, meta)
+
+    def logits(self, obs: dict[str, npt.NDArray[np.float32]]) -> npt.NDArray[np.float64]:
+        if obs["candidates"].shape != (self.meta.top_k, len(CANDIDATE_FEATURES)):
+            raise UetaError(
+                f"UETA model: field 'observation': expected {self.meta.top_k} candidates of "
+                f"{len(CANDIDATE_FEATURES)} features, got {obs['candidates'].shape}"
+            )
+        batch = {
+            "candidates": torch.as_tensor(obs["candidates"][None]),
+            "global": torch.as_tensor(normalise_global(obs["global"], self.meta)[None]),
+        }
+        with torch.no_grad():
+            features = self.policy.extract_features(batch, self.policy.features_extractor)
+            logits = self.policy.mlp_extractor.forward_actor(features)  # type: ignore[arg-type]
+        out: npt.NDArray[np.float64] = logits[0].double().numpy()
+        return out
+
+    def act(self, obs: dict[str, npt.NDArray[np.float32]], mask: npt.NDArray[np.bool_]) -> int | None:
+        """The best valid action, or None when the model cannot act (non-finite scores)."""
+        scores = self.logits(obs)
+        if not np.all(np.isfinite(scores[mask])):
+            return None
+        return int(np.argmax(np.where(mask, scores, -math.inf)))

@@ -1,0 +1,120 @@
+"""The candidate-scoring policy: one shared network scores every candidate, ``wait`` has its own logit.
+
+Built into sb3-contrib's :class:`MaskableActorCriticPolicy` through its two seams, not a fork:
+
+* :class:`CandidateEncoder` (the features extractor) embeds every candidate row with one
+  shared MLP and pools the valid rows (masked mean) with the global features into a
+  context vector: permutation-equivariant in the candidates.
+* :class:`CandidateHeads` (the ``mlp_extractor``) gives the actor K + 1 logits — each
+  candidate scored from its embedding and the context, ``wait`` from the context — and
+  the critic the context. The policy's ``action_net`` is the identity, so the logits
+  reach the masked categorical unchanged (masked candidates get zero probability).
+* The joint ETA head of Algorithm 2 (lines 10–15) reads the same embedding and context
+  and predicts (Ê, log Σ̂) of a candidate's delivery time, in units of 10 minutes from now.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import torch
+from sb3_contrib.common.maskable.policies import MaskableActorCriticPolicy
+from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
+from torch import nn
+
+
+def _mlp(n_in: int, hidden: int, n_out: int) -> nn.Sequential:
+    return nn.Sequential(
+        nn.Linear(n_in, hidden), nn.Tanh(), nn.Linear(hidden, hidden), nn.Tanh(), nn.Linear(hidden, n_out)
+    )
+
+
+class CandidateEncoder(BaseFeaturesExtractor):
+    """(B, K, F) candidates and (B, G) globals → concatenated (B, K·H) embeddings and (B, H) context."""
+
+    def __init__(self, observation_space: gym.spaces.Dict, hidden: int = 64) -> None:
+        k, f = observation_space["candidates"].shape  # type: ignore[misc,index]
+        g = observation_space["global"].shape[0]  # type: ignore[index]
+        super().__init__(observation_space, features_dim=(k + 1) * hidden)
+        self.k, self.hidden = int(k), hidden
+        self.embed = _mlp(int(f), hidden, hidden)
+        self.context = _mlp(hidden + int(g), hidden, hidden)
+
+    def forward(self, obs: dict[str, torch.Tensor]) -> torch.Tensor:  # type: ignore[override]
+        cands, glob = obs["candidates"], obs["global"]
+        valid = cands[..., :1]  # the "valid" column (see ueta_sumo.env.observation)
+        h = self.embed(cands) * valid
+        pooled = h.sum(dim=1) / valid.sum(dim=1).clamp(min=1.0)
+        c = self.context(torch.cat([pooled, glob], dim=1))
+        return torch.cat([h.flatten(1), c], dim=1)
+
+
+def split_features(features: torch.Tensor, k: int, hidden: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """The encoder's output back into (B, K, H) embeddings and (B, H) context."""
+    return features[:, : k * hidden].reshape(-1, k, hidden), features[:, k * hidden :]
+
+
+class CandidateHeads(nn.Module):
+    """The actor's K + 1 logits, the critic's latent, and the ETA head, from the encoder's output."""
+
+    def __init__(self, k: int, hidden: int) -> None:
+        super().__init__()
+        self.k, self.hidden = k, hidden
+        self.latent_dim_pi = k + 1
+        self.latent_dim_vf = hidden
+        self.score = _mlp(2 * hidden, hidden, 1)
+        self.wait = _mlp(hidden, hidden, 1)
+        self.critic = nn.Sequential(nn.Linear(hidden, hidden), nn.Tanh())
+        self.eta = _mlp(2 * hidden, hidden, 2)
+
+    def _pairs(self, features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        h, c = split_features(features, self.k, self.hidden)
+        return torch.cat([h, c[:, None, :].expand(-1, self.k, -1)], dim=2), c
+
+    def forward_actor(self, features: torch.Tensor) -> torch.Tensor:
+        pairs, c = self._pairs(features)
+        logits: torch.Tensor = torch.cat([self.score(pairs).squeeze(-1), self.wait(c)], dim=1)
+        return logits
+
+    def forward_critic(self, features: torch.Tensor) -> torch.Tensor:
+        latent: torch.Tensor = self.critic(split_features(features, self.k, self.hidden)[1])
+        return latent
+
+    def forward(self, features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return self.forward_actor(features), self.forward_critic(features)
+
+    def forward_eta(self, features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(B, K) mean and log-std of each candidate's delivery time, in 10-minute units from now."""
+        out = self.eta(self._pairs(features)[0])
+        return out[..., 0], out[..., 1].clamp(-5.0, 3.0)
+
+
+class CandidatePolicy(MaskableActorCriticPolicy):
+    """MaskablePPO's actor-critic with the candidate-scoring encoder and heads."""
+
+    def __init__(self, *args: Any, hidden: int = 64, **kwargs: Any) -> None:
+        self._hidden = hidden
+        kwargs.setdefault("features_extractor_class", CandidateEncoder)
+        kwargs.setdefault("features_extractor_kwargs", {"hidden": hidden})
+        kwargs.setdefault("ortho_init", False)  # the heads' own init; sb3's gains assume flat MLPs
+        super().__init__(*args, **kwargs)
+
+    def _build_mlp_extractor(self) -> None:
+        k = int(self.observation_space["candidates"].shape[0])  # type: ignore[index]
+        self.mlp_extractor = CandidateHeads(k, self._hidden)  # type: ignore[assignment]
+
+    def _build(self, lr_schedule: Any) -> None:
+        super()._build(lr_schedule)
+        self.action_net = nn.Identity()  # the heads already produce one logit per action
+        self.optimizer = self.optimizer_class(self.parameters(), lr=lr_schedule(1), **self.optimizer_kwargs)  # type: ignore[call-arg]
+
+    def _get_constructor_parameters(self) -> dict[str, Any]:
+        data = super()._get_constructor_parameters()
+        data["hidden"] = self._hidden
+        return data
+
+    def eta(self, obs: dict[str, torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor]:
+        """The joint ETA head on an observation batch: (B, K) μ and log σ."""
+        features = self.extract_features(obs, self.features_extractor)
+        return self.mlp_extractor.forward_eta(features)  # type: ignore[operator,no-any-return]

@@ -1,0 +1,424 @@
+"""Training UETA: behaviour cloning of Pareto, then MaskablePPO on the outcome reward.
+
+``ueta train-rl --scale S --out DIR [--quick]``:
+
+1. **Days.** Training days are seeds 2000… (never the planning days 1000–1007 behind
+   the planner's tables, never the evaluated days 0–9), validation days 2100….
+2. **Warm start.** Pareto (on the same *spread* candidates) plays every training day;
+   the actor is cloned from its choices (cross-entropy) and the critic fitted to the
+   discounted outcome returns (in the units of the reward normalisation that PPO then
+   uses). The agreement with Pareto on a held-out day is reported.
+3. **PPO.** sb3-contrib's MaskablePPO over ``n_envs`` processes (SubprocVecEnv, seeded),
+   a small learning rate and a target KL, rewards and the global features normalised
+   (VecNormalize; candidate rows are O(1) by construction and keep their ``valid``
+   column), TensorBoard logs, checkpoints every evaluation, a progress bar. An
+   interrupted run resumes from its last checkpoint.
+4. **The joint ETA head** (Algorithm 2, lines 10–15): after each rollout, ``eta_steps``
+   gradient steps of ``λ_η × NLL`` on the delivery times of the orders the policy
+   chose (labels arrive when the order is delivered), through the shared encoder. The
+   PPO and ETA losses are minimised in alternation, not summed in one step (that would
+   need a fork of sb3's training loop). ``--eta-lambda 0`` is the ablation.
+5. **Learning curve.** Every evaluation, the greedy policy plays the validation days;
+   its outcome return is plotted against Pareto's on the same days.
+
+Steps have different durations (assignments take no time, a ``wait`` 30 s); we do not
+discount by elapsed time: the yardstick is the undiscounted episode return, and γ per
+step close to 1 (0.999) keeps the credit of a delivery, a few hundred steps after its
+assignment, nearly whole.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, replace
+from functools import partial
+from pathlib import Path
+from typing import Any, cast
+
+import numpy as np
+import torch
+
+from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
+from ueta_sumo.experiments.runner import TRAINING_SEED_BASE
+from ueta_sumo.policies.heuristics import Pareto
+from ueta_sumo.rl.model import ModelMeta, UetaModel, normalise_global, save_model
+from ueta_sumo.rl.network import CandidatePolicy
+from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
+from ueta_sumo.sim.kpis import episode_kpis
+from ueta_sumo.sim.world import World, load_world
+
+RL_TRAIN_SEED_BASE = 2000
+RL_VAL_SEED_BASE = 2100
+
+
+@dataclass(frozen=True)
+class RLConfig:
+    """Everything a UETA training run depends on (written to ``rl_config.json``)."""
+
+    train_days: int = 12
+    val_days: int = 2
+    planning_days: int = 8
+    timesteps: int = 200_000
+    n_envs: int = 2
+    top_k: int = 16
+    riders_per_order: int = 3
+    hidden: int = 64
+    bc_epochs: int = 30
+    bc_lr: float = 1e-3
+    learning_rate: float = 3e-5
+    target_kl: float = 0.02
+    clip_range: float = 0.1
+    n_steps: int = 1024
+    batch_size: int = 256
+    n_epochs: int = 4
+    gamma: float = 0.999
+    gae_lambda: float = 0.95
+    ent_coef: float = 0.001
+    eta_lambda: float = 0.1
+    eta_steps: int = 20
+    eval_every: int = 20_000
+    seed: int = 0
+
+    @classmethod
+    def quick(cls) -> RLConfig:
+        return cls(train_days=2, val_days=1, timesteps=2_048, bc_epochs=5, n_steps=512, eval_every=1_024)
+
+    def env_config(self) -> EnvConfig:
+        return EnvConfig(
+            top_k=self.top_k, candidate_rule="spread", riders_per_order=self.riders_per_order, reward_mode="outcome"
+        )
+
+
+@dataclass
+class Demos:
+    """Pareto's play: observations, masks, actions, and discounted outcome returns."""
+
+    candidates: np.ndarray
+    globals_: np.ndarray
+    masks: np.ndarray
+    actions: np.ndarray
+    returns: np.ndarray
+    running_returns: np.ndarray  # VecNormalize's running discounted return, to seed its scale
+    day: np.ndarray
+
+
+def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float) -> Demos:
+    """One Pareto episode per world, recorded step by step."""
+    rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day")}
+    teacher = Pareto()
+    for d, world in enumerate(worlds):
+        env = DispatchEnv(world, config)
+        obs, _ = env.reset(seed=d)
+        done = False
+        while not done:
+            decision = env.decision()
+            action = teacher.act(decision)
+            rows["c"].append(obs["candidates"])
+            rows["g"].append(obs["global"])
+            rows["m"].append(env.action_masks())
+            rows["a"].append(action)
+            obs, r, done, _, _ = env.step(action)
+            rows["r"].append(r)
+            rows["d"].append(done)
+            rows["day"].append(d)
+    rewards, dones = np.array(rows["r"]), np.array(rows["d"])
+    returns, running = np.zeros_like(rewards), np.zeros_like(rewards)
+    acc = 0.0
+    for t in range(len(rewards) - 1, -1, -1):
+        acc = rewards[t] + gamma * acc * (0.0 if dones[t] else 1.0)
+        returns[t] = acc
+    acc = 0.0
+    for t in range(len(rewards)):
+        acc = acc * gamma + rewards[t]
+        running[t] = acc
+        if dones[t]:
+            acc = 0.0
+    return Demos(np.array(rows["c"]), np.array(rows["g"]), np.array(rows["m"]), np.array(rows["a"]), returns,
+                 running, np.array(rows["day"]))  # fmt: skip
+
+
+def clone(policy: CandidatePolicy, demos: Demos, train: np.ndarray, meta: ModelMeta, return_scale: float,
+          epochs: int, lr: float, seed: int) -> None:  # fmt: skip
+    """Behaviour cloning of the actor (cross-entropy) and the critic (MSE to scaled returns)."""
+    gen = torch.Generator().manual_seed(seed)
+    opt = torch.optim.Adam(policy.parameters(), lr=lr)
+    idx = np.flatnonzero(train)
+    cands = torch.as_tensor(demos.candidates[idx])
+    globs = torch.as_tensor(normalise_global(demos.globals_[idx], meta))
+    masks = torch.as_tensor(demos.masks[idx])
+    actions = torch.as_tensor(demos.actions[idx])
+    targets = torch.as_tensor(demos.returns[idx] / return_scale, dtype=torch.float32)
+    for _ in range(epochs):
+        for batch in torch.randperm(len(idx), generator=gen).split(256):  # type: ignore[no-untyped-call]
+            obs = {"candidates": cands[batch], "global": globs[batch]}
+            features = policy.extract_features(obs, policy.features_extractor)
+            logits = policy.mlp_extractor.forward_actor(features)  # type: ignore[arg-type]
+            logits = logits.masked_fill(~masks[batch], -1e8)
+            values = policy.value_net(policy.mlp_extractor.forward_critic(features)).squeeze(-1)  # type: ignore[arg-type]
+            loss = torch.nn.functional.cross_entropy(logits, actions[batch]) + torch.nn.functional.mse_loss(
+                values, targets[batch]
+            )
+            opt.zero_grad()
+            loss.backward()  # type: ignore[no-untyped-call]
+            opt.step()
+
+
+def agreement(model: UetaModel, demos: Demos, rows: np.ndarray) -> float:
+    """Share of the recorded decisions in ``rows`` on which the model picks Pareto's action."""
+    idx = np.flatnonzero(rows)
+    same = [
+        model.act({"candidates": demos.candidates[i], "global": demos.globals_[i]}, demos.masks[i]) == demos.actions[i]
+        for i in idx
+    ]
+    return float(np.mean(same)) if same else math.nan
+
+
+def play(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) -> dict[str, float]:
+    """Mean outcome return and on-time rate of ``act(decision) -> action`` over ``worlds``."""
+    returns, on_time = [], []
+    for d, world in enumerate(worlds):
+        env = DispatchEnv(world, config)
+        env.reset(seed=seed + d)
+        done = False
+        while not done:
+            _, _, done, _, _ = env.step(act(env.decision()))
+        assert env.sim is not None
+        k = episode_kpis(env.sim)
+        returns.append(k["outcome_return"])
+        on_time.append(k["on_time_rate"])
+    return {"outcome_return": float(np.mean(returns)), "on_time_rate": float(np.mean(on_time))}
+
+
+def _make_env(days: list[Path], planning: list[Path], config: EnvConfig, seed: int) -> DayPoolEnv:
+    env = DayPoolEnv(days, planning, config)
+    env.reset(seed=seed)
+    return env
+
+
+def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: int = 2,
+             overrides: dict[str, Any] | None = None) -> dict[str, Any]:  # fmt: skip
+    """The whole training run (see the module docstring); returns the summary written to ``training.json``."""
+    from ueta_sumo.rl import require_rl
+
+    require_rl()
+    from sb3_contrib import MaskablePPO
+    from stable_baselines3.common.callbacks import BaseCallback, CallbackList, CheckpointCallback
+    from stable_baselines3.common.vec_env import SubprocVecEnv, VecNormalize
+
+    from ueta_sumo.config import load_config
+    from ueta_sumo.fileio import write_text_atomic
+    from ueta_sumo.pipeline import day_folder, make_days
+    from ueta_sumo.sumo.network import build_network, default_network_path
+
+    torch.set_num_threads(1)
+    cfg = RLConfig.quick() if quick else RLConfig()
+    cfg = replace(cfg, **(overrides or {}))
+    env_config = cfg.env_config()
+    scale_config = load_config(scale)
+    network = default_network_path(scale_config.name)
+    if not network.exists():
+        build_network(scale_config.network, network)
+    folder = days_root / scale_config.name
+    planning_seeds = [TRAINING_SEED_BASE + k for k in range(cfg.planning_days)]
+    train_seeds = [RL_TRAIN_SEED_BASE + k for k in range(cfg.train_days)]
+    val_seeds = [RL_VAL_SEED_BASE + k for k in range(cfg.val_days)]
+    make_days(scale_config, network, [*planning_seeds, *train_seeds, *val_seeds], folder, jobs=jobs)
+    planning = [day_folder(folder, s) for s in planning_seeds]
+    train_days = [day_folder(folder, s) for s in train_seeds]
+    train_worlds = [load_world(d, planning) for d in train_days]
+    val_worlds = [load_world(day_folder(folder, s), planning) for s in val_seeds]
+    out.mkdir(parents=True, exist_ok=True)
+    write_text_atomic(out / "rl_config.json", json.dumps({"scale": scale, **asdict(cfg)}, indent=2) + "\n")
+    started = time.perf_counter()
+
+    # --- warm start: clone Pareto -------------------------------------------------------------
+    print(f"behaviour cloning: Pareto on {len(train_worlds)} training day(s)")
+    demos = collect_demos(train_worlds, env_config, cfg.gamma)
+    held_out = demos.day == len(train_worlds) - 1 if len(train_worlds) > 1 else np.zeros(len(demos.day), bool)
+    glob_mean, glob_var = demos.globals_.mean(axis=0), demos.globals_.var(axis=0)
+    return_scale = float(np.sqrt(demos.running_returns.var() + 1e-8))
+
+    def meta_now(extra: dict[str, Any]) -> ModelMeta:
+        return ModelMeta(cfg.top_k, "spread", cfg.riders_per_order, cfg.hidden,
+                         tuple(map(float, glob_mean)), tuple(map(float, glob_var)), extra)  # fmt: skip
+
+    venv = VecNormalize(
+        SubprocVecEnv([partial(_make_env, train_days, planning, env_config, cfg.seed + i) for i in range(cfg.n_envs)]),
+        norm_obs=True, norm_obs_keys=["global"], norm_reward=True, gamma=cfg.gamma, clip_obs=10.0,
+    )  # fmt: skip
+    checkpoints = sorted((out / "checkpoints").glob("ppo_*_steps.zip"), key=lambda p: int(p.stem.split("_")[1]))
+    if checkpoints:
+        print(f"resuming from {checkpoints[-1]}")
+        stats = checkpoints[-1].with_name(checkpoints[-1].stem.replace("ppo_", "ppo_vecnormalize_") + ".pkl")
+        if stats.exists():
+            venv = VecNormalize.load(str(stats), venv.venv)
+        model = MaskablePPO.load(str(checkpoints[-1]), env=venv, tensorboard_log=str(out / "tb"))
+        bc_agreement = json.loads((out / "bc.json").read_text())["agreement"]
+    else:
+        venv.obs_rms["global"].mean, venv.obs_rms["global"].var = glob_mean.astype(np.float64), glob_var
+        venv.obs_rms["global"].count = float(len(demos.actions))
+        venv.ret_rms.var, venv.ret_rms.count = np.array(return_scale**2), float(len(demos.actions))
+        model = MaskablePPO(
+            CandidatePolicy, venv, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
+            n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
+            ent_coef=cfg.ent_coef, target_kl=cfg.target_kl, seed=cfg.seed, tensorboard_log=str(out / "tb"),
+            policy_kwargs={"hidden": cfg.hidden}, verbose=0,
+        )  # fmt: skip
+        clone(
+            cast(CandidatePolicy, model.policy),
+            demos,
+            ~held_out,
+            meta_now({}),
+            return_scale,
+            cfg.bc_epochs,
+            cfg.bc_lr,
+            cfg.seed,
+        )
+        bc_agreement = agreement(UetaModel(cast(CandidatePolicy, model.policy), meta_now({})), demos, held_out)
+        model.policy.train()
+        write_text_atomic(
+            out / "bc.json", json.dumps({"agreement": bc_agreement, "decisions": int(held_out.sum())}) + "\n"
+        )
+        print(f"cloned: agrees with Pareto on {bc_agreement:.1%} of {int(held_out.sum())} held-out decisions")
+
+    pareto_level = play(val_worlds, EnvConfig(), Pareto().act)  # the evaluation's Pareto, its own candidates
+    curve_path = out / "learning_curve.csv"
+
+    def current_model() -> UetaModel:
+        mean, var = venv.obs_rms["global"].mean, venv.obs_rms["global"].var
+        meta = ModelMeta(cfg.top_k, "spread", cfg.riders_per_order, cfg.hidden,
+                         tuple(map(float, mean)), tuple(map(float, var)), {})  # fmt: skip
+        return UetaModel(cast(CandidatePolicy, model.policy), meta)
+
+    class Curve(BaseCallback):  # type: ignore[misc]
+        """Every ``eval_every`` steps: the greedy policy on the validation days, logged and written."""
+
+        def __init__(self) -> None:
+            super().__init__()
+            self.next_eval = 0
+
+        def _on_step(self) -> bool:
+            if self.num_timesteps >= self.next_eval:
+                self.next_eval = self.num_timesteps + cfg.eval_every
+                ueta = current_model()
+                was_training = model.policy.training
+                level = play(val_worlds, env_config, _acting(ueta))
+                model.policy.train(was_training)
+                self.logger.record("eval/outcome_return", level["outcome_return"])
+                self.logger.record("eval/on_time_rate", level["on_time_rate"])
+                new = not curve_path.exists()
+                with curve_path.open("a", newline="") as fh:
+                    writer = csv.writer(fh)
+                    if new:
+                        writer.writerow(["timesteps", "wall_s", "outcome_return", "on_time_rate",
+                                         "pareto_outcome_return", "pareto_on_time_rate"])  # fmt: skip
+                    writer.writerow([self.num_timesteps, round(time.perf_counter() - started, 1),
+                                     level["outcome_return"], level["on_time_rate"],
+                                     pareto_level["outcome_return"], pareto_level["on_time_rate"]])  # fmt: skip
+            return True
+
+    class EtaHead(BaseCallback):  # type: ignore[misc]
+        """Collects delivery-time labels as they arrive; trains the ETA head after each rollout."""
+
+        def __init__(self) -> None:
+            super().__init__()
+            self.labels: list[EtaLabel] = []
+            self.rng = np.random.default_rng(cfg.seed)
+
+        def _on_step(self) -> bool:
+            for info in self.locals["infos"]:
+                self.labels.extend(info.get("eta_labels", ()))
+            self.labels = self.labels[-20_000:]
+            return True
+
+        def _on_rollout_end(self) -> None:
+            if cfg.eta_lambda <= 0 or len(self.labels) < cfg.batch_size:
+                return
+            policy = cast(CandidatePolicy, model.policy)
+            losses = []
+            for _ in range(cfg.eta_steps):
+                pick = self.rng.choice(len(self.labels), cfg.batch_size, replace=False)
+                batch = [self.labels[i] for i in pick]
+                obs = {
+                    "candidates": torch.as_tensor(np.stack([b[0]["candidates"] for b in batch])),
+                    "global": torch.as_tensor(
+                        np.stack([venv.normalize_obs({"global": b[0]["global"]})["global"] for b in batch]),
+                        dtype=torch.float32,
+                    ),
+                }
+                action = torch.as_tensor([b[1] for b in batch])
+                target = torch.as_tensor([b[2] for b in batch], dtype=torch.float32)
+                mu, log_sigma = policy.eta(obs)
+                mu_a, ls_a = mu.gather(1, action[:, None]).squeeze(1), log_sigma.gather(1, action[:, None]).squeeze(1)
+                nll = (ls_a + 0.5 * ((target - mu_a) / ls_a.exp()) ** 2).mean()
+                policy.optimizer.zero_grad()
+                (cfg.eta_lambda * nll).backward()  # type: ignore[no-untyped-call]
+                policy.optimizer.step()
+                losses.append(float(nll.detach()))
+            self.logger.record("eta/nll", float(np.mean(losses)))
+
+    every = max(1, cfg.eval_every // cfg.n_envs)
+    callbacks = CallbackList([
+        Curve(), EtaHead(),
+        CheckpointCallback(every, str(out / "checkpoints"), name_prefix="ppo", save_vecnormalize=True),
+    ])  # fmt: skip
+    remaining = max(0, cfg.timesteps - model.num_timesteps)
+    print(f"PPO: {remaining} steps on {cfg.n_envs} processes (TensorBoard: tensorboard --logdir {out / 'tb'})")
+    model.learn(remaining, callback=callbacks, progress_bar=True, reset_num_timesteps=not checkpoints)
+    wall_s = time.perf_counter() - started
+    final = current_model()
+    meta = replace(final.meta, extra={"scale": scale, "train_seeds": train_seeds, "eta_lambda": cfg.eta_lambda,
+                                      "timesteps": int(model.num_timesteps), "bc_agreement": bc_agreement})  # fmt: skip
+    save_model(out, cast(CandidatePolicy, model.policy), meta)
+    venv.close()
+    summary = {"scale": scale, "wall_s": round(wall_s, 1), "timesteps": int(model.num_timesteps),
+               "bc_agreement": bc_agreement, "pareto_validation": pareto_level,
+               "ueta_validation": play(val_worlds, env_config, _acting(UetaModel.load(out)))}  # fmt: skip
+    write_text_atomic(out / "training.json", json.dumps(summary, indent=2) + "\n")
+    plot_curve(curve_path, out / "learning_curve.png")
+    return summary
+
+
+def _mask(decision: Any) -> np.ndarray:
+    n = min(len(decision.candidates), decision.wait_action)
+    mask = np.zeros(decision.wait_action + 1, dtype=np.bool_)
+    mask[:n] = True
+    mask[-1] = True
+    return mask
+
+
+def _acting(model: UetaModel) -> Any:
+    def act(decision: Any) -> int:
+        chosen = model.act(decision.observation, _mask(decision))
+        return decision.wait_action if chosen is None else chosen
+
+    return act
+
+
+def plot_curve(csv_path: Path, png: Path) -> None:
+    """The learning curve: UETA's validation outcome return against Pareto's level."""
+    if not csv_path.exists():
+        return
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import pandas as pd
+
+    from ueta_sumo.fileio import atomic_path
+
+    curve = pd.read_csv(csv_path)
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    ax.plot(curve.timesteps, curve.outcome_return, marker="o", label="UETA (greedy action)")
+    ax.axhline(float(curve.pareto_outcome_return.iloc[0]), color="k", ls="--", label="Pareto")
+    ax.set_xlabel("PPO timesteps (after cloning)")
+    ax.set_ylabel("outcome return, validation days")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    with atomic_path(png) as tmp:
+        fig.savefig(tmp, dpi=110)
+    plt.close(fig)
