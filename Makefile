@@ -12,7 +12,7 @@ $(BIN)/python:
 	$(BIN)/pip install --quiet --upgrade pip
 
 $(VENV)/.installed: pyproject.toml | $(BIN)/python
-	$(BIN)/pip install --quiet -e ".[learn]"
+	$(BIN)/pip install --quiet -e ".[learn,rl]"
 	touch $@
 
 $(VENV)/.installed-dev: pyproject.toml | $(BIN)/python

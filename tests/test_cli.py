@@ -104,3 +104,22 @@ def test_eta_model_folder_is_checked_first(tmp_path: Path, capsys: pytest.Captur
     assert main(argv) == 2
     assert "expected a folder written by `ueta train-eta`" in one_line_error(capsys)
     assert not (tmp_path / "d").exists()  # nothing was simulated before the check
+
+
+def test_rl_model_folder_is_checked_first(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    pytest.importorskip("sb3_contrib", reason="the rl extra is not installed")
+    argv = ["evaluate", "--scales", "small", "--out", str(tmp_path / "e"), "--days", str(tmp_path / "d"),
+            "--rl-model", str(tmp_path / "no-model")]  # fmt: skip
+    assert main(argv) == 2
+    assert "expected a folder written by `ueta train-rl`" in one_line_error(capsys)
+    assert not (tmp_path / "d").exists()
+
+
+def test_missing_rl_stack_is_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import sys
+
+    monkeypatch.setitem(sys.modules, "sb3_contrib", None)  # as if the rl extra were not installed
+    assert main(["train-rl", "--scale", "small", "--out", str(tmp_path / "m"), "--days", str(tmp_path)]) == 2
+    assert "needs the 'rl' extra" in one_line_error(capsys)

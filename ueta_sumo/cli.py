@@ -127,6 +127,9 @@ def cmd_eval_eta(args: argparse.Namespace) -> int:
 
 
 def cmd_train_rl(args: argparse.Namespace) -> int:
+    from ueta_sumo.rl import require_rl
+
+    require_rl()  # before importing the training code, which needs the extra
     from ueta_sumo.rl.train import train_rl
 
     overrides = {} if args.timesteps is None else {"timesteps": args.timesteps}
@@ -139,28 +142,37 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    """The main job on one scale: the world, every experiment, the ETA model, and dispatch on it."""
+    """The main job on one scale: the world, UETA, every experiment, the ETA model, and dispatch on it."""
     from ueta_sumo.eta.pipeline import train_eta
     from ueta_sumo.experiments.evaluate import evaluate
     from ueta_sumo.experiments.runner import LearnedModels
     from ueta_sumo.experiments.spec import select
     from ueta_sumo.pipeline import parse_seeds
+    from ueta_sumo.rl import require_rl
+
+    require_rl()
+    from ueta_sumo.rl.train import train_rl
 
     root, days = args.out, args.out / "days"
     simulate_days(args.scale, args.seeds, days / args.scale, args.jobs, None)
     seeds = parse_seeds(args.seeds)
-    print("1/3 dispatch on the historical average: experiments A-E")
-    evaluate(select("all"), [args.scale], seeds, root / "eval", days, args.train_days, args.jobs)
+    print("1/4 UETA: clone Pareto, then MaskablePPO on the outcome reward (a short run: --quick budget)")
+    train_rl(args.scale, root / "ueta", days, quick=True, jobs=args.jobs)
+    print("2/4 dispatch on the historical average: experiments A-E, UETA included")
+    evaluate(select("all"), [args.scale], seeds, root / "eval", days, args.train_days, args.jobs,
+             models=LearnedModels(rl_model=root / "ueta"))  # fmt: skip
     print((root / "eval" / "tables.md").read_text())
-    print("2/3 the GNN ETA ensemble against free flow and the historical average")
+    print("3/4 the GNN ETA ensemble against free flow and the historical average")
     metrics = train_eta(args.scale, root / "eta", days, jobs=args.jobs)
     at = metrics[(metrics.regime == "peak") & (metrics.horizon_min == 10.0) & ~metrics.model.str.contains("indep")]
     print(at[["model", "level", "mae_s", "rmse_s", "nll", "picp90"]].to_string(index=False))
-    print("3/3 dispatch planning on the GNN ensemble: experiment A")
+    print("4/4 dispatch planning on the GNN ensemble: experiment A")
     evaluate(select("final"), [args.scale], seeds, root / "eval_gnn", days, args.train_days, args.jobs,
              models=LearnedModels(eta_model=root / "eta"))  # fmt: skip
     print((root / "eval_gnn" / "tables.md").read_text())
-    print(f"results in {root}: eval/ (HA planner), eta/ (ETA model report), eval_gnn/ (GNN planner)")
+    print(
+        f"results in {root}: ueta/ (UETA model), eval/ (HA planner), eta/ (ETA model report), eval_gnn/ (GNN planner)"
+    )
     return 0
 
 

@@ -116,6 +116,9 @@ def evaluate(
     eta_model, rl_model = models.eta_model, models.rl_model
     variant = ""
     if rl_model is not None:
+        from ueta_sumo.rl import require_rl
+
+        require_rl()
         from ueta_sumo.rl.model import UetaModel
 
         UetaModel.load(rl_model)  # a clear error now, not in a worker later

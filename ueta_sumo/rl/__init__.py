@@ -5,13 +5,18 @@ Needs the ``rl`` extra (torch, sb3-contrib, tensorboard); :func:`require_rl` say
 
 from __future__ import annotations
 
-import importlib.util
+import importlib
 
 from ueta_sumo.errors import UetaError
 
 
 def require_rl() -> None:
     """Raise a one-line UetaError naming the extra when the RL stack is not installed."""
-    missing = [m for m in ("torch", "sb3_contrib", "tensorboard") if importlib.util.find_spec(m) is None]
+    missing = []
+    for name in ("torch", "sb3_contrib", "tensorboard"):
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            missing.append(name)
     if missing:
         raise UetaError(f"UETA needs the 'rl' extra ({', '.join(missing)} missing): pip install -e '.[rl]'")
