@@ -1,11 +1,12 @@
 """Benchmark of the dispatch environment: steps per second under a random masked policy.
 
-    python benchmarks/env.py --scale main --days runs/days
+    python benchmarks/env.py --scale main --days runs/days [--rl-model runs/ueta_main]
 
-Uses day 0 of ``--days/<scale>`` as the world and days 1000–1002 as its planning
+Uses day 0 of ``--days/<scale>`` as the world and days 1000–1007 as its planning
 tables (made with SUMO if missing). One step is one decision: a policy act plus the
 environment's step (assignment, candidate refresh, and time advancing when due).
-The last line is JSON with ``steps_per_s`` and decision latency percentiles.
+The last line is JSON with ``steps_per_s`` and, per policy, decision latency (its
+candidates plus its choice, as ``decision_ms`` in episodes.csv) and step latency.
 """
 
 from __future__ import annotations
@@ -23,22 +24,27 @@ from common import emit, scale_network
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.experiments.runner import TRAINING_SEED_BASE
 from ueta_sumo.pipeline import day_folder, make_days
-from ueta_sumo.policies.heuristics import Greedy, RandomPolicy
+from ueta_sumo.policies.base import Policy, env_config_for
+from ueta_sumo.policies.heuristics import Greedy, Pareto, RandomPolicy, make_policy
 from ueta_sumo.sim.world import load_world
 from ueta_sumo.sumo.network import default_network_path
 
 
-def measure(env: DispatchEnv, policy: Greedy | RandomPolicy, seed: int) -> tuple[int, float, list[float], list[float]]:
+def measure(env: DispatchEnv, policy: Policy, seed: int) -> tuple[int, float, list[float], list[float]]:
+    """Steps, wall seconds, per-step latency (act + step) and per-decision latency (candidates + act)."""
     env.reset(seed=seed)
     latencies: list[float] = []
+    decisions: list[float] = []
     steps, done = 0, False
     started = time.perf_counter()
     while not done:
         t = time.perf_counter()
-        _, _, done, _, _ = env.step(policy.act(env.decision()))
+        action = policy.act(env.decision())
+        decisions.append(env.candidates_ms + 1e3 * (time.perf_counter() - t))
+        _, _, done, _, _ = env.step(action)
         latencies.append(1e3 * (time.perf_counter() - t))
         steps += 1
-    return steps, time.perf_counter() - started, latencies, env.kernel_ms
+    return steps, time.perf_counter() - started, latencies, decisions
 
 
 def main() -> None:
@@ -46,33 +52,37 @@ def main() -> None:
     parser.add_argument("--scale", default="small")
     parser.add_argument("--days", type=Path, default=Path("runs/days"))
     parser.add_argument("--episodes", type=int, default=10)
+    parser.add_argument("--rl-model", type=Path, help="also measure UETA with this model (its own candidates)")
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
 
     config, _ = scale_network(args.scale)
     folder = args.days / config.name
-    training = [TRAINING_SEED_BASE + k for k in range(3)]
+    training = [TRAINING_SEED_BASE + k for k in range(8)]
     make_days(config, default_network_path(config.name), [0, *training], folder, show_progress=False)
     world = load_world(day_folder(folder, 0), [day_folder(folder, s) for s in training])
     result: dict[str, object] = {"scale": args.scale, "episodes": args.episodes}
-    for name, policy in (("random", RandomPolicy(seed=0)), ("greedy", Greedy())):
-        env = DispatchEnv(world, EnvConfig())
+    policies: list[tuple[str, Policy]] = [("random", RandomPolicy(seed=0)), ("greedy", Greedy()), ("pareto", Pareto())]
+    if args.rl_model:
+        policies.append(("ueta", make_policy("ueta", 0, args.rl_model)))
+    for name, policy in policies:
+        env = DispatchEnv(world, env_config_for(policy, EnvConfig()))
         measure(env, policy, seed=99)  # warm-up: numba's cached kernel is loaded on first use
         runs = [measure(env, policy, seed=s) for s in range(args.episodes)]
         steps = sum(r[0] for r in runs)
         wall = sum(r[1] for r in runs)
         lat = np.concatenate([r[2] for r in runs])
-        kernel = np.concatenate([r[3] for r in runs])
+        decision = np.concatenate([r[3] for r in runs])
         result[name] = {
             "steps": steps,
             "steps_per_s": steps / wall,
-            "decision_ms_p50": float(np.percentile(lat, 50)),
-            "decision_ms_p99": float(np.percentile(lat, 99)),
-            "kernel_ms_p50": float(np.percentile(kernel, 50)),
-            "kernel_ms_p99": float(np.percentile(kernel, 99)),
+            "step_ms_p50": float(np.percentile(lat, 50)),
+            "step_ms_p99": float(np.percentile(lat, 99)),
+            "decision_ms_p50": float(np.percentile(decision, 50)),
+            "decision_ms_p99": float(np.percentile(decision, 99)),
         }
-        print(f"{args.scale} {name}: {steps / wall:.0f} steps/s, decision p50 {np.percentile(lat, 50):.2f} ms, "
-              f"p99 {np.percentile(lat, 99):.2f} ms")  # fmt: skip
+        print(f"{args.scale} {name}: {steps / wall:.0f} steps/s, decision (candidates + choice) p50 "
+              f"{np.percentile(decision, 50):.2f} ms, p99 {np.percentile(decision, 99):.2f} ms")  # fmt: skip
     result["steps_per_s"] = result["random"]["steps_per_s"]  # type: ignore[index]
     emit(result, args.out)
 

@@ -73,6 +73,7 @@ class EnvConfig:
     reward_mode: str = "algorithm1"  # which reward step() returns; both are in info
     noise: str = "none"
     horizon_s: float = 0.0  # 0: the world's horizon; less: a shorter episode (runtime setting)
+    observe: bool = True  # False: step() returns zeros (a caller that reads Decision.observation when it needs it)
     debug: bool = False  # check the order-state invariant after every step
 
     def __post_init__(self) -> None:
@@ -144,6 +145,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._outcome = 0.0  # outcome credit earned since the last step returned
         self._slack: dict[int, tuple[Route, float]] = {}  # rider -> (route, its tightest slack), cached
         self._ff_mean = float(np.mean(world.network.free_flow_s))
+        self._blank: Obs = {name: np.zeros(space.shape, np.float32) for name, space in self.observation_space.items()}  # type: ignore[attr-defined]
 
     # --- gymnasium API ------------------------------------------------------------------------
 
@@ -158,7 +160,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._outcome = 0.0
         self._slack = {}
         self._to_next_decision()
-        return self._obs(), self._info()
+        return self._obs() if self.config.observe else self._blank, self._info()
 
     def step(self, action: int) -> tuple[Obs, float, bool, bool, dict[str, Any]]:
         sim = self._require_sim()
@@ -188,7 +190,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         outcome, self._outcome = self._outcome, 0.0
         info = {**self._info(), "reward_algorithm1": reward, "reward_outcome": outcome}
         returned = outcome if self.config.reward_mode == "outcome" else reward
-        return self._obs(), returned, done, False, info
+        return self._obs() if self.config.observe else self._blank, returned, done, False, info
 
     def action_masks(self) -> npt.NDArray[np.bool_]:
         """Valid actions: the first ``n`` candidate slots and ``wait`` (always)."""

@@ -69,7 +69,8 @@ def play_episode(
     β, UETA's candidate rule) gets an environment that uses it; the yardsticks do not change.
     """
     policy = make_policy(method, seed, rl_model)
-    config = env_config_for(policy, config)
+    # policies read what they need from the Decision; no observation is encoded they would not use
+    config = replace(env_config_for(policy, config), observe=False)
     env = DispatchEnv(world, config)
     env.reset(seed=seed)
     algorithm1, outcome, steps = 0.0, 0.0, 0
