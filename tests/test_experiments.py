@@ -14,7 +14,7 @@ from ueta_sumo.errors import ConfigError, UetaError
 from ueta_sumo.experiments.evaluate import check_fingerprint, episode_keys, run_fingerprint
 from ueta_sumo.experiments.report import paired_test, write_report
 from ueta_sumo.experiments.runner import read_episodes, run_episode, run_episodes, setting_world
-from ueta_sumo.experiments.spec import EXPERIMENTS, FINAL, TIGHT, parse_scales, select
+from ueta_sumo.experiments.spec import EXPERIMENTS, FINAL, TIGHT, parse_scales, select, with_ueta
 from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.world import World
 
@@ -115,3 +115,13 @@ def test_the_tight_fleet_keeps_two_thirds_of_the_riders(tiny_world: World) -> No
     assert setting_world(tiny_world, FINAL) is tiny_world
     row = run_episode(tight, EnvConfig(), "greedy", seed=0)
     assert row["delivered"] > 0
+
+
+def test_ueta_joins_every_group_and_is_tested_against_pareto() -> None:
+    groups = with_ueta(EXPERIMENTS)
+    assert all("ueta" in g.methods and ("ueta", "pareto") in g.comparisons for g in groups)
+    final = next(g for g in groups if g.name == "final")
+    assert ("ueta", "greedy") in final.comparisons
+    random = next(g for g in groups if g.name == "random")
+    assert "pareto" in random.methods  # the baseline it is tested against must run too
+    assert with_ueta(groups) == groups  # idempotent

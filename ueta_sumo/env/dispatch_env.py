@@ -268,7 +268,9 @@ class DispatchEnv(gym.Env[Obs, int]):
         """Per rider, the tightest planned drop-off (deadline − arrival), recomputed only for changed routes."""
         sim = self._require_sim()
         out = np.full(len(sim.riders), SLACK_CAP_S)
-        for r in range(len(sim.riders)):
+        for r, rs in enumerate(sim.riders):
+            if not rs.stops:
+                continue  # nothing planned: the cap
             route = sim.route(r)
             cached = self._slack.get(r)
             if cached is None or cached[0] != route:
