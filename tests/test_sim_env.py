@@ -18,7 +18,7 @@ from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError, ScenarioError
-from ueta_sumo.policies.heuristics import RandomPolicy, make_policy
+from ueta_sumo.policies.heuristics import Pareto, RandomPolicy, make_policy
 from ueta_sumo.sim.kpis import episode_kpis, eta_metrics, gini
 from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.simulator import OrderStatus
@@ -263,7 +263,7 @@ def test_a_shorter_horizon_drops_the_later_orders(tiny_world: World) -> None:
 
 
 def test_observation_rows_say_what_the_insertion_does(tiny_world: World) -> None:
-    """``valid`` marks the candidate rows; ``added_lateness_others`` equals a re-simulation of the route."""
+    """``valid`` marks the rows, ``pareto_choice`` is Pareto's pick, ``added_lateness_others`` a re-simulation."""
     env = DispatchEnv(tiny_world, EnvConfig(candidate_rule="spread"))
     env.reset(seed=0)
     col = {name: k for k, name in enumerate(CANDIDATE_FEATURES)}
@@ -277,6 +277,9 @@ def test_observation_rows_say_what_the_insertion_does(tiny_world: World) -> None
         n = min(len(decision.candidates), env.config.top_k)
         assert obs["candidates"][:n, col["valid"]].tolist() == [1.0] * n
         assert not obs["candidates"][n:].any()
+        if n:  # the row marked as Pareto's choice is the one the Pareto policy takes
+            assert int(np.argmax(obs["candidates"][:n, col["pareto_choice"]])) == Pareto().act(decision)
+            assert obs["candidates"][:n, col["pareto_choice"]].sum() == 1.0
         sim = env.sim
         assert sim is not None
         for row in range(n):

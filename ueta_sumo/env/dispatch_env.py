@@ -308,6 +308,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             max_wait_s=self.config.sim.max_wait_s,
             kernel_beta=self._kernel.beta,
             late_weight=self._kernel.late_weight,
+            reward=self.config.reward,
         )
         cands = encode_candidates(self._top, self.config.top_k, ctx)
         tt = sim.paths.tt

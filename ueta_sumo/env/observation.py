@@ -7,7 +7,10 @@ are candidates (a network that pools over candidates needs it).
 Besides the kernel's objective vector, each row carries what a heuristic does not use:
 the rider's slack (its tightest planned drop-off before the insertion), the lateness
 the insertion adds to the rider's *other* orders, the number of pending orders whose
-pickup is within 5 min of this one, and the order's age and slack.
+pickup is within 5 min of this one, and the order's age and slack. And what Pareto
+would make of the set — whether the row is on the front of (ΔU, Δμ, Δσ), the rank of
+its reward-shaped score, whether it is Pareto's choice — so that a learned policy
+starts from the heuristic's judgement and learns when to depart from it.
 """
 
 from __future__ import annotations
@@ -18,6 +21,8 @@ import numpy as np
 import numpy.typing as npt
 
 from ueta_sumo.dispatch.candidates import Candidates
+from ueta_sumo.dispatch.pareto import best_on_front, non_dominated
+from ueta_sumo.env.reward import RewardConfig
 
 TIME_SCALE_S = 600.0
 FEATURE_BOUND = 1e4  # features are clipped to ±this (they are O(1); the bound keeps the space finite)
@@ -26,7 +31,7 @@ NEAR_S = 300.0  # "near": within 5 min of planned travel
 CANDIDATE_FEATURES = (
     "valid", "delta_cost", "delta_mu", "delta_sigma", "delta_utility", "eta_to_delivery", "eta_sigma",
     "rider_load", "route_stops", "order_age", "order_slack", "rider_slack", "added_lateness_others",
-    "pending_near_pickup",
+    "pending_near_pickup", "on_pareto_front", "score_rank", "pareto_choice",
 )  # fmt: skip
 GLOBAL_FEATURES = (
     "time_of_day", "pending", "idle_riders", "mean_route_stops", "candidates", "rejected_so_far",
@@ -50,6 +55,7 @@ class ObsContext:
     max_wait_s: float
     kernel_beta: float
     late_weight: float
+    reward: RewardConfig
 
 
 def encode_candidates(cands: Candidates, k: int, ctx: ObsContext) -> npt.NDArray[np.float32]:
@@ -64,6 +70,12 @@ def encode_candidates(cands: Candidates, k: int, ctx: ObsContext) -> npt.NDArray
     added_late = (
         (c.delta_cost - c.delta_mu - ctx.kernel_beta * c.delta_sigma) / ctx.late_weight if ctx.late_weight else 0
     )
+    # Pareto's view of the set (as the Pareto policy computes it)
+    front = non_dominated(np.stack([-c.delta_utility, c.delta_mu, c.delta_sigma], axis=1))
+    score = np.asarray(ctx.reward.dispatch(c.delta_cost, c.eta_mu_s - ctx.now_s, c.eta_sigma_s), dtype=np.float64)  # type: ignore[arg-type]
+    rank = np.argsort(np.argsort(-score, kind="stable"), kind="stable")
+    choice = np.zeros(n)
+    choice[best_on_front(front, score)] = 1.0
     cols = (
         np.ones(n),
         c.delta_cost / TIME_SCALE_S,
@@ -79,6 +91,9 @@ def encode_candidates(cands: Candidates, k: int, ctx: ObsContext) -> npt.NDArray
         ctx.rider_slack_s[c.rider] / TIME_SCALE_S,
         np.maximum(0.0, added_late - own_late) / TIME_SCALE_S,
         ctx.pending_near[c.order] / 5.0,
+        front.astype(np.float64),
+        rank / max(k - 1, 1),
+        choice,
     )
     out[:n] = np.clip(np.stack(cols, axis=1), -FEATURE_BOUND, FEATURE_BOUND).astype(np.float32)
     return out

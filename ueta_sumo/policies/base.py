@@ -8,7 +8,10 @@ from typing import Protocol
 import numpy as np
 import numpy.typing as npt
 
+from ueta_sumo.dispatch.pareto import non_dominated
 from ueta_sumo.env.dispatch_env import Decision, EnvConfig
+
+__all__ = ["Policy", "env_config_for", "kernel_beta_of", "non_dominated", "reward_score"]
 
 
 class Policy(Protocol):
@@ -60,11 +63,3 @@ def reward_score(decision: Decision, alpha: float, beta: float, risk_in_cost: bo
         1.0 - r.delta_cost_weight * delta_cost / u - alpha * mu / u - beta * c.eta_sigma_s / u + r.b_disp,
         dtype=np.float64,
     )
-
-
-def non_dominated(objectives: npt.NDArray[np.float64]) -> npt.NDArray[np.bool_]:
-    """Pareto filter (all objectives minimised): true where no other row is <= everywhere and < somewhere."""
-    a = objectives[:, None, :]
-    b = objectives[None, :, :]
-    dominates = np.all(b <= a, axis=2) & np.any(b < a, axis=2)  # [i, j]: j dominates i
-    return np.asarray(~dominates.any(axis=1))

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ueta_sumo.dispatch.pareto import best_on_front
 from ueta_sumo.env.dispatch_env import Decision
 from ueta_sumo.policies.base import Policy, non_dominated, reward_score
 
@@ -58,10 +59,9 @@ class Pareto:
         columns = [-c.delta_utility[:n], c.delta_mu[:n]] + ([c.delta_sigma[:n]] if self.risk_terms else [])
         front = non_dominated(np.stack(columns, axis=1))
         beta = decision.reward.beta if self.risk_terms else 0.0
-        score = np.where(
-            front, reward_score(decision, decision.reward.alpha, beta, risk_in_cost=self.risk_terms)[:n], -np.inf
+        return best_on_front(
+            front, reward_score(decision, decision.reward.alpha, beta, risk_in_cost=self.risk_terms)[:n]
         )
-        return int(np.argmax(score))
 
 
 def Ablation() -> Pareto:

@@ -67,7 +67,7 @@ class RLConfig:
     top_k: int = 16
     riders_per_order: int = 3
     hidden: int = 64
-    bc_epochs: int = 30
+    bc_epochs: int = 50
     bc_lr: float = 1e-3
     learning_rate: float = 3e-5
     target_kl: float = 0.02
