@@ -14,6 +14,7 @@ from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.route_sim import simulate_route
+from ueta_sumo.env.candidate_rules import pareto_pick
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
 from ueta_sumo.env.reward import RewardConfig
@@ -277,9 +278,11 @@ def test_observation_rows_say_what_the_insertion_does(tiny_world: World) -> None
         n = min(len(decision.candidates), env.config.top_k)
         assert obs["candidates"][:n, col["valid"]].tolist() == [1.0] * n
         assert not obs["candidates"][n:].any()
-        if n:  # the row marked as Pareto's choice is the one the Pareto policy takes
-            assert int(np.argmax(obs["candidates"][:n, col["pareto_choice"]])) == Pareto().act(decision)
-            assert obs["candidates"][:n, col["pareto_choice"]].sum() == 1.0
+        if n:  # row 0 is the Pareto policy's choice among the ΔC top-K, and marked so
+            assert obs["candidates"][:n, col["pareto_choice"]].tolist() == [1.0] + [0.0] * (n - 1)
+            top = env._cache.rows.best(env.config.top_k)
+            pick = pareto_pick(top, env.config.reward, decision.now_s)
+            assert decision.candidates.rows()[0] == top.rows()[pick]
         sim = env.sim
         assert sim is not None
         for row in range(n):
@@ -305,23 +308,40 @@ def test_observation_rows_say_what_the_insertion_does(tiny_world: World) -> None
 
 
 def test_spread_candidates_cover_several_orders_with_their_best_riders(tiny_world: World) -> None:
+    """Row 0 is Pareto's pick; the rest are, per order, its best insertion for each of its two best riders."""
     env = DispatchEnv(tiny_world, EnvConfig(candidate_rule="spread", riders_per_order=2))
     env.reset(seed=0)
     done, seen_multi = False, False
     policy = make_policy("random", 0)
     while not done:
-        chosen = env.decision().candidates
+        offered = env.decision().candidates
+        rest = offered.take(np.arange(1, len(offered)))
         everything = env._cache.rows
-        pairs = list(zip(chosen.order.tolist(), chosen.rider.tolist(), strict=True))
+        pairs = list(zip(rest.order.tolist(), rest.rider.tolist(), strict=True))
         assert len(set(pairs)) == len(pairs)  # one insertion per (order, rider)
-        assert np.all(np.diff(chosen.delta_cost) >= 0)
-        for o in set(chosen.order.tolist()):
-            mine = everything.take(np.flatnonzero(everything.order == o))
-            best_per_rider = {r: mine.delta_cost[mine.rider == r].min() for r in set(mine.rider.tolist())}
-            expected = sorted(best_per_rider.values())[:2]
-            got = sorted(chosen.delta_cost[chosen.order == o].tolist())
-            if len(chosen) < env.config.top_k:  # nothing cut by K: each order keeps its two best riders
-                np.testing.assert_allclose(got, expected)
-        seen_multi |= len(set(chosen.order.tolist())) > 1
+        assert np.all(np.diff(rest.delta_cost) >= 0)
+        if len(offered) < env.config.top_k:  # nothing cut by K: every order's two best riders are offered
+            for o in set(everything.order.tolist()):
+                mine = everything.take(np.flatnonzero(everything.order == o))
+                best = sorted({r: mine.delta_cost[mine.rider == r].min() for r in set(mine.rider.tolist())}.values())
+                got = offered.delta_cost[offered.order == o]
+                assert all(np.isclose(got, b).any() for b in best[:2])
+        seen_multi |= len(set(offered.order.tolist())) > 1
         _, _, done, _, _ = env.step(policy.act(env.decision()))
     assert seen_multi
+
+
+def test_pareto_choice_marks_the_pareto_policys_pick_in_the_cost_ranked_set(tiny_world: World) -> None:
+    env = DispatchEnv(tiny_world)
+    env.reset(seed=1)
+    col = CANDIDATE_FEATURES.index("pareto_choice")
+    checked, done = 0, False
+    while not done:
+        decision = env.decision()
+        n = min(len(decision.candidates), env.config.top_k)
+        if n:
+            assert decision.observation is not None
+            assert int(np.argmax(decision.observation["candidates"][:n, col])) == Pareto().act(decision)
+            checked += 1
+        _, _, done, _, _ = env.step(Pareto().act(decision))
+    assert checked > 5

@@ -36,6 +36,7 @@ from ueta_sumo.dispatch.domain import Route, StopKind
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.env.candidate_cache import CandidateCache
+from ueta_sumo.env.candidate_rules import spread_with_pareto
 from ueta_sumo.env.observation import (
     CANDIDATE_FEATURES,
     FEATURE_BOUND,
@@ -63,7 +64,7 @@ class EnvConfig:
     """Everything that shapes an episode besides the world: one frozen group per concern."""
 
     top_k: int = 16
-    candidate_rule: str = "best_cost"  # the K best by ΔC, or "spread": the best riders of several orders
+    candidate_rule: str = "best_cost"  # the K best by ΔC, or "spread": Pareto's pick, then several orders' best riders
     riders_per_order: int = 3  # with "spread"
     dispatch_period_s: float = 30.0
     kernel: KernelParams = field(default_factory=KernelParams)
@@ -256,7 +257,9 @@ class DispatchEnv(gym.Env[Obs, int]):
         routes = [sim.route(r) for r in range(len(sim.riders))]
         rows = self._cache.refresh(routes, pending, self._world.orders, sim.paths)
         if self.config.candidate_rule == "spread":
-            best = rows.spread(self.config.top_k, self.config.riders_per_order)
+            best = spread_with_pareto(
+                rows, self.config.top_k, self.config.riders_per_order, self.config.reward, sim.now
+            )
         else:
             best = rows.best(self.config.top_k)
         self.candidates_ms = 1e3 * (time.perf_counter() - started)
@@ -309,6 +312,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             kernel_beta=self._kernel.beta,
             late_weight=self._kernel.late_weight,
             reward=self.config.reward,
+            spread=self.config.candidate_rule == "spread",
         )
         cands = encode_candidates(self._top, self.config.top_k, ctx)
         tt = sim.paths.tt

@@ -22,6 +22,7 @@ import numpy.typing as npt
 
 from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.pareto import best_on_front, non_dominated
+from ueta_sumo.env.candidate_rules import reward_scores
 from ueta_sumo.env.reward import RewardConfig
 
 TIME_SCALE_S = 600.0
@@ -56,6 +57,7 @@ class ObsContext:
     kernel_beta: float
     late_weight: float
     reward: RewardConfig
+    spread: bool  # the rows are a spread set: row 0 is Pareto's pick
 
 
 def encode_candidates(cands: Candidates, k: int, ctx: ObsContext) -> npt.NDArray[np.float32]:
@@ -70,12 +72,12 @@ def encode_candidates(cands: Candidates, k: int, ctx: ObsContext) -> npt.NDArray
     added_late = (
         (c.delta_cost - c.delta_mu - ctx.kernel_beta * c.delta_sigma) / ctx.late_weight if ctx.late_weight else 0
     )
-    # Pareto's view of the set (as the Pareto policy computes it)
+    # Pareto's view of the set; its choice is that of the Pareto policy (on the ΔC top-K, see candidate_rules)
     front = non_dominated(np.stack([-c.delta_utility, c.delta_mu, c.delta_sigma], axis=1))
-    score = np.asarray(ctx.reward.dispatch(c.delta_cost, c.eta_mu_s - ctx.now_s, c.eta_sigma_s), dtype=np.float64)  # type: ignore[arg-type]
+    score = reward_scores(c, ctx.reward, ctx.now_s)
     rank = np.argsort(np.argsort(-score, kind="stable"), kind="stable")
     choice = np.zeros(n)
-    choice[best_on_front(front, score)] = 1.0
+    choice[0 if ctx.spread else best_on_front(front, score)] = 1.0
     cols = (
         np.ones(n),
         c.delta_cost / TIME_SCALE_S,

@@ -43,6 +43,7 @@ import numpy as np
 import torch
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
+from ueta_sumo.env.observation import CANDIDATE_FEATURES
 from ueta_sumo.experiments.runner import TRAINING_SEED_BASE
 from ueta_sumo.policies.heuristics import Pareto
 from ueta_sumo.rl.model import ModelMeta, UetaModel, normalise_global, save_model
@@ -106,17 +107,23 @@ class Demos:
     day: np.ndarray
 
 
+def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
+    """The teacher: the row the observation marks as the Pareto policy's choice (wait when there is none)."""
+    valid = np.flatnonzero(mask[:-1])
+    if valid.size == 0:
+        return int(mask.size - 1)
+    return int(valid[np.argmax(obs["candidates"][valid, CANDIDATE_FEATURES.index("pareto_choice")])])
+
+
 def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float) -> Demos:
-    """One Pareto episode per world, recorded step by step."""
+    """One episode of the Pareto policy per world (its choice is always among the candidates), step by step."""
     rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day")}
-    teacher = Pareto()
     for d, world in enumerate(worlds):
         env = DispatchEnv(world, config)
         obs, _ = env.reset(seed=d)
         done = False
         while not done:
-            decision = env.decision()
-            action = teacher.act(decision)
+            action = pareto_action(obs, env.action_masks())
             rows["c"].append(obs["candidates"])
             rows["g"].append(obs["global"])
             rows["m"].append(env.action_masks())

@@ -1,0 +1,56 @@
+"""Which insertion candidates a decision offers: the K best by ΔC, or a spread over orders led by Pareto's pick.
+
+* ``best_cost`` — the K cheapest insertions (what the heuristics choose among; mostly
+  one order's insertions at different positions).
+* ``spread`` — Pareto's pick among the ``best_cost`` set first, then each pending order's
+  best insertion for its ``riders_per_order`` best riders, best ΔC first, up to K. A
+  learned policy then has a real choice between orders, riders and waiting, and the
+  heuristic's choice is always among its options (the warm start clones it).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+
+from ueta_sumo.dispatch.candidates import Candidates
+from ueta_sumo.dispatch.pareto import best_on_front, non_dominated
+from ueta_sumo.env.reward import RewardConfig
+
+
+def reward_scores(cands: Candidates, reward: RewardConfig, now_s: float) -> npt.NDArray[np.float64]:
+    """Algorithm 1's dispatch reward of each candidate (its kernel's ΔC, the reward's α and β)."""
+    u = reward.time_unit_s
+    return np.asarray(
+        1.0
+        - reward.delta_cost_weight * cands.delta_cost / u
+        - reward.alpha * (cands.eta_mu_s - now_s) / u
+        - reward.beta * cands.eta_sigma_s / u
+        + reward.b_disp,
+        dtype=np.float64,
+    )
+
+
+def pareto_pick(cands: Candidates, reward: RewardConfig, now_s: float) -> int:
+    """The Pareto policy's choice: the front on (ΔU ↑, Δμ ↓, Δσ ↓), then the best reward-shaped score."""
+    front = non_dominated(np.stack([-cands.delta_utility, cands.delta_mu, cands.delta_sigma], axis=1))
+    return best_on_front(front, reward_scores(cands, reward, now_s))
+
+
+def spread_with_pareto(
+    rows: Candidates, k: int, riders_per_order: int, reward: RewardConfig, now_s: float
+) -> Candidates:
+    """The ``spread`` set (see the module docstring); row 0 is Pareto's pick."""
+    top = rows.best(k)
+    if len(top) == 0:
+        return top
+    pick = top.take(np.array([pareto_pick(top, reward, now_s)]))
+    spread = rows.spread(0, riders_per_order)
+    same = (
+        (spread.rider == pick.rider[0])
+        & (spread.order == pick.order[0])
+        & (spread.i == pick.i[0])
+        & (spread.j == pick.j[0])
+    )
+    rest = spread.take(np.flatnonzero(~same)[: k - 1])
+    return Candidates(**{f: np.concatenate([getattr(pick, f), getattr(rest, f)]) for f in pick.__dataclass_fields__})
