@@ -70,15 +70,16 @@ class RLConfig:
     hidden: int = 64
     bc_epochs: int = 50
     bc_lr: float = 1e-3
-    learning_rate: float = 3e-5
-    target_kl: float = 0.02
-    clip_range: float = 0.1
+    bc_smoothing: float = 0.3  # target: 1 − ε on Pareto's action, ε spread over the valid ones (PPO must explore)
+    learning_rate: float = 1e-4
+    target_kl: float = 0.03
+    clip_range: float = 0.2
     n_steps: int = 1024
     batch_size: int = 256
     n_epochs: int = 4
     gamma: float = 0.999
     gae_lambda: float = 0.95
-    ent_coef: float = 0.001
+    ent_coef: float = 0.005
     eta_lambda: float = 0.1
     eta_steps: int = 20
     eval_every: int = 20_000
@@ -149,8 +150,9 @@ def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float) -> D
 
 
 def clone(policy: CandidatePolicy, demos: Demos, train: np.ndarray, meta: ModelMeta, return_scale: float,
-          epochs: int, lr: float, seed: int) -> None:  # fmt: skip
-    """Behaviour cloning of the actor (cross-entropy) and the critic (MSE to scaled returns)."""
+          epochs: int, lr: float, seed: int, smoothing: float = 0.0) -> None:  # fmt: skip
+    """Behaviour cloning of the actor (cross-entropy to Pareto's action, smoothed over the valid actions so that
+    the clone keeps some entropy to explore with) and the critic (MSE to the scaled discounted returns)."""
     gen = torch.Generator().manual_seed(seed)
     opt = torch.optim.Adam(policy.parameters(), lr=lr)
     idx = np.flatnonzero(train)
@@ -164,11 +166,12 @@ def clone(policy: CandidatePolicy, demos: Demos, train: np.ndarray, meta: ModelM
             obs = {"candidates": cands[batch], "global": globs[batch]}
             features = policy.extract_features(obs, policy.features_extractor)
             logits = policy.mlp_extractor.forward_actor(features)  # type: ignore[arg-type]
-            logits = logits.masked_fill(~masks[batch], -1e8)
+            mask = masks[batch]
+            log_p = torch.log_softmax(logits.masked_fill(~mask, -1e8), dim=1).masked_fill(~mask, 0.0)
+            target = smoothing * mask / mask.sum(dim=1, keepdim=True)
+            target = target + (1.0 - smoothing) * torch.nn.functional.one_hot(actions[batch], mask.shape[1])
             values = policy.value_net(policy.mlp_extractor.forward_critic(features)).squeeze(-1)  # type: ignore[arg-type]
-            loss = torch.nn.functional.cross_entropy(logits, actions[batch]) + torch.nn.functional.mse_loss(
-                values, targets[batch]
-            )
+            loss = -(target * log_p).sum(dim=1).mean() + torch.nn.functional.mse_loss(values, targets[batch])
             opt.zero_grad()
             loss.backward()  # type: ignore[no-untyped-call]
             opt.step()
@@ -284,6 +287,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
             cfg.bc_epochs,
             cfg.bc_lr,
             cfg.seed,
+            cfg.bc_smoothing,
         )
         bc_agreement = agreement(UetaModel(cast(CandidatePolicy, model.policy), meta_now({})), demos, held_out)
         model.policy.train()
