@@ -123,3 +123,27 @@ def test_missing_rl_stack_is_one_line(
     monkeypatch.setitem(sys.modules, "sb3_contrib", None)  # as if the rl extra were not installed
     assert main(["train-rl", "--scale", "small", "--out", str(tmp_path / "m"), "--days", str(tmp_path)]) == 2
     assert "needs the 'rl' extra" in one_line_error(capsys)
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["simulate", "--scale", "small", "--seeds", "0-", "--out", "x"], "field 'seeds'"),
+        (["simulate", "--scale", "small", "--seeds", "0-999999999", "--out", "x"], "at most 10000 days"),
+        (["evaluate", "--out", "x", "--jobs", "0"], "field 'jobs'"),
+        (["evaluate", "--out", "x", "--train-days", "0"], "field 'train_days'"),
+    ],
+)
+def test_bad_ranges_are_one_line_errors(
+    argv: list[str], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    assert message in one_line_error(capsys)
+    assert not (tmp_path / "x").exists()
+
+
+def test_out_naming_a_file_is_a_one_line_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    (tmp_path / "file").write_text("")
+    assert main(["evaluate", "--out", str(tmp_path / "file")]) == 2
+    assert "expected a folder, found a file" in one_line_error(capsys)

@@ -261,9 +261,23 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def check_common(args: argparse.Namespace) -> None:
+    """Options shared by several commands, checked before any work starts."""
+    from ueta_sumo.errors import ConfigError
+
+    for name in ("jobs", "train_days", "timesteps"):
+        value = getattr(args, name, None)
+        if value is not None and value < 1:
+            raise ConfigError(f"--{name.replace('_', '-')}", name, "an integer >= 1", value)
+    out = getattr(args, "out", None)
+    if out is not None and Path(out).exists() and not Path(out).is_dir() and args.command != "network":
+        raise UetaError(f"{out}: --out: expected a folder, found a file")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
+        check_common(args)
         return int(args.func(args))
     except UetaError as exc:
         print(f"ueta: error: {exc}", file=sys.stderr)

@@ -29,19 +29,26 @@ from ueta_sumo.scenario.build import make_scenario
 from ueta_sumo.scenario.manifest import MANIFEST, TRACES, load_scenario
 from ueta_sumo.sumo.run import EDGES_FILE, SUMMARY_FILE, DaySummary, read_summary, simulate_scenario
 
+MAX_SEEDS = 10_000  # more days than any study here needs; a typo like 0-999999999 must not start them
+
 
 def parse_seeds(text: str) -> list[int]:
-    """``"0-11"``, ``"3"`` or ``"0,2,5-7"`` → sorted unique seeds."""
+    """``"0-11"``, ``"3"`` or ``"0,2,5-7"`` → sorted unique seeds (at most MAX_SEEDS of them)."""
     seeds: set[int] = set()
+    expected = "a list like '0-11' or '0,2,5-7' of integers >= 0"
     try:
         for part in text.split(","):
-            lo, _, hi = part.strip().partition("-")
-            first, last = int(lo), int(hi) if hi else int(lo)
+            lo, dash, hi = part.strip().partition("-")
+            if dash and not hi:
+                raise ValueError  # "0-" is not "0"
+            first, last = int(lo), int(hi) if dash else int(lo)
             if first < 0 or last < first:
                 raise ValueError
+            if last - first + 1 + len(seeds) > MAX_SEEDS:
+                raise ConfigError("--seeds", "seeds", f"at most {MAX_SEEDS} days", text)
             seeds.update(range(first, last + 1))
     except ValueError:
-        raise ConfigError("--seeds", "seeds", "a list like '0-11' or '0,2,5-7' of integers >= 0", text) from None
+        raise ConfigError("--seeds", "seeds", expected, text) from None
     return sorted(seeds)
 
 
