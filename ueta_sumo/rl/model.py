@@ -35,6 +35,7 @@ class ModelMeta:
     global_mean: tuple[float, ...]
     global_var: tuple[float, ...]
     extra: dict[str, Any]
+    epsilon: float = 1e-8  # added to the variance before dividing (VecNormalize's epsilon at training)
 
 
 def spaces(top_k: int) -> tuple[gym.spaces.Dict, gym.spaces.Discrete]:
@@ -54,7 +55,8 @@ def make_policy_net(top_k: int, hidden: int, lr: float = 3e-4) -> CandidatePolic
 
 def normalise_global(glob: npt.NDArray[np.float32], meta: ModelMeta) -> npt.NDArray[np.float32]:
     mean, var = np.asarray(meta.global_mean), np.asarray(meta.global_var)
-    out: npt.NDArray[np.float32] = np.clip((glob - mean) / np.sqrt(var + 1e-8), -CLIP_OBS, CLIP_OBS).astype(np.float32)
+    scaled = (glob - mean) / np.sqrt(var + meta.epsilon)
+    out: npt.NDArray[np.float32] = np.clip(scaled, -CLIP_OBS, CLIP_OBS).astype(np.float32)
     return out
 
 

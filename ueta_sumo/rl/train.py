@@ -84,6 +84,9 @@ class RLConfig:
     eta_steps: int = 20
     eval_every: int = 20_000
     seed: int = 0
+    # a global feature that never varied in the demonstrations (rejections, at a normal fleet) must not jump
+    # to ±10 when it first moves: the variance is floored by this epsilon (std >= 0.1)
+    obs_epsilon: float = 1e-2
 
     @classmethod
     def quick(cls) -> RLConfig:
@@ -254,11 +257,12 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
 
     def meta_now(extra: dict[str, Any]) -> ModelMeta:
         return ModelMeta(cfg.top_k, "spread", cfg.riders_per_order, cfg.hidden,
-                         tuple(map(float, glob_mean)), tuple(map(float, glob_var)), extra)  # fmt: skip
+                         tuple(map(float, glob_mean)), tuple(map(float, glob_var)), extra, cfg.obs_epsilon)  # fmt: skip
 
     venv = VecNormalize(
         SubprocVecEnv([partial(_make_env, train_days, planning, env_config, cfg.seed + i) for i in range(cfg.n_envs)]),
         norm_obs=True, norm_obs_keys=["global"], norm_reward=True, gamma=cfg.gamma, clip_obs=10.0,
+        epsilon=cfg.obs_epsilon,
     )  # fmt: skip
     checkpoints = sorted((out / "checkpoints").glob("ppo_*_steps.zip"), key=lambda p: int(p.stem.split("_")[1]))
     if checkpoints:
@@ -302,7 +306,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     def current_model() -> UetaModel:
         mean, var = venv.obs_rms["global"].mean, venv.obs_rms["global"].var
         meta = ModelMeta(cfg.top_k, "spread", cfg.riders_per_order, cfg.hidden,
-                         tuple(map(float, mean)), tuple(map(float, var)), {})  # fmt: skip
+                         tuple(map(float, mean)), tuple(map(float, var)), {}, cfg.obs_epsilon)  # fmt: skip
         return UetaModel(cast(CandidatePolicy, model.policy), meta)
 
     class Curve(BaseCallback):  # type: ignore[misc]
