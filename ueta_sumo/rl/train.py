@@ -17,7 +17,9 @@
    gradient steps of ``λ_η × NLL`` on the delivery times of the orders the policy
    chose (labels arrive when the order is delivered), through the shared encoder. The
    PPO and ETA losses are minimised in alternation, not summed in one step (that would
-   need a fork of sb3's training loop). ``--eta-lambda 0`` is the ablation.
+   need a fork of sb3's training loop), with PPO's Adam: Adam's steps hardly depend on a
+   gradient's scale, so λ_η acts as on/off more than as a weight. ``--eta-lambda 0`` is
+   the ablation (no ETA steps at all).
 5. **Learning curve.** Every evaluation, the greedy policy plays the validation days;
    its outcome return is plotted against Pareto's on the same days.
 
