@@ -345,3 +345,10 @@ def test_pareto_choice_marks_the_pareto_policys_pick_in_the_cost_ranked_set(tiny
             checked += 1
         _, _, done, _, _ = env.step(Pareto().act(decision))
     assert checked > 5
+
+
+def test_stepping_past_the_end_is_refused(tiny_world: World) -> None:
+    env = DispatchEnv(tiny_world)
+    rollout(env, "greedy", seed=0)
+    with pytest.raises(gym.error.ResetNeeded, match="episode is over"):
+        env.step(env.config.top_k)

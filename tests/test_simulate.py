@@ -118,3 +118,19 @@ def test_edge_intervals_aggregate_by_entry_interval() -> None:
     assert np.isnan(frame.loc[("a", 60.0), "std_tt_s"])
     assert frame.loc[("b", 0.0), "n"] == 0 and np.isnan(frame.loc[("b", 0.0), "mean_tt_s"])
     assert frame.loc[("a", 0.0), "speed_mps"] == 9.0
+
+
+def test_damaged_traces_are_a_clear_error_and_a_rerun_repairs_them(fresh_scenario: Path, training_day: Path) -> None:
+    from ueta_sumo.sim.world import load_world
+
+    simulate_scenario(fresh_scenario)
+    edges = fresh_scenario / "traces" / "edges.parquet"
+    good = pd.read_parquet(edges)
+    edges.write_bytes(edges.read_bytes()[:200])  # truncated, as by a full disk
+    with pytest.raises(ScenarioError, match=r"edges\.parquet: unreadable traces"):
+        load_world(fresh_scenario, [training_day])
+    simulate_scenario(fresh_scenario)  # summary.json is there, but the traces are not whole: made again
+    pd.testing.assert_frame_equal(pd.read_parquet(edges), good)
+    (fresh_scenario / "traces" / "traversals.parquet").unlink()
+    simulate_scenario(fresh_scenario)
+    assert (fresh_scenario / "traces" / "traversals.parquet").is_file()

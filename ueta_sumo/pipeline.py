@@ -27,7 +27,7 @@ from ueta_sumo.report.congestion import (
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.scenario.build import make_scenario
 from ueta_sumo.scenario.manifest import MANIFEST, TRACES, load_scenario
-from ueta_sumo.sumo.run import EDGES_FILE, SUMMARY_FILE, DaySummary, read_summary, simulate_scenario
+from ueta_sumo.sumo.run import EDGES_FILE, DaySummary, read_summary, simulate_scenario, traces_complete
 
 MAX_SEEDS = 10_000  # more days than any study here needs; a typo like 0-999999999 must not start them
 
@@ -70,8 +70,8 @@ def make_days(
     from tqdm import tqdm
 
     results: dict[int, DaySummary] = {}
-    for s in seeds:  # finished days are read, not handed to a worker
-        if (day_folder(out, s) / TRACES / SUMMARY_FILE).exists():
+    for s in seeds:  # finished days are read, not handed to a worker; a damaged one is made again
+        if traces_complete(day_folder(out, s) / TRACES):
             results[s] = read_summary(load_scenario(day_folder(out, s)))
     todo = [s for s in seeds if s not in results]
     if not todo:

@@ -144,6 +144,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         self.candidates_ms = 0.0  # the refresh that produced the current decision's candidates
         self.step_candidates_ms = 0.0  # every refresh during the last step (not the env's own time)
         self._outcome = 0.0  # outcome credit earned since the last step returned
+        self._finished = False
         self._slack: dict[int, tuple[Route, float]] = {}  # rider -> (route, its tightest slack), cached
         self._ff_mean = float(np.mean(world.network.free_flow_s))
         self._blank: Obs = {name: np.zeros(space.shape, np.float32) for name, space in self.observation_space.items()}  # type: ignore[attr-defined]
@@ -159,12 +160,15 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._rejected = 0
         self.kernel_ms = []
         self._outcome = 0.0
+        self._finished = False  # the last step returned done (an episode may also end during reset)
         self._slack = {}
         self._to_next_decision()
         return self._obs() if self.config.observe else self._blank, self._info()
 
     def step(self, action: int) -> tuple[Obs, float, bool, bool, dict[str, Any]]:
         sim = self._require_sim()
+        if self._finished:  # stepping on would charge the end-of-episode penalty again
+            raise gym.error.ResetNeeded("the episode is over: call reset() before step()")
         k = self.config.top_k
         yardstick = self.config.reward
         reward = 0.0
@@ -183,6 +187,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             sim.assign(rider, order, int(c.i[0]), int(c.j[0]), float(c.eta_mu_s[0]), float(c.eta_sigma_s[0]))
         reward += self._to_next_decision()
         done = sim.done()
+        self._finished = done
         if done:  # what is still open when the episode ends will not be delivered
             self._outcome -= self.config.outcome.undelivered * sum(r.status in OPEN for r in sim.records)
         if self.config.debug:

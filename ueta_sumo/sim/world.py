@@ -83,7 +83,12 @@ def _edges_table(folder: Path) -> pd.DataFrame:
     path = folder / EDGES
     if not path.exists():
         raise ScenarioError(f"{path}: no traces; run `ueta simulate {folder}` first")
-    return pd.read_parquet(path)
+    try:
+        return pd.read_parquet(path)
+    except Exception as exc:  # pyarrow raises several kinds for a truncated or foreign file
+        raise ScenarioError(
+            f"{path}: unreadable traces ({type(exc).__name__}); run `ueta simulate --force {folder}`"
+        ) from None
 
 
 def load_world(day: Path, training_days: Sequence[Path]) -> World:

@@ -94,13 +94,28 @@ def _run_libsumo(args: list[str], horizon_s: float, progress: Progress | None, c
         libsumo.close()
 
 
+def traces_complete(traces_dir: Path) -> bool:
+    """Every trace file is there and the Parquet files' footers read (a truncated file does not)."""
+    import pyarrow.parquet as pq
+
+    if not (traces_dir / SUMMARY_FILE).is_file():
+        return False
+    for name in (EDGES_FILE, TRAVERSALS_FILE):
+        try:
+            pq.read_metadata(traces_dir / name)
+        except Exception:  # missing, truncated, not Parquet: all mean "make it again"
+            return False
+    return True
+
+
 def simulate_scenario(folder: Path, progress: Progress | None = None, force: bool = False) -> DaySummary:
     """Run one scenario headless and write ``<folder>/traces/`` atomically.
 
-    An existing complete ``traces/`` is kept (the run resumes) unless ``force``.
+    An existing complete ``traces/`` is kept (the run resumes) unless ``force``; an
+    incomplete one (a file missing or truncated) is made again.
     """
     scenario = load_scenario(folder)
-    if (scenario.traces_dir / SUMMARY_FILE).exists() and not force:
+    if not force and traces_complete(scenario.traces_dir):
         return read_summary(scenario)
     network = load_network(scenario.network_path)
     read_orders(folder / ORDERS, network)
