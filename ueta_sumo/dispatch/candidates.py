@@ -15,6 +15,7 @@ the same way by every implementation.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -50,6 +51,11 @@ class Candidates:
     def from_columns(cls, columns: dict[str, npt.ArrayLike]) -> Candidates:
         kinds = {f.name: (np.int64 if f.name in ("rider", "order", "i", "j") else np.float64) for f in fields(cls)}
         return cls(**{name: np.asarray(columns[name], dtype=kind) for name, kind in kinds.items()})  # type: ignore[arg-type]
+
+    @classmethod
+    def concat(cls, parts: Sequence[Candidates]) -> Candidates:
+        """The rows of ``parts``, in that order."""
+        return cls(**{f.name: np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(cls)})
 
     def take(self, index: IntArray) -> Candidates:
         return Candidates(**{f.name: getattr(self, f.name)[index] for f in fields(self)})

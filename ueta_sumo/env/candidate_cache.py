@@ -16,7 +16,7 @@ from-scratch kernel run after every step.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import fields, replace
+from dataclasses import replace
 
 import numpy as np
 
@@ -25,10 +25,6 @@ from ueta_sumo.dispatch.domain import Order, Route
 from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.traffic.paths import SlotPaths
-
-
-def _concat(parts: Sequence[Candidates]) -> Candidates:
-    return Candidates(**{f.name: np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(Candidates)})
 
 
 class CandidateCache:
@@ -63,7 +59,7 @@ class CandidateCache:
         stale = np.zeros(len(routes), dtype=np.bool_)
         stale[changed] = True
         keep = alive[self.rows.order] & ~stale[self.rows.rider]
-        self.rows = _concat([
+        self.rows = Candidates.concat([
             self.rows.take(np.flatnonzero(keep)),
             self._kernel(changed, routes, list(pending), world),
             self._kernel(unchanged, routes, new_orders, world),

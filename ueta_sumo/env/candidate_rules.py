@@ -20,15 +20,7 @@ from ueta_sumo.env.reward import RewardConfig
 
 def reward_scores(cands: Candidates, reward: RewardConfig, now_s: float) -> npt.NDArray[np.float64]:
     """Algorithm 1's dispatch reward of each candidate (its kernel's ΔC, the reward's α and β)."""
-    u = reward.time_unit_s
-    return np.asarray(
-        1.0
-        - reward.delta_cost_weight * cands.delta_cost / u
-        - reward.alpha * (cands.eta_mu_s - now_s) / u
-        - reward.beta * cands.eta_sigma_s / u
-        + reward.b_disp,
-        dtype=np.float64,
-    )
+    return reward.dispatch(cands.delta_cost, cands.eta_mu_s - now_s, cands.eta_sigma_s)
 
 
 def pareto_pick(cands: Candidates, reward: RewardConfig, now_s: float) -> int:
@@ -53,4 +45,4 @@ def spread_with_pareto(
         & (spread.j == pick.j[0])
     )
     rest = spread.take(np.flatnonzero(~same)[: k - 1])
-    return Candidates(**{f: np.concatenate([getattr(pick, f), getattr(rest, f)]) for f in pick.__dataclass_fields__})
+    return Candidates.concat([pick, rest])

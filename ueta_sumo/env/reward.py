@@ -20,8 +20,14 @@ primary yardstick is the outcome return (:mod:`ueta_sumo.sim.outcome`).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TypeVar
+
+import numpy as np
+import numpy.typing as npt
 
 from ueta_sumo.errors import ConfigError
+
+Num = TypeVar("Num", float, npt.NDArray[np.float64])
 
 
 @dataclass(frozen=True)
@@ -44,8 +50,8 @@ class RewardConfig:
         if self.time_unit_s <= 0:
             raise ConfigError("<reward>", "time_unit_s", "a time > 0 s", self.time_unit_s)
 
-    def dispatch(self, delta_cost_s: float, mu_s: float, sigma_s: float) -> float:
-        """Reward of dispatching a candidate (lines 17–21, before the advance terms)."""
+    def dispatch(self, delta_cost_s: Num, mu_s: Num, sigma_s: Num) -> Num:
+        """Reward of dispatching a candidate (lines 17–21, before the advance terms); elementwise on arrays."""
         u = self.time_unit_s
         return (
             1.0

@@ -55,11 +55,6 @@ def reward_score(decision: Decision, alpha: float, beta: float, risk_in_cost: bo
     too (nothing to take when the kernel already ranked with β = 0, as the Ablation's does).
     """
     c = decision.candidates
-    r = decision.reward
     delta_cost = c.delta_cost if risk_in_cost else c.delta_cost - decision.kernel_beta * c.delta_sigma
-    u = r.time_unit_s
-    mu = c.eta_mu_s - decision.now_s
-    return np.asarray(
-        1.0 - r.delta_cost_weight * delta_cost / u - alpha * mu / u - beta * c.eta_sigma_s / u + r.b_disp,
-        dtype=np.float64,
-    )
+    weights = replace(decision.reward, alpha=alpha, beta=beta)
+    return weights.dispatch(delta_cost, c.eta_mu_s - decision.now_s, c.eta_sigma_s)
