@@ -109,6 +109,13 @@ class Decision:
     wait_action: int
     observe: Callable[[], Obs] | None = None
 
+    def action_mask(self) -> npt.NDArray[np.bool_]:
+        """Valid actions: the first ``n`` candidate slots and ``wait`` (always)."""
+        mask = np.zeros(self.wait_action + 1, dtype=np.bool_)
+        mask[: min(len(self.candidates), self.wait_action)] = True
+        mask[-1] = True
+        return mask
+
     @functools.cached_property
     def observation(self) -> Obs | None:
         """The encoded state (for learned policies), computed only when asked for."""
@@ -199,11 +206,8 @@ class DispatchEnv(gym.Env[Obs, int]):
         return self._obs() if self.config.observe else self._blank, returned, done, False, info
 
     def action_masks(self) -> npt.NDArray[np.bool_]:
-        """Valid actions: the first ``n`` candidate slots and ``wait`` (always)."""
-        mask = np.zeros(self.config.top_k + 1, dtype=np.bool_)
-        mask[: min(len(self._top), self.config.top_k)] = True
-        mask[-1] = True
-        return mask
+        """Valid actions: the first ``n`` candidate slots and ``wait`` (always); sb3-contrib's contract."""
+        return self.decision().action_mask()
 
     def decision(self) -> Decision:
         sim = self._require_sim()

@@ -11,8 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
-
 from ueta_sumo.env.dispatch_env import Decision
 from ueta_sumo.policies.base import Policy
 from ueta_sumo.policies.heuristics import Greedy
@@ -43,12 +41,9 @@ class UetaPolicy:
         return self.model.meta.top_k
 
     def act(self, decision: Decision) -> int:
-        n = min(len(decision.candidates), decision.wait_action)
-        if n == 0:
+        if len(decision.candidates) == 0:
             return decision.wait_action
-        mask = np.zeros(decision.wait_action + 1, dtype=np.bool_)
-        mask[:n] = True
-        mask[-1] = True
+        mask = decision.action_mask()
         action = None if decision.observation is None else self.model.act(decision.observation, mask)
         if action is None:
             self.fallbacks += 1

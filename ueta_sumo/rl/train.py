@@ -47,7 +47,8 @@ import torch
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES
 from ueta_sumo.experiments.runner import TRAINING_SEED_BASE
-from ueta_sumo.policies.heuristics import Pareto
+from ueta_sumo.policies.heuristics import Pareto, Wait
+from ueta_sumo.policies.ueta import UetaPolicy
 from ueta_sumo.rl.model import ModelMeta, UetaModel, normalise_global, save_model
 from ueta_sumo.rl.network import CandidatePolicy
 from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
@@ -257,9 +258,11 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     glob_mean, glob_var = demos.globals_.mean(axis=0), demos.globals_.var(axis=0)
     return_scale = float(np.sqrt(demos.running_returns.var() + 1e-8))
 
-    def meta_now(extra: dict[str, Any]) -> ModelMeta:
+    def describe(mean: np.ndarray, var: np.ndarray) -> ModelMeta:
         return ModelMeta(cfg.top_k, "spread", cfg.riders_per_order, cfg.hidden,
-                         tuple(map(float, glob_mean)), tuple(map(float, glob_var)), extra, cfg.obs_epsilon)  # fmt: skip
+                         tuple(map(float, mean)), tuple(map(float, var)), {}, cfg.obs_epsilon)  # fmt: skip
+
+    cloned_meta = describe(glob_mean, glob_var)
 
     venv = VecNormalize(
         SubprocVecEnv([partial(_make_env, train_days, planning, env_config, cfg.seed + i) for i in range(cfg.n_envs)]),
@@ -288,14 +291,14 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
             cast(CandidatePolicy, model.policy),
             demos,
             ~held_out,
-            meta_now({}),
+            cloned_meta,
             return_scale,
             cfg.bc_epochs,
             cfg.bc_lr,
             cfg.seed,
             cfg.bc_smoothing,
         )
-        bc_agreement = agreement(UetaModel(cast(CandidatePolicy, model.policy), meta_now({})), demos, held_out)
+        bc_agreement = agreement(UetaModel(cast(CandidatePolicy, model.policy), cloned_meta), demos, held_out)
         model.policy.train()
         write_text_atomic(
             out / "bc.json", json.dumps({"agreement": bc_agreement, "decisions": int(held_out.sum())}) + "\n"
@@ -306,9 +309,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     curve_path = out / "learning_curve.csv"
 
     def current_model() -> UetaModel:
-        mean, var = venv.obs_rms["global"].mean, venv.obs_rms["global"].var
-        meta = ModelMeta(cfg.top_k, "spread", cfg.riders_per_order, cfg.hidden,
-                         tuple(map(float, mean)), tuple(map(float, var)), {}, cfg.obs_epsilon)  # fmt: skip
+        meta = describe(venv.obs_rms["global"].mean, venv.obs_rms["global"].var)
         return UetaModel(cast(CandidatePolicy, model.policy), meta)
 
     class Curve(BaseCallback):  # type: ignore[misc]
@@ -400,20 +401,9 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     return summary
 
 
-def _mask(decision: Any) -> np.ndarray:
-    n = min(len(decision.candidates), decision.wait_action)
-    mask = np.zeros(decision.wait_action + 1, dtype=np.bool_)
-    mask[:n] = True
-    mask[-1] = True
-    return mask
-
-
 def _acting(model: UetaModel) -> Any:
-    def act(decision: Any) -> int:
-        chosen = model.act(decision.observation, _mask(decision))
-        return decision.wait_action if chosen is None else chosen
-
-    return act
+    """The model as a policy that waits when it cannot act (validation play during training)."""
+    return UetaPolicy(model, fallback=Wait()).act
 
 
 def plot_curve(csv_path: Path, png: Path) -> None:
