@@ -147,7 +147,6 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._cache = CandidateCache(world.planning, self._kernel)
         self._top = Candidates.empty()
         self._rejected = 0
-        self.kernel_ms: list[float] = []
         self.candidates_ms = 0.0  # the refresh that produced the current decision's candidates
         self.step_candidates_ms = 0.0  # every refresh during the last step (not the env's own time)
         self._outcome = 0.0  # outcome credit earned since the last step returned
@@ -165,7 +164,6 @@ class DispatchEnv(gym.Env[Obs, int]):
         self.sim = DispatchSimulator(self._world, realised, self.config.sim, episode_key)
         self._cache = CandidateCache(self._world.planning, self._kernel)
         self._rejected = 0
-        self.kernel_ms = []
         self._outcome = 0.0
         self._finished = False  # the last step returned done (an episode may also end during reset)
         self._slack = {}
@@ -273,7 +271,6 @@ class DispatchEnv(gym.Env[Obs, int]):
             best = rows.best(self.config.top_k)
         self.candidates_ms = 1e3 * (time.perf_counter() - started)
         self.step_candidates_ms += self.candidates_ms
-        self.kernel_ms.append(self.candidates_ms)
         return best
 
     def _rider_slack(self) -> npt.NDArray[np.float64]:
