@@ -69,17 +69,25 @@ def _simulate_one(folder: Path, force: bool) -> int:
     return 0
 
 
-def simulate_days(scale: str, seeds_text: str, out: Path, jobs: int, network: Path | None) -> int:
+def simulate_days(
+    scale: str, seeds_text: str, out: Path, jobs: int, network: Path | None, seed_limit: int | None
+) -> int:
     from ueta_sumo.pipeline import make_days, parse_seeds, world_report
     from ueta_sumo.roadnet import load_network
 
     config = load_config(scale)
     network_path = _network_for(config, network)
-    seeds = parse_seeds(seeds_text)
+    seeds = parse_seeds(seeds_text, limit=seed_limit)
     summaries = make_days(config, network_path, seeds, out, jobs=jobs)
     world_report(out, summaries, load_network(network_path), config)
     print((out / "congestion.md").read_text())
     return 0
+
+
+def _seed_limit(args: argparse.Namespace) -> int | None:
+    from ueta_sumo.pipeline import MAX_SEEDS
+
+    return None if getattr(args, "many_days", False) else MAX_SEEDS
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
@@ -89,7 +97,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         return _simulate_one(args.folder, args.force)
     if not (args.scale and args.seeds and args.out):
         raise UetaError("ueta simulate: expected a scenario FOLDER, or all of --scale, --seeds and --out")
-    return simulate_days(args.scale, args.seeds, args.out, args.jobs, args.network)
+    return simulate_days(args.scale, args.seeds, args.out, args.jobs, args.network, _seed_limit(args))
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
@@ -99,7 +107,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from ueta_sumo.pipeline import parse_seeds
 
     experiments = select(args.experiment)
-    scales, seeds = parse_scales(args.scales), parse_seeds(args.seeds)
+    scales, seeds = parse_scales(args.scales), parse_seeds(args.seeds, limit=_seed_limit(args))
     eta_model = getattr(args, "eta_model", None)
     models = LearnedModels(eta_model=eta_model, rl_model=getattr(args, "rl_model", None))
     if eta_model is not None and len(scales) != 1:
@@ -154,8 +162,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     from ueta_sumo.rl.train import train_rl
 
     root, days = args.out, args.out / "days"
-    simulate_days(args.scale, args.seeds, days / args.scale, args.jobs, None)
-    seeds = parse_seeds(args.seeds)
+    simulate_days(args.scale, args.seeds, days / args.scale, args.jobs, None, _seed_limit(args))
+    seeds = parse_seeds(args.seeds, limit=_seed_limit(args))
     print("1/4 UETA: clone Pareto, then MaskablePPO on the outcome reward (a short run: --quick budget)")
     train_rl(args.scale, root / "ueta", days, quick=True, jobs=args.jobs)
     print("2/4 dispatch on the historical average: experiments A-E, UETA included")
@@ -174,6 +182,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         f"results in {root}: ueta/ (UETA model), eval/ (HA planner), eta/ (ETA model report), eval_gnn/ (GNN planner)"
     )
     return 0
+
+
+def add_many_days(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--many-days", action="store_true", help="allow more than 10,000 days in --seeds")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -198,6 +210,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("folder", type=Path, nargs="?", help="a scenario folder (or use --scale/--seeds/--out)")
     p.add_argument("--scale", help=scale_help)
     p.add_argument("--seeds", help="days to make, e.g. 0-11")
+    add_many_days(p)
     p.add_argument("--out", type=Path, help="folder of days (day_<seed>/)")
     p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel (default 2)")
     p.add_argument("--network", type=Path, help="network to use (default networks/<scale>.net.xml)")
@@ -208,6 +221,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--experiment", default="all", help="all, or some of final,runtime,noise,ablation,random")
     p.add_argument("--scales", default="small", help="comma-separated scales (default small)")
     p.add_argument("--seeds", default="0-9", help="evaluated days (default 0-9; never train on these)")
+    add_many_days(p)
     p.add_argument("--out", type=Path, required=True, help="results folder")
     p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are made (default runs/days)")
     p.add_argument(
@@ -249,6 +263,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("run", help="the main job for one scale, end to end")
     p.add_argument("--scale", default="small", help=scale_help)
     p.add_argument("--seeds", default="0-9", help="evaluated days (default 0-9)")
+    add_many_days(p)
     p.add_argument(
         "--train-days",
         type=int,
@@ -274,11 +289,27 @@ def check_common(args: argparse.Namespace) -> None:
         raise UetaError(f"{out}: --out: expected a folder, found a file")
 
 
+def output_folder(args: argparse.Namespace) -> Path | None:
+    """The folder a command writes into, locked for the length of the run (``network`` writes one file)."""
+    if args.command == "network":
+        return None
+    if args.command == "eval-eta":
+        return Path(args.model)
+    folder = getattr(args, "folder", None) or getattr(args, "out", None)
+    return None if folder is None else Path(folder)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    from ueta_sumo.fileio import folder_lock
+
     args = build_parser().parse_args(argv)
     try:
         check_common(args)
-        return int(args.func(args))
+        folder = output_folder(args)
+        if folder is None:
+            return int(args.func(args))
+        with folder_lock(folder):
+            return int(args.func(args))
     except UetaError as exc:
         print(f"ueta: error: {exc}", file=sys.stderr)
         return 2

@@ -7,9 +7,7 @@ stopped; ``days.csv`` and ``congestion.md`` are rewritten atomically at the end.
 
 from __future__ import annotations
 
-import multiprocessing
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict
 from pathlib import Path
 
@@ -17,7 +15,7 @@ import pandas as pd
 
 from ueta_sumo.config import ScaleConfig
 from ueta_sumo.errors import ConfigError
-from ueta_sumo.fileio import write_csv_atomic, write_text_atomic
+from ueta_sumo.fileio import folder_lock, write_csv_atomic, write_text_atomic
 from ueta_sumo.report.congestion import (
     CongestionFigures,
     congestion_figures,
@@ -28,12 +26,13 @@ from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.scenario.build import make_scenario
 from ueta_sumo.scenario.manifest import MANIFEST, TRACES, load_scenario
 from ueta_sumo.sumo.run import EDGES_FILE, DaySummary, read_summary, simulate_scenario, traces_complete
+from ueta_sumo.workers import run_parallel
 
 MAX_SEEDS = 10_000  # more days than any study here needs; a typo like 0-999999999 must not start them
 
 
-def parse_seeds(text: str) -> list[int]:
-    """``"0-11"``, ``"3"`` or ``"0,2,5-7"`` → sorted unique seeds (at most MAX_SEEDS of them)."""
+def parse_seeds(text: str, limit: int | None = MAX_SEEDS) -> list[int]:
+    """``"0-11"``, ``"3"`` or ``"0,2,5-7"`` → sorted unique seeds (at most ``limit``; None: no cap)."""
     seeds: set[int] = set()
     expected = "a list like '0-11' or '0,2,5-7' of integers >= 0"
     try:
@@ -44,8 +43,8 @@ def parse_seeds(text: str) -> list[int]:
             first, last = int(lo), int(hi) if dash else int(lo)
             if first < 0 or last < first:
                 raise ValueError
-            if last - first + 1 + len(seeds) > MAX_SEEDS:
-                raise ConfigError("--seeds", "seeds", f"at most {MAX_SEEDS} days", text)
+            if limit is not None and last - first + 1 + len(seeds) > limit:
+                raise ConfigError("--seeds", "seeds", f"at most {limit} days (--many-days lifts the cap)", text)
             seeds.update(range(first, last + 1))
     except ValueError:
         raise ConfigError("--seeds", "seeds", expected, text) from None
@@ -57,10 +56,15 @@ def day_folder(out: Path, seed: int) -> Path:
 
 
 def make_day(config: ScaleConfig, network_path: Path, seed: int, folder: Path) -> DaySummary:
-    """Make (if needed) and simulate one day. Runs in a worker process of its own."""
-    if not (folder / MANIFEST).exists():
-        make_scenario(config, network_path, seed, folder)
-    return simulate_scenario(folder)
+    """Make (if needed) and simulate one day. Runs in a worker process of its own.
+
+    The day is locked while it is made: two runs that need the same day (an
+    evaluation and a training sharing ``runs/days``) make it once.
+    """
+    with folder_lock(folder, wait=True):
+        if not (folder / MANIFEST).exists():
+            make_scenario(config, network_path, seed, folder)
+        return simulate_scenario(folder)
 
 
 def make_days(
@@ -77,17 +81,14 @@ def make_days(
     if not todo:
         return [results[s] for s in sorted(results)]
     # one fresh process per day: libsumo holds one simulation per process
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=context, max_tasks_per_child=1) as pool:
-        futures = {pool.submit(make_day, config, network_path, s, day_folder(out, s)): s for s in todo}
-        bar = tqdm(total=len(seeds), initial=len(results), desc=f"{config.name} days", unit="day",
-                   disable=not show_progress)  # fmt: skip
-        for future in as_completed(futures):
-            summary = future.result()
-            results[futures[future]] = summary
-            bar.set_postfix(seed=summary.seed, wall_s=summary.wall_s)
-            bar.update()
-        bar.close()
+    tasks = [(config, network_path, s, day_folder(out, s)) for s in todo]
+    bar = tqdm(total=len(seeds), initial=len(results), desc=f"{config.name} days", unit="day",
+               disable=not show_progress)  # fmt: skip
+    for summary in run_parallel(make_day, tasks, jobs, max_tasks_per_child=1):
+        results[summary.seed] = summary
+        bar.set_postfix(seed=summary.seed, wall_s=summary.wall_s)
+        bar.update()
+    bar.close()
     return [results[s] for s in sorted(results)]
 
 

@@ -166,10 +166,12 @@ class Ensemble:
         path = folder / CHECKPOINT
         try:
             payload = torch.load(path, weights_only=True)
-            meta = json.loads((folder / "ensemble.json").read_text())
+            meta = read_ensemble_meta(folder, with_split=False)
             config = EnsembleConfig(**{**meta["config"], "horizons": tuple(meta["config"]["horizons"])})
         except FileNotFoundError as exc:
             raise ScenarioError(f"{exc.filename}: checkpoint not found (train one with `ueta train-eta`)") from None
+        except ScenarioError:
+            raise
         except Exception as exc:  # torch raises many types for a corrupt file
             raise ScenarioError(f"{path}: not a readable ensemble checkpoint: {exc}") from None
         if payload.get("in_dim") != in_dim or payload.get("n_edges_edge_index") != int(edge_index.shape[1]):
@@ -185,3 +187,26 @@ class Ensemble:
             model.eval()
             members.append(model)
         return cls(members, edge_index, config, float(payload["scale"]))
+
+
+def read_ensemble_meta(folder: Path, with_split: bool = True) -> dict[str, Any]:
+    """``ensemble.json`` of a model folder, checked: a config table and (``with_split``) the days' seeds."""
+    path = folder / "ensemble.json"
+    expected = "a JSON object written by `ueta train-eta`"
+    try:
+        meta = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ScenarioError(f"{path}: not found; expected a model folder written by `ueta train-eta`") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ScenarioError(f"{path}: expected {expected}, got unreadable JSON ({exc})") from None
+    if not isinstance(meta, dict) or not isinstance(meta.get("config"), dict):
+        raise ScenarioError(f"{path}: field 'config': expected {expected}")
+    if not with_split:
+        return meta
+    split = meta.get("split")
+    parts = ("train", "val", "test")
+    if not isinstance(split, dict) or not all(
+        isinstance(split.get(k), list) and all(isinstance(s, int) and s >= 0 for s in split[k]) for k in parts
+    ):
+        raise ScenarioError(f"{path}: field 'split': expected lists of day seeds under {list(parts)}")
+    return meta

@@ -9,7 +9,6 @@ model never sees a day's own traces in its "history".
 
 from __future__ import annotations
 
-import json
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
@@ -153,14 +152,14 @@ def evaluate_eta(
 
     require_learn()
     from ueta_sumo.eta.dataset import DYNAMIC_FEATURES, STATIC_FEATURES
-    from ueta_sumo.eta.ensemble import Ensemble
+    from ueta_sumo.eta.ensemble import Ensemble, read_ensemble_meta
     from ueta_sumo.eta.model import line_graph
 
     config = load_config(scale)
     for name in ("ensemble.pt", "ensemble.json"):
         if not (model_dir / name).is_file():
             raise ScenarioError(f"{model_dir / name}: --model: expected a folder written by `ueta train-eta`")
-    meta = json.loads((model_dir / "ensemble.json").read_text())
+    meta = read_ensemble_meta(model_dir)
     split = Split(*(tuple(meta["split"][k]) for k in ("train", "val", "test")))
     network, train, val, test = loaded or prepare_days(config, split, days_root, jobs)
     ha = historical(train, network)

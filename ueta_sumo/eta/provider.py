@@ -15,13 +15,12 @@ same days the historical-average planner uses by default (seeds 1000–1007).
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
 from ueta_sumo.eta.dataset import DYNAMIC_FEATURES, STATIC_FEATURES, Days, historical, load_days, snapshots
-from ueta_sumo.eta.ensemble import Ensemble
+from ueta_sumo.eta.ensemble import Ensemble, read_ensemble_meta
 from ueta_sumo.eta.model import line_graph
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths
@@ -47,7 +46,7 @@ class GnnPlanner:
         The model's historical average comes from its own training days, found next to the
         evaluated day (the same folder of days).
         """
-        meta = json.loads((model_dir / "ensemble.json").read_text())
+        meta = read_ensemble_meta(model_dir)
         train = [day_folder.parent / f"day_{s:03d}" for s in meta["split"]["train"]]
         ensemble = Ensemble.load(model_dir, line_graph(network), len(STATIC_FEATURES) + len(DYNAMIC_FEATURES))
         return cls(ensemble, historical(load_days(train, network), network), load_days([day_folder], network), network)

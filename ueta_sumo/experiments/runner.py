@@ -10,20 +10,20 @@ from __future__ import annotations
 import functools
 import json
 import math
-import multiprocessing
 import time
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
+from ueta_sumo.errors import ScenarioError
 from ueta_sumo.experiments.spec import Setting
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.policies.base import env_config_for
 from ueta_sumo.policies.heuristics import make_policy
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.world import World, load_world
+from ueta_sumo.workers import run_parallel
 
 TRAINING_SEED_BASE = 1000  # training days are seeds 1000, 1001, ... — never an evaluated seed
 
@@ -153,20 +153,29 @@ def run_episodes(
 
     models = models or LearnedModels()
     out.mkdir(parents=True, exist_ok=True)
-    todo = sorted((k for k in keys if not (out / k.file_name).exists()), key=lambda k: (k.scale, k.seed))
+    todo = sorted((k for k in keys if _read_episode(out / k.file_name) is None), key=lambda k: (k.scale, k.seed))
     bar = tqdm(total=len(keys), initial=len(keys) - len(todo), desc="episodes", unit="ep", disable=not show_progress)
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=context) as pool:
-        futures = [
-            pool.submit(run_and_store, days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, models)
-            for k in todo
-        ]
-        for future in as_completed(futures):
-            done = future.result()
-            bar.set_postfix(last=f"{done.setting.name}/{done.scale}/{done.method}/{done.seed}")
-            bar.update()
+    tasks = [(days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, models) for k in todo]
+    for done in run_parallel(run_and_store, tasks, jobs):
+        bar.set_postfix(last=f"{done.setting.name}/{done.scale}/{done.method}/{done.seed}")
+        bar.update()
     bar.close()
 
 
+def _read_episode(path: Path) -> dict[str, float | str] | None:
+    """An episode's result, or None when it is missing or damaged (then it is run again)."""
+    try:
+        row = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return None
+    return row if isinstance(row, dict) and "outcome_return" in row else None
+
+
 def read_episodes(out: Path, keys: Sequence[EpisodeKey]) -> list[dict[str, float | str]]:
-    return [json.loads((out / k.file_name).read_text()) for k in keys]
+    rows = []
+    for k in keys:
+        row = _read_episode(out / k.file_name)
+        if row is None:
+            raise ScenarioError(f"{out / k.file_name}: missing or not a readable episode result; rerun to remake it")
+        rows.append(row)
+    return rows

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import tomllib
@@ -38,12 +39,19 @@ class Manifest:
     riders: int
 
 
-def file_sha256(path: Path) -> str:
+@functools.lru_cache(maxsize=64)
+def _cached_sha256(path: Path, size: int, mtime_ns: int) -> str:
     digest = hashlib.sha256()
     with path.open("rb") as fh:
         for block in iter(lambda: fh.read(1 << 20), b""):
             digest.update(block)
     return digest.hexdigest()
+
+
+def file_sha256(path: Path) -> str:
+    """The file's sha256, hashed once per process while its size and mtime stay the same."""
+    stat = path.stat()
+    return _cached_sha256(path.resolve(), stat.st_size, stat.st_mtime_ns)
 
 
 def relative_network(network: Path, folder: Path) -> str:
@@ -91,4 +99,11 @@ def load_scenario(folder: Path) -> Scenario:
     network_path = (folder / manifest.network).resolve()
     if not network_path.is_file():
         raise ScenarioError(f"{path}: field 'network': expected an existing .net.xml, got {manifest.network!r}")
+    actual = file_sha256(network_path)
+    if actual != manifest.network_sha256:
+        raise ScenarioError(
+            f"{path}: field 'network_sha256': expected the sha256 of {network_path} ({actual[:12]}…), "
+            f"got {str(manifest.network_sha256)[:12]}…; the network changed after this day was made — "
+            "restore it, or remake the day (`ueta scenario --force`)"
+        )
     return Scenario(folder=folder, manifest=manifest, config=config, network_path=network_path)

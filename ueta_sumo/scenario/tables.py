@@ -115,3 +115,35 @@ def read_riders(path: Path, network: RoadNetwork | None = None) -> pd.DataFrame:
     if network is not None:
         network.check_edges(tuple(frame.start_edge), str(path), "start_edge")
     return frame
+
+
+def read_day_tables(
+    orders_path: Path, riders_path: Path, network: RoadNetwork, horizon_s: float
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Read a day's orders and riders and check them against each other and the horizon.
+
+    Errors (data a run cannot use): no orders or no riders, an order placed at or
+    after the horizon (it would never be seen), a load above every rider's capacity
+    (it could never be served), a shift that starts at or after the horizon.
+    Legal although odd, and kept: ready times, deadlines and shift ends after the
+    horizon (the day ends, riders finish in overtime; KPIs count shifts up to the
+    episode's end).
+    """
+    orders = read_orders(orders_path, network)
+    riders = read_riders(riders_path, network)
+    if orders.empty:
+        raise ScenarioError(f"{orders_path}: expected at least one order, got an empty table")
+    if riders.empty:
+        raise ScenarioError(f"{riders_path}: expected at least one rider, got an empty table")
+    before_horizon = f"a time before the horizon ({horizon_s:g} s)"
+    _check(orders.t_placed_s < horizon_s, orders_path, "t_placed_s", before_horizon, orders)
+    _check(riders.shift_start_s < horizon_s, riders_path, "shift_start_s", before_horizon, riders)
+    biggest = int(riders.capacity.max())
+    _check(
+        orders.load <= biggest,
+        orders_path,
+        "load",
+        f"a load no rider exceeds in {riders_path.name} (largest capacity {biggest})",
+        orders,
+    )
+    return orders, riders

@@ -23,7 +23,7 @@ from ueta_sumo.dispatch.domain import Order, Rider
 from ueta_sumo.errors import ScenarioError
 from ueta_sumo.roadnet import RoadNetwork, load_network
 from ueta_sumo.scenario.manifest import ORDERS, RIDERS, load_scenario
-from ueta_sumo.scenario.tables import read_orders, read_riders
+from ueta_sumo.scenario.tables import read_day_tables
 from ueta_sumo.sim.planning import Planner
 from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths
 from ueta_sumo.traffic.travel_times import TravelTimes, travel_times_from_traces
@@ -108,13 +108,14 @@ def load_world(day: Path, training_days: Sequence[Path]) -> World:
         if other.manifest.network_sha256 != scenario.manifest.network_sha256:
             raise ScenarioError(f"{folder}: field 'network': expected the network of {day}")
         training.append(_edges_table(folder))
+    orders, riders = read_day_tables(day / ORDERS, day / RIDERS, network, scenario.config.horizon_s)
     truth = travel_times_from_traces([_edges_table(day)], network)
     planning_tt = travel_times_from_traces(training, network) if training else TravelTimes.free_flow(network)
     return World(
         name=day.name,
         network=network,
-        orders=orders_from_table(read_orders(day / ORDERS, network), network),
-        riders=riders_from_table(read_riders(day / RIDERS, network), network),
+        orders=orders_from_table(orders, network),
+        riders=riders_from_table(riders, network),
         planning=SlotPaths.build(EdgeGraph.from_network(network), planning_tt),
         truth=truth,
         horizon_s=scenario.config.horizon_s,

@@ -16,10 +16,10 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from ueta_sumo.errors import ScenarioError, SimulationError
-from ueta_sumo.fileio import atomic_dir, write_parquet_atomic, write_text_atomic
+from ueta_sumo.fileio import atomic_dir, remove_stale_temporaries, write_parquet_atomic, write_text_atomic
 from ueta_sumo.roadnet import RoadNetwork, load_network
 from ueta_sumo.scenario.manifest import BACKGROUND, ORDERS, RIDERS, Scenario, load_scenario
-from ueta_sumo.scenario.tables import read_orders, read_riders
+from ueta_sumo.scenario.tables import read_day_tables
 from ueta_sumo.sumo.tools import binary
 from ueta_sumo.sumo.traces import edge_data_additional, edge_intervals, read_edge_data, read_traversals
 
@@ -115,14 +115,17 @@ def simulate_scenario(folder: Path, progress: Progress | None = None, force: boo
     incomplete one (a file missing or truncated) is made again.
     """
     scenario = load_scenario(folder)
+    network = load_network(scenario.network_path)
+    # validated before the early return: a day with traces but broken tables is not "done"
+    read_day_tables(folder / ORDERS, folder / RIDERS, network, scenario.config.horizon_s)
     if not force and traces_complete(scenario.traces_dir):
         return read_summary(scenario)
-    network = load_network(scenario.network_path)
-    read_orders(folder / ORDERS, network)
-    read_riders(folder / RIDERS, network)
     check_background_edges(folder / BACKGROUND, network)
     config = scenario.config
-    with tempfile.TemporaryDirectory(prefix="ueta-sumo-") as work_dir:
+    # SUMO's files go to a hidden folder of the day, so that a killed run's are removed by the next
+    work_area = folder / "sumo-work"
+    remove_stale_temporaries(work_area)
+    with tempfile.TemporaryDirectory(prefix=f".{work_area.name}.", dir=folder) as work_dir:
         work = Path(work_dir)
         (work / "edgedata.add.xml").write_text(edge_data_additional(config.traces.interval_s, work / "edgedata.xml"))
         args = [

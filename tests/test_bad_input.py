@@ -1,0 +1,198 @@
+"""Bad scenario data, changed networks, damaged results and clashing runs: each a clear error or a repair."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from ueta_sumo.cli import main
+from ueta_sumo.config import ScaleConfig
+from ueta_sumo.errors import ScenarioError, UetaError
+from ueta_sumo.fileio import atomic_dir, folder_lock
+from ueta_sumo.pipeline import parse_seeds
+from ueta_sumo.scenario.build import make_scenario
+from ueta_sumo.scenario.manifest import load_scenario
+from ueta_sumo.scenario.tables import read_day_tables
+
+from .conftest import GRID3
+
+
+def _edit(path: Path, column: str, value: object, row: int = 0) -> None:
+    frame = pd.read_csv(path, dtype=str, keep_default_na=False)
+    frame.loc[row, column] = str(value)
+    frame.to_csv(path, index=False)
+
+
+def _tables(folder: Path, tiny_config: ScaleConfig) -> tuple[pd.DataFrame, pd.DataFrame]:
+    from ueta_sumo.roadnet import load_network
+
+    network = load_network(load_scenario(folder).network_path)
+    return read_day_tables(folder / "orders.csv", folder / "riders.csv", network, tiny_config.horizon_s)
+
+
+@pytest.mark.parametrize(
+    ("table", "column", "value", "message"),
+    [
+        ("orders.csv", "t_placed_s", "1e6", r"orders\.csv: field 't_placed_s': expected a time before the horizon"),
+        ("orders.csv", "load", "99", r"orders\.csv: field 'load': expected a load no rider exceeds"),
+        ("riders.csv", "shift_start_s", "1e6", r"riders\.csv: field 'shift_start_s': expected a time before"),
+    ],
+)
+def test_out_of_range_day_data_is_refused(
+    fresh_scenario: Path, tiny_config: ScaleConfig, table: str, column: str, value: str, message: str
+) -> None:
+    _edit(fresh_scenario / table, column, value)
+    if column == "shift_start_s":
+        _edit(fresh_scenario / table, "shift_end_s", "2e6")  # keep end after start: only the horizon is wrong
+    if column == "t_placed_s":
+        orders = pd.read_csv(fresh_scenario / table)
+        orders.loc[0, ["t_ready_s", "deadline_s"]] = [1.1e6, 1.2e6]
+        orders.to_csv(fresh_scenario / table, index=False)
+    with pytest.raises(ScenarioError, match=message):
+        _tables(fresh_scenario, tiny_config)
+
+
+@pytest.mark.parametrize("table", ["orders.csv", "riders.csv"])
+def test_a_day_without_orders_or_riders_is_refused(fresh_scenario: Path, tiny_config: ScaleConfig, table: str) -> None:
+    path = fresh_scenario / table
+    path.write_text(path.read_text().splitlines()[0] + "\n")  # the header only
+    with pytest.raises(ScenarioError, match=rf"{table}: expected at least one"):
+        _tables(fresh_scenario, tiny_config)
+
+
+def test_legal_but_odd_data_is_kept(fresh_scenario: Path, tiny_config: ScaleConfig) -> None:
+    """A shift that ends after the horizon is legal: the day ends, the rider finishes in overtime."""
+    _edit(fresh_scenario / "riders.csv", "shift_end_s", tiny_config.horizon_s * 10)
+    _, riders = _tables(fresh_scenario, tiny_config)
+    assert riders.shift_end_s.iloc[0] == tiny_config.horizon_s * 10
+
+
+@pytest.mark.sumo
+def test_simulate_validates_a_day_that_already_has_traces(
+    fresh_scenario: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["simulate", str(fresh_scenario)]) == 0
+    _edit(fresh_scenario / "orders.csv", "load", "99")
+    assert main(["simulate", str(fresh_scenario)]) == 2
+    assert "field 'load'" in capsys.readouterr().err
+
+
+def test_a_changed_network_is_refused_where_the_scenario_is_loaded(tmp_path: Path, tiny_config: ScaleConfig) -> None:
+    network = tmp_path / "grid.net.xml"
+    shutil.copy(GRID3, network)
+    day = make_scenario(tiny_config, network, 0, tmp_path / "day")
+    load_scenario(day)  # unchanged: fine
+    text = network.read_text()
+    network.write_text(text.replace('speed="13.89"', 'speed="3.00"', 1))
+    assert network.read_text() != text, "the test must change the network"
+    with pytest.raises(ScenarioError, match=r"scenario\.toml: field 'network_sha256': expected the sha256 of"):
+        load_scenario(day)
+
+
+@pytest.mark.sumo
+def test_an_edited_sha_is_blamed_on_the_day_that_has_it(
+    fresh_scenario: Path, simulated_day: Path, tmp_path: Path
+) -> None:
+    from ueta_sumo.sim.world import load_world
+
+    manifest = fresh_scenario / "scenario.toml"
+    text = manifest.read_text()
+    sha = load_scenario(fresh_scenario).manifest.network_sha256
+    manifest.write_text(text.replace(sha, "0" * 64))
+    with pytest.raises(ScenarioError, match=rf"^{fresh_scenario}/scenario\.toml: field 'network_sha256'"):
+        load_world(simulated_day, [fresh_scenario])
+
+
+@pytest.mark.parametrize(
+    ("text", "field"),
+    [("{not json", "unreadable JSON"), ("[1, 2]", "field 'config'"), ('{"config": {}}', "field 'split'")],
+)
+def test_a_malformed_ensemble_json_is_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str, field: str
+) -> None:
+    pytest.importorskip("torch")
+    model = tmp_path / "model"
+    model.mkdir()
+    (model / "ensemble.pt").write_bytes(b"")
+    (model / "ensemble.json").write_text(text)
+    assert main(["eval-eta", "--model", str(model), "--scale", "small", "--days", str(tmp_path / "days")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "ensemble.json" in err[0] and field in err[0]
+
+
+def test_a_damaged_episode_result_is_run_again_and_named_when_read(tmp_path: Path) -> None:
+    from ueta_sumo.experiments.evaluate import episode_keys
+    from ueta_sumo.experiments.runner import _read_episode, read_episodes
+    from ueta_sumo.experiments.spec import select
+
+    key = episode_keys(select("final"), ["tiny"], [0])[0]
+    path = tmp_path / key.file_name
+    path.write_text(json.dumps({"outcome_return": 1.0, "method": key.method}))
+    assert _read_episode(path) == {"outcome_return": 1.0, "method": key.method}
+    path.write_text('{"outcome_return": 1.0, "meth')  # truncated by hand or by a full disk
+    assert _read_episode(path) is None  # so run_episodes runs it again
+    with pytest.raises(ScenarioError, match=rf"{key.file_name}: missing or not a readable episode result"):
+        read_episodes(tmp_path, [key])
+
+
+def test_a_second_run_into_a_locked_folder_fails_fast(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "eval"
+    with folder_lock(out):
+        assert main(["evaluate", "--out", str(out), "--scales", "small"]) == 2
+        assert "another ueta run (pid" in capsys.readouterr().err
+        with pytest.raises(UetaError, match="is writing this folder"), folder_lock(out):
+            pass
+    with folder_lock(out):  # released: the next run may go
+        pass
+
+
+def test_temporaries_left_by_a_killed_run_are_removed_by_the_next_write(tmp_path: Path) -> None:
+    target = tmp_path / "traces"
+    (tmp_path / ".traces.ab12cd34").mkdir()  # what a SIGKILL inside atomic_dir leaves
+    (tmp_path / ".traces.keepme").mkdir()  # not a temporary of ours: kept
+    with atomic_dir(target) as tmp:
+        (tmp / "x").write_text("1")
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".traces.keepme", "traces"]
+
+
+def test_a_seed_range_above_the_cap_needs_the_flag() -> None:
+    with pytest.raises(UetaError, match="--many-days lifts the cap"):
+        parse_seeds("0-20000")
+    assert len(parse_seeds("0-20000", limit=None)) == 20001
+
+
+INTERRUPTIBLE = """
+import sys, time
+from ueta_sumo.workers import run_parallel
+try:
+    for _ in run_parallel(time.sleep, [(60,)] * 4, jobs=2):
+        pass
+except KeyboardInterrupt:
+    print("interrupted", file=sys.stderr)
+    sys.exit(130)
+"""
+
+
+def test_ctrl_c_stops_the_workers_at_once_and_quietly() -> None:
+    """Ctrl-C reaches the whole process group: one line from the parent, nothing from the workers."""
+    child = subprocess.Popen(
+        [sys.executable, "-c", INTERRUPTIBLE],
+        start_new_session=True,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),  # a background shell ignores it
+    )
+    time.sleep(4)  # the two workers are asleep in their first task
+    os.killpg(child.pid, signal.SIGINT)
+    _, err = child.communicate(timeout=30)  # the tasks sleep 60 s: returning proves the workers were stopped
+    assert child.returncode == 130
+    assert err.strip() == "interrupted"
