@@ -26,8 +26,8 @@ demo: install
 	$(BIN)/ueta run --scale small --seeds 0-9 --out runs/small
 
 lint: install-dev
-	$(BIN)/ruff check ueta_sumo tests benchmarks
-	$(BIN)/ruff format --check ueta_sumo tests benchmarks
+	$(BIN)/ruff check ueta_sumo tests scripts
+	$(BIN)/ruff format --check ueta_sumo tests scripts
 	$(BIN)/mypy
 
 test: lint

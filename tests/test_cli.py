@@ -147,3 +147,22 @@ def test_out_naming_a_file_is_a_one_line_error(tmp_path: Path, capsys: pytest.Ca
     (tmp_path / "file").write_text("")
     assert main(["evaluate", "--out", str(tmp_path / "file")]) == 2
     assert "expected a folder, found a file" in one_line_error(capsys)
+
+
+@pytest.mark.sumo
+def test_evaluate_given_scenario_folders(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """`--scenario` evaluates the folders themselves (simulated in place); planning days are made beside."""
+    for seed in (3, 4):
+        assert main(["scenario", "--scale", TINY, "--seed", str(seed), "--out", str(tmp_path / f"ref{seed}"),
+                     "--network", GRID3]) == 0  # fmt: skip
+    folders = [str(tmp_path / "ref3"), str(tmp_path / "ref4")]
+    argv = ["evaluate", "--experiment", "random", "--train-days", "1", "--jobs", "1",
+            "--days", str(tmp_path / "days"), "--out", str(tmp_path / "eval")]  # fmt: skip
+    assert main([*argv, "--scenario", *folders]) == 0
+    episodes = pd.read_csv(tmp_path / "eval" / "episodes.csv")
+    assert set(episodes.scale) == {"tiny"} and set(episodes.seed) == {3, 4}
+    assert (tmp_path / "ref3" / "traces" / "edges.parquet").is_file()
+    assert (tmp_path / "days" / "tiny" / "day_1000" / "traces" / "edges.parquet").is_file()
+    capsys.readouterr()
+    assert main([*argv[:-1], str(tmp_path / "eval2"), "--scenario", folders[0], folders[0]]) == 2
+    assert "expected one folder per scale and seed" in one_line_error(capsys)

@@ -134,3 +134,11 @@ def test_damaged_traces_are_a_clear_error_and_a_rerun_repairs_them(fresh_scenari
     (fresh_scenario / "traces" / "traversals.parquet").unlink()
     simulate_scenario(fresh_scenario)
     assert (fresh_scenario / "traces" / "traversals.parquet").is_file()
+
+
+@pytest.mark.sumo
+def test_a_folder_given_by_a_relative_path_simulates(fresh_scenario: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(fresh_scenario.parent)
+    summary = simulate_scenario(Path(fresh_scenario.name))
+    assert summary.traversals > 0
+    assert not [p for p in fresh_scenario.iterdir() if p.name.startswith(".")]  # SUMO's work folder is gone

@@ -112,7 +112,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     models = LearnedModels(eta_model=eta_model, rl_model=getattr(args, "rl_model", None))
     if eta_model is not None and len(scales) != 1:
         raise UetaError("ueta evaluate: --eta-model is trained for one scale; give exactly one in --scales")
-    evaluate(experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, models=models)
+    scenarios = tuple(args.scenario or ())
+    evaluate(
+        experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, models=models, scenarios=scenarios
+    )
     print((args.out / "tables.md").read_text())
     print(f"results in {args.out}: episodes.csv, summary.csv, stats.csv, tables.md, plots/, manifest.json")
     return 0
@@ -233,6 +236,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     p.add_argument("--eta-model", type=Path, help="plan on this trained ETA model (a train-eta folder)")
     p.add_argument("--rl-model", type=Path, help="add the UETA method with this model (a train-rl folder)")
+    p.add_argument(
+        "--scenario",
+        type=Path,
+        nargs="+",
+        metavar="DIR",
+        help="evaluate these scenario folders (e.g. scenarios/main) instead of --scales/--seeds",
+    )
     p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("train-eta", help="train the GNN ETA ensemble and score it against the baselines")

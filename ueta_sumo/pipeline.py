@@ -67,6 +67,20 @@ def make_day(config: ScaleConfig, network_path: Path, seed: int, folder: Path) -
         return simulate_scenario(folder)
 
 
+def simulate_locked(folder: Path) -> DaySummary:
+    """Simulate one scenario folder (if it has no traces yet) under its lock. Runs in a worker."""
+    with folder_lock(folder, wait=True):
+        return simulate_scenario(folder)
+
+
+def simulate_folders(folders: Sequence[Path], jobs: int = 2) -> list[DaySummary]:
+    """Simulate the given scenario folders that lack traces, one process per day."""
+    todo = [f for f in folders if not traces_complete(f / TRACES)]
+    for _ in run_parallel(simulate_locked, [(f,) for f in todo], jobs, max_tasks_per_child=1):
+        pass
+    return [read_summary(load_scenario(f)) for f in folders]
+
+
 def make_days(
     config: ScaleConfig, network_path: Path, seeds: Sequence[int], out: Path, jobs: int = 2, show_progress: bool = True
 ) -> list[DaySummary]:

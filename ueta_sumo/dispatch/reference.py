@@ -2,7 +2,7 @@
 
 Slow and obviously right — every insertion is built with :meth:`Route.insert`,
 re-simulated from scratch and checked by :func:`insertion_feasible`. Kept for
-tests and as the yardstick of ``benchmarks/kernel.py``.
+tests and as the yardstick of ``scripts/benchmarks/kernel.py``.
 """
 
 from __future__ import annotations

@@ -19,8 +19,8 @@ from ueta_sumo.experiments.report import write_report
 from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, EpisodeKey, LearnedModels, read_episodes, run_episodes
 from ueta_sumo.experiments.spec import Experiment, with_ueta
 from ueta_sumo.fileio import write_text_atomic
-from ueta_sumo.pipeline import day_folder, make_days
-from ueta_sumo.scenario.manifest import file_sha256
+from ueta_sumo.pipeline import day_folder, make_days, simulate_folders
+from ueta_sumo.scenario.manifest import file_sha256, load_scenario
 from ueta_sumo.sumo.network import build_network, default_network_path
 
 PACKAGES = ("ueta_sumo", "eclipse-sumo", "libsumo", "numpy", "scipy", "pandas", "numba", "gymnasium")
@@ -93,6 +93,21 @@ def check_fingerprint(folder: Path, fingerprint: dict[str, object]) -> None:
     write_text_atomic(path, json.dumps(fingerprint, indent=2, sort_keys=True) + "\n")
 
 
+def given_days(scenarios: Sequence[Path], jobs: int) -> dict[tuple[str, int], Path]:
+    """Scenario folders named on the command line, by (scale, seed), simulated if they have no traces."""
+    days: dict[tuple[str, int], Path] = {}
+    for folder in scenarios:
+        manifest = load_scenario(folder).manifest
+        key = (manifest.scale, manifest.seed)
+        if key in days:
+            raise ScenarioError(
+                f"{folder}: --scenario: expected one folder per scale and seed, {days[key]} is also {key}"
+            )
+        days[key] = folder
+    simulate_folders(list(days.values()), jobs)
+    return days
+
+
 def evaluate(
     experiments: Sequence[Experiment],
     scales: Sequence[str],
@@ -103,11 +118,15 @@ def evaluate(
     jobs: int = 2,
     base: EnvConfig | None = None,
     models: LearnedModels | None = None,
+    scenarios: Sequence[Path] = (),
 ) -> pd.DataFrame:
     """Make the days, run every episode not yet done, and write the results into ``out``.
 
-    Evaluated days are the scenario seeds ``seeds``; the planning tables of each scale
-    come from ``train_days`` other days (seeds 1000, 1001, ...). With ``models.rl_model``
+    Evaluated days are the scenario seeds ``seeds`` of ``scales``, or, when ``scenarios``
+    is given, those scenario folders (each on its own scale and network, simulated in
+    place if it has no traces; ``scales`` and ``seeds`` are then taken from them). The
+    planning tables of each scale come from ``train_days`` other days (seeds 1000,
+    1001, ...) under ``days_root``. With ``models.rl_model``
     every experiment group gains the ``ueta`` method (its episodes are stored under the
     model's hash, so another model's results are never taken for these).
     """
@@ -131,10 +150,25 @@ def evaluate(
     started = dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
     training_seeds = [TRAINING_SEED_BASE + k for k in range(train_days)]
     # before any day is made: results of another planner or configuration must not be resumed as these
-    check_fingerprint(out / "episodes", run_fingerprint(base, training_seeds, eta_model, days_root))
+    fingerprint = run_fingerprint(base, training_seeds, eta_model, days_root)
+    if scenarios:
+        fingerprint["scenarios"] = [str(p.resolve()) for p in scenarios]
+    check_fingerprint(out / "episodes", fingerprint)
     days: dict[tuple[str, int], Path] = {}
     training: dict[str, list[Path]] = {}
-    for scale in scales:
+    if scenarios:
+        days = given_days(scenarios, jobs)
+        planning = f"{training_seeds[0]}-{training_seeds[-1]}"
+        for (_, seed), folder in days.items():
+            if seed in training_seeds:
+                raise ScenarioError(f"{folder}: field 'seed': expected a day other than the planning days {planning}")
+        scales = list(dict.fromkeys(scale for scale, _ in days))
+        seeds = sorted({seed for _, seed in days})
+        for scale in scales:
+            first = load_scenario(next(folder for (sc, _), folder in days.items() if sc == scale))
+            make_days(first.config, first.network_path, training_seeds, days_root / scale, jobs=jobs)
+            training[scale] = [day_folder(days_root / scale, s) for s in training_seeds]
+    for scale in [] if scenarios else scales:
         config = load_config(scale)
         network = default_network_path(config.name)
         if not network.exists():
@@ -143,7 +177,11 @@ def evaluate(
         make_days(config, network, [*seeds, *training_seeds], folder, jobs=jobs)
         days.update({(scale, s): day_folder(folder, s) for s in seeds})
         training[scale] = [day_folder(folder, s) for s in training_seeds]
-    keys = [replace(k, variant=variant) if k.method == "ueta" else k for k in episode_keys(experiments, scales, seeds)]
+    keys = [
+        replace(k, variant=variant) if k.method == "ueta" else k
+        for scale in scales
+        for k in episode_keys(experiments, [scale], sorted(s for sc, s in days if sc == scale))
+    ]
     run_episodes(keys, days, training, base, out / "episodes", jobs=jobs, models=models)
     summary = write_report(out, read_episodes(out / "episodes", keys), experiments)
     manifest = {
@@ -152,6 +190,7 @@ def evaluate(
         "experiments": [e.name for e in experiments],
         "scales": list(scales),
         "seeds": list(seeds),
+        "scenarios": [str(p) for p in scenarios],
         "training_seeds": training_seeds,
         "days_root": str(days_root),
         "env_config": asdict(base),

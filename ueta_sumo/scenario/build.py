@@ -22,6 +22,7 @@ from ueta_sumo.scenario.manifest import (
     write_manifest,
 )
 from ueta_sumo.sumo.demand import generate_background
+from ueta_sumo.sumo.sumocfg import write_sumocfg
 
 
 def derive_seeds(seed: int) -> tuple[int, int, np.random.Generator, np.random.Generator]:
@@ -65,5 +66,6 @@ def make_scenario(config: ScaleConfig, network_path: Path, seed: int, out: Path,
             orders=len(orders),
             riders=len(riders),
         )
+        write_sumocfg(tmp, network_path, config, sumo_seed)
         write_manifest(tmp, manifest, config)  # written last: its presence means complete
     return out

@@ -20,6 +20,7 @@ from ueta_sumo.fileio import atomic_dir, remove_stale_temporaries, write_parquet
 from ueta_sumo.roadnet import RoadNetwork, load_network
 from ueta_sumo.scenario.manifest import BACKGROUND, ORDERS, RIDERS, Scenario, load_scenario
 from ueta_sumo.scenario.tables import read_day_tables
+from ueta_sumo.sumo.sumocfg import as_arguments, day_options
 from ueta_sumo.sumo.tools import binary
 from ueta_sumo.sumo.traces import edge_data_additional, edge_intervals, read_edge_data, read_traversals
 
@@ -126,21 +127,17 @@ def simulate_scenario(folder: Path, progress: Progress | None = None, force: boo
     work_area = folder / "sumo-work"
     remove_stale_temporaries(work_area)
     with tempfile.TemporaryDirectory(prefix=f".{work_area.name}.", dir=folder) as work_dir:
-        work = Path(work_dir)
+        work = Path(work_dir).resolve()  # SUMO resolves paths in an additional file against its folder
         (work / "edgedata.add.xml").write_text(edge_data_additional(config.traces.interval_s, work / "edgedata.xml"))
+        options = day_options(scenario.network_path, folder / BACKGROUND, config, scenario.manifest.sumo_seed)
         args = [
             str(binary("sumo")),
-            "--net-file", str(scenario.network_path),
-            "--route-files", str(folder / BACKGROUND),
+            *as_arguments(options),
             "--additional-files", str(work / "edgedata.add.xml"),
             "--vehroute-output", str(work / "vehroutes.xml"),
             "--vehroute-output.exit-times", "true",
             "--vehroute-output.write-unfinished", "true",
             "--statistic-output", str(work / "statistics.xml"),
-            "--begin", "0",
-            "--end", f"{config.horizon_s:g}",
-            "--seed", str(scenario.manifest.sumo_seed),
-            "--time-to-teleport", f"{config.traffic.time_to_teleport_s:g}",
             "--no-step-log", "true",
             "--no-warnings", "true",
         ]  # fmt: skip

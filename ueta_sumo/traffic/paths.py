@@ -17,7 +17,7 @@ Two implementations of the same model:
   all-pairs static shortest paths with ``scipy.sparse.csgraph`` at that slot's τ,
   with the path variance Σσ² carried along each shortest-path tree; a query
   interpolates linearly between the two nearest slot centres. Its error against
-  :func:`td_dijkstra` is measured by ``benchmarks/paths.py``.
+  :func:`td_dijkstra` is measured by ``scripts/benchmarks/paths.py``.
 """
 
 from __future__ import annotations
@@ -187,7 +187,7 @@ def _fifo_paths(time_s: FloatArray, tt: TravelTimes) -> FloatArray:
     between the same slot centres, so their drops must together stay under
     ``slot_s``. τ already obeys its own bound; the path time gets what is left,
     ``slot_s − (largest edge drop between the two slots)``. On real traces this never
-    binds (see ``benchmarks/paths.py``); on wild random tables it does.
+    binds (see ``scripts/benchmarks/paths.py``); on wild random tables it does.
     """
     out = time_s.copy()
     for k in range(1, out.shape[0]):

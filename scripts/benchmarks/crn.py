@@ -1,6 +1,6 @@
 """How well common random numbers pair two methods: shared draws and the variance of paired differences.
 
-    python benchmarks/crn.py --scale main --days runs/days
+    python scripts/benchmarks/crn.py --scale main --days runs/days
 
 On day ``--day`` (default 0) of ``--days/<scale>``, planning on days 1000–1007:
 

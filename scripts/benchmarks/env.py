@@ -1,6 +1,6 @@
 """Benchmark of the dispatch environment: steps per second under a random masked policy.
 
-    python benchmarks/env.py --scale main --days runs/days [--rl-model runs/ueta_main]
+    python scripts/benchmarks/env.py --scale main --days runs/days [--rl-model runs/ueta_main]
 
 Uses day 0 of ``--days/<scale>`` as the world and days 1000–1007 as its planning
 tables (made with SUMO if missing). One step is one decision: a policy act plus the

@@ -1,6 +1,6 @@
 """Benchmark of the insertion kernel: the fast kernel against the reference, in one run.
 
-    python benchmarks/kernel.py --scale large
+    python scripts/benchmarks/kernel.py --scale large
 
 Prints human-readable lines and, last, one JSON object with ``candidates_per_s``,
 ``ratio_vs_reference``, ``p50_ms``, ``p99_ms`` (per decision) and the growth of the

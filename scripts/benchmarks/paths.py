@@ -1,6 +1,6 @@
 """Error and speed of the kernel's fast η against the exact time-dependent search, on SUMO traces.
 
-    python benchmarks/paths.py --scale main --days runs/main
+    python scripts/benchmarks/paths.py --scale main --days runs/main
 
 Uses the simulated days in ``--days`` (made there with ``ueta simulate`` if missing).
 Prints the relative error of :class:`SlotPaths` against :func:`td_dijkstra` over

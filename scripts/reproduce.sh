@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Remake every table and plot that the README reports, then rewrite the README's results block.
+#
+#   scripts/reproduce.sh            # from the repository root, after `make install`
+#
+# Each step resumes: finished days, episodes, models and benchmark files are kept, so an
+# interrupted run (Ctrl-C is safe) goes on where it stopped when started again. Results go to
+# runs/ (git-ignored); the README's figures and the PNGs in docs/results/ are rewritten from them
+# by scripts/readme_results.py at the end.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+UETA=${UETA:-.venv/bin/ueta}
+PY=${PY:-.venv/bin/python}
+JOBS=${JOBS:-2}
+
+cat <<'PLAN'
+Expected wall time on a 2-core machine: about 2 h 45 min in all —
+  days (small, main, large; evaluated 0-9, planning 1000-1007)   ~20 min
+  experiment groups A-E at every scale (480 episodes)             ~35 min
+  UETA training at main (clone Pareto, 200k PPO steps)            ~30 min
+  UETA in every group at main, and the final group at large       ~45 min
+  GNN ETA ensemble at main (train and score)                      ~15 min
+  benchmarks (kernel, paths, environment, common random numbers)  ~10 min
+PLAN
+
+step() { printf '\n== %s  (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
+bench() {  # bench NAME ARGS...: run a benchmark unless its JSON is there
+  local out="runs/bench/$1.json"; shift
+  if [[ -s "$out" ]]; then echo "kept $out"; else "$PY" "$@" --out "$out" | tail -n 3; fi
+}
+
+step "experiment groups A-E, small, main, large"
+"$UETA" evaluate --experiment all --scales small,main,large --out runs/eval_all --jobs "$JOBS" | tail -n 1
+step "UETA: train at main"
+"$UETA" train-rl --scale main --out runs/ueta_main --jobs "$JOBS" | tail -n 1
+step "UETA: every group at main"
+"$UETA" evaluate --experiment all --scales main --out runs/eval_ueta --rl-model runs/ueta_main --jobs "$JOBS" | tail -n 1
+step "UETA: final group at large"
+"$UETA" evaluate --experiment final --scales large --out runs/eval_ueta_large --rl-model runs/ueta_main \
+  --jobs "$JOBS" | tail -n 1
+step "GNN ETA ensemble at main"
+if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else
+  "$UETA" train-eta --scale main --out runs/eta_main --jobs "$JOBS" | tail -n 3; fi
+step "benchmarks"
+for scale in small main large; do bench "kernel_$scale" scripts/benchmarks/kernel.py --scale "$scale"; done
+bench paths_main scripts/benchmarks/paths.py --scale main --days runs/days/main
+bench env_main scripts/benchmarks/env.py --scale main --days runs/days --rl-model runs/ueta_main
+bench crn_main scripts/benchmarks/crn.py --scale main --days runs/days
+step "README results block and docs/results/"
+"$PY" scripts/readme_results.py
