@@ -23,8 +23,8 @@ def test_episodes_are_shared_between_experiments() -> None:
     keys = episode_keys(EXPERIMENTS, ["small"], [0, 1])
     names = {(k.setting.name, k.method, k.seed) for k in keys}
     assert len(names) == len(keys)
-    # final: 4 methods x (normal, tight fleet); runtime: 2; noise: 3 noisy settings x 2 (noise-free: final's)
-    assert len(keys) == 2 * (2 * 4 + 2 + 3 * 2)
+    # final: 5 methods x (normal, tight fleet); runtime: 3; noise: 3 noisy settings x 3 (noise-free: final's)
+    assert len(keys) == 2 * (2 * 5 + 3 + 3 * 3)
 
 
 def test_selection_errors() -> None:

@@ -191,6 +191,44 @@ def _kernel(  # type: ignore[no-untyped-def]
     return count
 
 
+@numba.njit(cache=True)
+def _route_costs(  # type: ignore[no-untyped-def]
+    time_s, var_s2, mean_s, std_s, to_node, from_node, slot_s,
+    r_loc, r_t0, r_onboard, r_cap, r_shift_end, r_ptr,
+    s_loc, s_ready, s_deadline, s_load, s_placed, s_isdrop,
+    beta, service, late_w, cost_out, last_arrival_out,
+):  # fmt: skip
+    for r in range(r_loc.shape[0]):
+        t = r_t0[r]
+        here = r_loc[r]
+        c = 0.0
+        a = t
+        for s in range(r_ptr[r], r_ptr[r + 1]):
+            mu, sig = _leg(time_s, var_s2, mean_s, std_s, to_node, from_node, slot_s, here, s_loc[s], t)
+            a = t + mu
+            c += mu + beta * sig
+            if s_isdrop[s]:
+                c += late_w * max(0.0, a - s_deadline[s])
+            t = max(a, s_ready[s]) + service
+            here = s_loc[s]
+        cost_out[r] = c
+        last_arrival_out[r] = a if r_ptr[r + 1] > r_ptr[r] else -np.inf
+
+
+def route_costs(routes: Sequence[Route], paths: SlotPaths, params: KernelParams) -> tuple[FloatArray, FloatArray]:
+    """Per route, its planned cost C(π) (as :func:`~ueta_sumo.dispatch.route_sim.route_cost`) and its
+    last planned arrival (``-inf`` for an empty route), for many routes in one compiled pass."""
+    cost = np.zeros(len(routes))
+    last = np.full(len(routes), -np.inf)
+    if routes:
+        tt = paths.tt
+        _route_costs(  # type: ignore[call-arg]
+            paths.time_s, paths.var_s2, tt.mean_s, tt.std_s, paths.graph.to_node, paths.graph.from_node, tt.slot_s,
+            *_pack_routes(routes), params.beta, params.service_s, params.late_weight, cost, last,
+        )  # fmt: skip
+    return cost, last
+
+
 def _pack_routes(routes: Sequence[Route]) -> tuple[npt.NDArray[np.generic], ...]:
     ptr = np.zeros(len(routes) + 1, dtype=np.int64)
     ptr[1:] = np.cumsum([len(r.stops) for r in routes])
@@ -230,6 +268,17 @@ def fast_candidates(
     allowed: npt.NDArray[np.bool_] | None = None,
 ) -> Candidates:
     """Every feasible insertion, best ``params.top_k`` first — equal to :func:`reference_candidates`."""
+    return all_insertions(routes, orders, paths, params, allowed).best(params.top_k)
+
+
+def all_insertions(
+    routes: Sequence[Route],
+    orders: Sequence[Order],
+    paths: SlotPaths,
+    params: KernelParams,
+    allowed: npt.NDArray[np.bool_] | None = None,
+) -> Candidates:
+    """Every feasible insertion, unsorted: rider by rider, then order, ``i``, ``j`` (the kernel's loop order)."""
     n_r, n_o = len(routes), len(orders)
     if n_r == 0 or n_o == 0:
         return Candidates.empty()
@@ -250,7 +299,7 @@ def fast_candidates(
         rider=ints[:, 0].copy(), order=ints[:, 1].copy(), i=ints[:, 2].copy(), j=ints[:, 3].copy(),
         delta_cost=floats[:, 0].copy(), delta_utility=floats[:, 1].copy(), delta_mu=floats[:, 2].copy(),
         delta_sigma=floats[:, 3].copy(), eta_mu_s=floats[:, 4].copy(), eta_sigma_s=floats[:, 5].copy(),
-    ).best(params.top_k)  # fmt: skip
+    )  # fmt: skip
 
 
 def check_locations(routes: Sequence[Route], orders: Sequence[Order], n_edges: int) -> None:

@@ -25,7 +25,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import gymnasium as gym
 import numpy as np
@@ -34,6 +34,7 @@ import numpy.typing as npt
 from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.domain import Route, StopKind
 from ueta_sumo.dispatch.params import KernelParams
+from ueta_sumo.dispatch.reopt import ReoptConfig, reoptimise
 from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.env.candidate_cache import CandidateCache
 from ueta_sumo.env.candidate_rules import spread_with_pareto
@@ -72,6 +73,7 @@ class EnvConfig:
     reward: RewardConfig = field(default_factory=RewardConfig)
     outcome: OutcomeConfig = field(default_factory=OutcomeConfig)
     reward_mode: str = "algorithm1"  # which reward step() returns; both are in info
+    reopt: ReoptConfig | None = None  # re-optimise the plans at every epoch (the ``reopt`` method)
     noise: str = "none"
     horizon_s: float = 0.0  # 0: the world's horizon; less: a shorter episode (runtime setting)
     observe: bool = True  # False: step() returns zeros (a caller that reads Decision.observation when it needs it)
@@ -96,6 +98,15 @@ class EnvConfig:
             raise ConfigError("<env>", "riders_per_order", "an integer >= 1", self.riders_per_order)
         if self.reward_mode not in REWARD_MODES:
             raise ConfigError("<env>", "reward_mode", f"one of {', '.join(REWARD_MODES)}", self.reward_mode)
+
+
+class ReoptEpoch(NamedTuple):
+    """One epoch's re-optimisation: moves made, planned cost saved [s], cut by the budget, wall time."""
+
+    moves: int
+    saved_s: float
+    timed_out: bool
+    ms: float
 
 
 @dataclass(frozen=True)
@@ -153,6 +164,9 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._finished = False
         self._slack: dict[int, tuple[Route, float]] = {}  # rider -> (route, its tightest slack), cached
         self._ff_mean = float(np.mean(world.network.free_flow_s))
+        self._orders_by_id = {o.order_id: o for o in world.orders}
+        self._reopt_ms = 0.0  # re-optimisation time not yet counted in a decision
+        self.reopt_stats: list[ReoptEpoch] = []
         self._blank: Obs = {name: np.zeros(space.shape, np.float32) for name, space in self.observation_space.items()}  # type: ignore[attr-defined]
 
     # --- gymnasium API ------------------------------------------------------------------------
@@ -167,6 +181,8 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._outcome = 0.0
         self._finished = False  # the last step returned done (an episode may also end during reset)
         self._slack = {}
+        self._reopt_ms = 0.0
+        self.reopt_stats = []
         self._to_next_decision()
         return self._obs() if self.config.observe else self._blank, self._info()
 
@@ -231,7 +247,23 @@ class DispatchEnv(gym.Env[Obs, int]):
         events = sim.advance(min(t_next, sim.end_s))
         self._rejected += len(events.rejected)
         self._outcome += self._outcome_credit(events)
+        if self.config.reopt is not None and not sim.done():
+            self._reoptimise(self.config.reopt)
         return self.config.reward.advance(len(events.rejected), len(sim.pending()))
+
+    def _reoptimise(self, config: ReoptConfig) -> None:
+        """Relocate planned, not-yet-picked-up orders while the planned cost falls (a new epoch)."""
+        sim = self._require_sim()
+        started = time.perf_counter()
+        routes = [sim.route(r) for r in range(len(sim.riders))]
+        if any(route.stops for route in routes):
+            result = reoptimise(routes, self._orders_by_id, sim.paths, self._kernel, config)
+            if result.moves:
+                sim.replan(result.routes)
+            ms = 1e3 * (time.perf_counter() - started)
+            saved = result.cost_before_s - result.cost_after_s
+            self.reopt_stats.append(ReoptEpoch(len(result.moves), saved, result.timed_out, ms))
+        self._reopt_ms += 1e3 * (time.perf_counter() - started)  # part of the next decision's time
 
     def _outcome_credit(self, events: AdvanceEvents) -> float:
         """The outcome terms of the orders delivered or rejected in one advance."""
@@ -259,7 +291,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         pending = sim.pending()
         self.candidates_ms = 0.0
         if not pending or sim.now >= sim.end_s:
-            return Candidates.empty()
+            return Candidates.empty()  # re-optimisation time waits for the next decision
         started = time.perf_counter()
         routes = [sim.route(r) for r in range(len(sim.riders))]
         rows = self._cache.refresh(routes, pending, self._world.orders, sim.paths)
@@ -269,7 +301,8 @@ class DispatchEnv(gym.Env[Obs, int]):
             )
         else:
             best = rows.best(self.config.top_k)
-        self.candidates_ms = 1e3 * (time.perf_counter() - started)
+        self.candidates_ms = self._reopt_ms + 1e3 * (time.perf_counter() - started)
+        self._reopt_ms = 0.0
         self.step_candidates_ms += self.candidates_ms
         return best
 

@@ -48,10 +48,10 @@ class Experiment:
 
 
 EXPERIMENTS: tuple[Experiment, ...] = (
-    Experiment("final", (FINAL, TIGHT), ("greedy", "pareto", "random", "ablation"),
-               (("pareto", "greedy"), ("random", "greedy"), ("ablation", "pareto"))),
-    Experiment("runtime", (RUNTIME,), ("greedy", "pareto"), (("pareto", "greedy"),)),
-    Experiment("noise", (FINAL, *NOISE), ("greedy", "pareto"), (("pareto", "greedy"),)),
+    Experiment("final", (FINAL, TIGHT), ("greedy", "pareto", "random", "ablation", "reopt"),
+               (("pareto", "greedy"), ("random", "greedy"), ("ablation", "pareto"), ("reopt", "pareto"))),
+    Experiment("runtime", (RUNTIME,), ("greedy", "pareto", "reopt"), (("pareto", "greedy"), ("reopt", "pareto"))),
+    Experiment("noise", (FINAL, *NOISE), ("greedy", "pareto", "reopt"), (("pareto", "greedy"), ("reopt", "pareto"))),
     Experiment("ablation", (FINAL,), ("pareto", "ablation"), (("ablation", "pareto"),)),
     Experiment("random", (FINAL,), ("greedy", "random"), (("random", "greedy"),)),
 )  # fmt: skip

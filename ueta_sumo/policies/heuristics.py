@@ -6,6 +6,9 @@
   top-K by ΔC without β σ (``kernel_beta = 0``), its filter drops Δσ and its score
   drops the β σ term; the mean-ETA term α μ stays. Only its *decision* changes; it is
   judged by the same yardsticks as the others (the thesis changed the yardstick instead).
+* :func:`Reopt` — Pareto's insertions, and at every epoch a relocate local search that
+  moves planned, not-yet-picked-up orders between riders while the planned cost falls
+  (``dispatch/reopt.py``; the environment runs it, ``EnvConfig.reopt``).
 * :class:`RandomPolicy` — uniform over the valid actions (every candidate and ``wait``).
 * :class:`EtaGreedy` — the earliest predicted delivery (a fall-back rule).
 * :class:`Fallback` — asks a primary policy, and when its answer is not a valid action,
@@ -20,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from ueta_sumo.dispatch.pareto import best_on_front
+from ueta_sumo.dispatch.reopt import ReoptConfig
 from ueta_sumo.env.dispatch_env import Decision
 from ueta_sumo.policies.base import Policy, non_dominated, reward_score
 
@@ -50,6 +54,7 @@ class Pareto:
     name: str = "pareto"
     risk_terms: bool = True
     kernel_beta: float | None = None  # None: the environment's kernel β
+    reopt: ReoptConfig | None = None  # re-optimise the plans every epoch (the ``reopt`` method)
 
     def act(self, decision: Decision) -> int:
         n = _n(decision)
@@ -62,6 +67,11 @@ class Pareto:
         return best_on_front(
             front, reward_score(decision, decision.reward.alpha, beta, risk_in_cost=self.risk_terms)[:n]
         )
+
+
+def Reopt(config: ReoptConfig | None = None) -> Pareto:
+    """Pareto's insertions, and every epoch a relocate search over the planned, not-yet-picked-up orders."""
+    return Pareto(name="reopt", reopt=config or ReoptConfig())
 
 
 def Ablation() -> Pareto:
@@ -121,7 +131,7 @@ class Fallback:
         return self.fallback.act(decision)
 
 
-METHODS = ("greedy", "pareto", "ueta", "random", "ablation")
+METHODS = ("greedy", "pareto", "reopt", "ueta", "random", "ablation")
 
 
 def make_policy(name: str, seed: int, rl_model: Path | None = None) -> Policy:
@@ -134,6 +144,8 @@ def make_policy(name: str, seed: int, rl_model: Path | None = None) -> Policy:
         return Pareto()
     if name == "ablation":
         return Ablation()
+    if name == "reopt":
+        return Reopt()
     if name == "random":
         return RandomPolicy(seed=seed)
     if name == "eta_greedy":

@@ -220,6 +220,41 @@ class DispatchSimulator:
         record.quote_sigma_s = eta_sigma_s
         self._forecast_legs(rs, new)
 
+    def replan(self, routes: Sequence[Route]) -> list[int]:
+        """Adopt re-optimised plans (one route per rider); returns the riders whose plan changed.
+
+        Only the order of stops and which rider serves a not-yet-picked-up order may change:
+        the same orders stay planned, each keeps its quote, and a picked-up order stays with
+        its rider. A plan that breaks this is refused before anything changes.
+        """
+        where = {stop.order_id: r for r, route in enumerate(routes) for stop in route.stops}
+        planned = {stop.order_id: r for r, rs in enumerate(self.riders) for stop in rs.stops}
+        if set(where) != set(planned):
+            raise ValueError(f"a plan must keep the planned orders; differs in {sorted(set(where) ^ set(planned))}")
+        for order_id, r in planned.items():
+            if self.records[self._order_index[order_id]].status == OrderStatus.PICKED_UP and where[order_id] != r:
+                raise ValueError(f"order {order_id} is on board rider {r}; a plan may not move it")
+        for r, (rs, route) in enumerate(zip(self.riders, routes, strict=True)):
+            if route.location != rs.edge or route.onboard != rs.onboard:
+                raise ValueError(f"rider {r}: a plan must start where the rider is, with what it carries")
+        changed = []
+        for r, (rs, route) in enumerate(zip(self.riders, routes, strict=True)):
+            if tuple(rs.stops) == route.stops:
+                continue
+            if not rs.stops or not route.stops or route.stops[0] != rs.stops[0]:
+                rs.path = []  # the next stop changed: plan the leg anew
+            keys = {(st.order_id, st.kind) for st in route.stops}
+            kept = [f for f in rs.forecasts if f.stop in keys]
+            self.legs_broken += len(rs.forecasts) - len(kept)  # legs that will not be driven
+            rs.forecasts = kept
+            rs.stops = list(route.stops)
+            rs.t_free_s = route.t_start_s
+            for stop in route.stops:
+                self.records[self._order_index[stop.order_id]].rider = r
+            self._forecast_legs(rs, route)
+            changed.append(r)
+        return changed
+
     def _forecast_legs(self, rs: RiderState, route: Route) -> None:
         """Record every leg of the new plan, as the dispatcher's tables predict it now."""
         plan = simulate_route(route, self.paths, self._plan_params)
