@@ -12,11 +12,11 @@ $(BIN)/python:
 	$(BIN)/pip install --quiet --upgrade pip
 
 $(VENV)/.installed: pyproject.toml | $(BIN)/python
-	$(BIN)/pip install --quiet -e ".[learn,rl]"
+	$(BIN)/pip install --quiet -e ".[learn,rl,ortools]"
 	touch $@
 
 $(VENV)/.installed-dev: pyproject.toml | $(BIN)/python
-	$(BIN)/pip install --quiet -e ".[dev,learn,rl]"
+	$(BIN)/pip install --quiet -e ".[dev,learn,rl,ortools]"
 	touch $@ $(VENV)/.installed
 
 install: $(VENV)/.installed

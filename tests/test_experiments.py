@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -23,8 +24,9 @@ def test_episodes_are_shared_between_experiments() -> None:
     keys = episode_keys(EXPERIMENTS, ["small"], [0, 1])
     names = {(k.setting.name, k.method, k.seed) for k in keys}
     assert len(names) == len(keys)
-    # final: 5 methods x (normal, tight fleet); runtime: 3; noise: 3 noisy settings x 3 (noise-free: final's)
-    assert len(keys) == 2 * (2 * 5 + 3 + 3 * 3)
+    # final: 5 methods x (normal, tight fleet); runtime: 3; noise: 3 noisy settings x 3 (noise-free: final's);
+    # routing: only ortools x (normal, tight) is new (pareto and reopt are final's)
+    assert len(keys) == 2 * (2 * 5 + 3 + 3 * 3 + 2)
 
 
 def test_selection_errors() -> None:
@@ -101,8 +103,17 @@ def test_resuming_refuses_episodes_made_with_another_planner(tmp_path: Path) -> 
     check_fingerprint(folder, made)  # the same run resumes
     with pytest.raises(UetaError, match="field 'training_seeds'"):
         check_fingerprint(folder, run_fingerprint(EnvConfig(), [1000], None, tmp_path))
-    with pytest.raises(UetaError, match="field 'env_config'"):
+    with pytest.raises(UetaError, match=r"field 'env_config\.noise': .* made with 'none', this run has 'high'"):
         check_fingerprint(folder, run_fingerprint(EnvConfig(noise="high"), [1000, 1001, 1002], None, tmp_path))
+    # a setting added to the code later, left off (None), resumes; switched on, it does not
+    older = json.loads((folder / "fingerprint.json").read_text())
+    del older["env_config"]["reopt"]
+    (folder / "fingerprint.json").write_text(json.dumps(older))
+    check_fingerprint(folder, made)
+    older["env_config"]["debug"] = True
+    (folder / "fingerprint.json").write_text(json.dumps(older))
+    with pytest.raises(UetaError, match=r"field 'env_config\.debug'"):
+        check_fingerprint(folder, made)
     (folder / "fingerprint.json").unlink()
     with pytest.raises(UetaError, match="without a fingerprint"):
         check_fingerprint(folder, made)

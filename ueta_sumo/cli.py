@@ -221,7 +221,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_simulate)
 
     p = sub.add_parser("evaluate", help="run experiment groups A-E and write tables, tests and plots")
-    p.add_argument("--experiment", default="all", help="all, or some of final,runtime,noise,ablation,random")
+    p.add_argument("--experiment", default="all", help="all, or some of final,runtime,noise,ablation,random,routing")
     p.add_argument("--scales", default="small", help="comma-separated scales (default small)")
     p.add_argument("--seeds", default="0-9", help="evaluated days (default 0-9; never train on these)")
     add_many_days(p)

@@ -33,6 +33,7 @@ import numpy.typing as npt
 
 from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.domain import Route, StopKind
+from ueta_sumo.dispatch.ortools_plan import OrtoolsConfig, solve_epoch
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.reopt import ReoptConfig, reoptimise
 from ueta_sumo.dispatch.route_sim import simulate_route
@@ -74,6 +75,7 @@ class EnvConfig:
     outcome: OutcomeConfig = field(default_factory=OutcomeConfig)
     reward_mode: str = "algorithm1"  # which reward step() returns; both are in info
     reopt: ReoptConfig | None = None  # re-optimise the plans at every epoch (the ``reopt`` method)
+    ortools: OrtoolsConfig | None = None  # plan every epoch with OR-Tools (the ``ortools`` method)
     noise: str = "none"
     horizon_s: float = 0.0  # 0: the world's horizon; less: a shorter episode (runtime setting)
     observe: bool = True  # False: step() returns zeros (a caller that reads Decision.observation when it needs it)
@@ -183,6 +185,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._slack = {}
         self._reopt_ms = 0.0
         self.reopt_stats = []
+        self._plan_epoch()
         self._to_next_decision()
         return self._obs() if self.config.observe else self._blank, self._info()
 
@@ -247,22 +250,29 @@ class DispatchEnv(gym.Env[Obs, int]):
         events = sim.advance(min(t_next, sim.end_s))
         self._rejected += len(events.rejected)
         self._outcome += self._outcome_credit(events)
-        if self.config.reopt is not None and not sim.done():
-            self._reoptimise(self.config.reopt)
+        self._plan_epoch()
         return self.config.reward.advance(len(events.rejected), len(sim.pending()))
 
-    def _reoptimise(self, config: ReoptConfig) -> None:
-        """Relocate planned, not-yet-picked-up orders while the planned cost falls (a new epoch)."""
+    def _plan_epoch(self) -> None:
+        """A new epoch: the method's re-planning of the riders' plans, if it has one (reopt, ortools)."""
         sim = self._require_sim()
+        if sim.done() or (self.config.reopt is None and self.config.ortools is None):
+            return
         started = time.perf_counter()
         routes = [sim.route(r) for r in range(len(sim.riders))]
-        if any(route.stops for route in routes):
-            result = reoptimise(routes, self._orders_by_id, sim.paths, self._kernel, config)
+        if self.config.reopt is not None and any(route.stops for route in routes):
+            result = reoptimise(routes, self._orders_by_id, sim.paths, self._kernel, self.config.reopt)
             if result.moves:
                 sim.replan(result.routes)
-            ms = 1e3 * (time.perf_counter() - started)
             saved = result.cost_before_s - result.cost_after_s
+            ms = 1e3 * (time.perf_counter() - started)
             self.reopt_stats.append(ReoptEpoch(len(result.moves), saved, result.timed_out, ms))
+        if self.config.ortools is not None and (sim.pending() or any(route.stops for route in routes)):
+            pending = [self._world.orders[k] for k in sim.pending()]
+            planned = solve_epoch(routes, pending, self._orders_by_id, sim.paths, sim.now, self._kernel,
+                                  self.config.ortools)  # fmt: skip
+            if planned is not None:
+                sim.replan(planned)
         self._reopt_ms += 1e3 * (time.perf_counter() - started)  # part of the next decision's time
 
     def _outcome_credit(self, events: AdvanceEvents) -> float:

@@ -72,6 +72,28 @@ def run_fingerprint(
     }
 
 
+_ABSENT = object()
+
+
+def first_difference(old: object, new: object, path: str = "") -> tuple[str, object, object] | None:
+    """The first (dotted) field where two fingerprints differ, with both values; None if they agree.
+
+    A field the old fingerprint lacks counts as equal when the new value is None: a setting
+    added to the code later and left off cannot have changed the old results.
+    """
+    if isinstance(old, dict) and isinstance(new, dict):
+        for key in [*old, *(k for k in new if k not in old)]:
+            found = first_difference(old.get(key, _ABSENT), new.get(key, _ABSENT), f"{path}.{key}" if path else key)
+            if found is not None:
+                return found
+        return None
+    if old is _ABSENT and new is None:
+        return None
+    if old != new:
+        return path, "nothing" if old is _ABSENT else old, "nothing" if new is _ABSENT else new
+    return None
+
+
 def check_fingerprint(folder: Path, fingerprint: dict[str, object]) -> None:
     """Refuse to resume into ``folder`` when its episodes were made otherwise; record the fingerprint."""
     path = folder / FINGERPRINT
@@ -80,12 +102,12 @@ def check_fingerprint(folder: Path, fingerprint: dict[str, object]) -> None:
             old = json.loads(path.read_text())
         except (OSError, json.JSONDecodeError) as exc:
             raise UetaError(f"{path}: unreadable ({exc}); delete {folder} to start over") from None
-        changed = [k for k in fingerprint if old.get(k) != fingerprint[k]]
-        if changed:
-            k = changed[0]
+        found = first_difference(old, fingerprint)
+        if found is not None:
+            field, was, now = found
             raise UetaError(
-                f"{path}: field '{k}': the episodes there were made with {old.get(k)!r}, this run has "
-                f"{fingerprint[k]!r}; use another --out or delete {folder} to start over"
+                f"{path}: field '{field}': the episodes there were made with {was!r}, this run has "
+                f"{now!r}; use another --out or delete {folder} to start over"
             )
     elif any(folder.glob("*.json")):
         raise UetaError(f"{folder}: episodes without a {FINGERPRINT}; delete {folder} to start over")
@@ -143,6 +165,10 @@ def evaluate(
         UetaModel.load(rl_model)  # a clear error now, not in a worker later
         variant = file_sha256(rl_model / "policy.pt")[:12]
         experiments = with_ueta(experiments)
+    if any("ortools" in e.methods for e in experiments):
+        from ueta_sumo.dispatch.ortools_plan import require_ortools
+
+        require_ortools()  # a clear error now, not in a worker later
     if eta_model is not None:
         for name in ("ensemble.pt", "ensemble.json"):
             if not (eta_model / name).is_file():

@@ -166,6 +166,7 @@ def tables_markdown(summary: pd.DataFrame, stats_frame: pd.DataFrame) -> str:
         "noise": "Table III. Robustness under noise (τ̃ = τ(1+ε), ε ~ N(0, δ²); none / low 0.1 / mid 0.25 / high 0.5)",
         "ablation": "Table D. Ablation without risk terms (same yardstick)",
         "random": "Table E. Random baseline",
+        "routing": "Table F. Re-optimisation and the OR-Tools rolling-horizon baseline",
     }
     lines: list[str] = [
         "The **outcome return** is the primary yardstick: per delivered order +1 − 0.02/min of click-to-door, "

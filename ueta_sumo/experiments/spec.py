@@ -13,6 +13,10 @@ final setting's Greedy run serves A, D and E), which are computed once.
   noise-free setting as the paired baseline.
 * ``ablation`` (D): Pareto against Pareto without risk terms, same yardstick.
 * ``random`` (E): Random against Greedy.
+* ``routing`` (F): Pareto, ``reopt`` (re-optimisation every epoch) and ``ortools``
+  (OR-Tools' routing solver every epoch), normal and tight fleet.
+
+``reopt`` also joins A, B and C, tested against Pareto.
 """
 
 from __future__ import annotations
@@ -54,6 +58,8 @@ EXPERIMENTS: tuple[Experiment, ...] = (
     Experiment("noise", (FINAL, *NOISE), ("greedy", "pareto", "reopt"), (("pareto", "greedy"), ("reopt", "pareto"))),
     Experiment("ablation", (FINAL,), ("pareto", "ablation"), (("ablation", "pareto"),)),
     Experiment("random", (FINAL,), ("greedy", "random"), (("random", "greedy"),)),
+    Experiment("routing", (FINAL, TIGHT), ("pareto", "reopt", "ortools"),
+               (("reopt", "pareto"), ("ortools", "pareto"), ("reopt", "ortools"))),
 )  # fmt: skip
 
 

@@ -19,7 +19,7 @@ class Policy(Protocol):
 
     A policy's candidate generation is part of the method: it may have ``kernel_beta``
     (the risk weight β its kernel ranks candidates with), ``candidate_rule``,
-    ``riders_per_order``, ``top_k`` and ``reopt`` (see :class:`~ueta_sumo.env.dispatch_env.EnvConfig`);
+    ``riders_per_order``, ``top_k``, ``reopt`` and ``ortools`` (see :class:`~ueta_sumo.env.dispatch_env.EnvConfig`);
     :func:`env_config_for` applies them.
     The yardsticks never change with them.
     """
@@ -41,7 +41,13 @@ def env_config_for(policy: Policy, base: EnvConfig) -> EnvConfig:
     beta = kernel_beta_of(policy)
     if beta is not None:
         config = replace(config, kernel=replace(config.kernel, beta=beta))
-    for name in ("candidate_rule", "riders_per_order", "top_k", "reopt"):  # settings that are part of the method
+    for name in (
+        "candidate_rule",
+        "riders_per_order",
+        "top_k",
+        "reopt",
+        "ortools",
+    ):  # settings that are part of the method
         value = getattr(policy, name, None)
         if value is not None:
             config = replace(config, **{name: value})

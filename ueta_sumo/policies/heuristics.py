@@ -9,6 +9,8 @@
 * :func:`Reopt` — Pareto's insertions, and at every epoch a relocate local search that
   moves planned, not-yet-picked-up orders between riders while the planned cost falls
   (``dispatch/reopt.py``; the environment runs it, ``EnvConfig.reopt``).
+* :class:`Ortools` — the rolling-horizon OR-Tools baseline: each epoch's pickup-and-delivery
+  problem solved under a time limit (``dispatch/ortools_plan.py``); the ``ortools`` extra.
 * :class:`RandomPolicy` — uniform over the valid actions (every candidate and ``wait``).
 * :class:`EtaGreedy` — the earliest predicted delivery (a fall-back rule).
 * :class:`Fallback` — asks a primary policy, and when its answer is not a valid action,
@@ -22,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ueta_sumo.dispatch.ortools_plan import OrtoolsConfig
 from ueta_sumo.dispatch.pareto import best_on_front
 from ueta_sumo.dispatch.reopt import ReoptConfig
 from ueta_sumo.env.dispatch_env import Decision
@@ -106,6 +109,18 @@ class EtaGreedy:
 
 
 @dataclass
+class Ortools:
+    """The rolling-horizon OR-Tools baseline: the environment solves each epoch's routing problem
+    (``dispatch/ortools_plan.py``, ``EnvConfig.ortools``); between epochs it only waits."""
+
+    name: str = "ortools"
+    ortools: OrtoolsConfig = field(default_factory=OrtoolsConfig)
+
+    def act(self, decision: Decision) -> int:
+        return decision.wait_action
+
+
+@dataclass
 class Wait:
     name: str = "wait"
 
@@ -131,7 +146,7 @@ class Fallback:
         return self.fallback.act(decision)
 
 
-METHODS = ("greedy", "pareto", "reopt", "ueta", "random", "ablation")
+METHODS = ("greedy", "pareto", "reopt", "ortools", "ueta", "random", "ablation")
 
 
 def make_policy(name: str, seed: int, rl_model: Path | None = None) -> Policy:
@@ -146,6 +161,11 @@ def make_policy(name: str, seed: int, rl_model: Path | None = None) -> Policy:
         return Ablation()
     if name == "reopt":
         return Reopt()
+    if name == "ortools":
+        from ueta_sumo.dispatch.ortools_plan import require_ortools
+
+        require_ortools()
+        return Ortools()
     if name == "random":
         return RandomPolicy(seed=seed)
     if name == "eta_greedy":

@@ -221,16 +221,21 @@ class DispatchSimulator:
         self._forecast_legs(rs, new)
 
     def replan(self, routes: Sequence[Route]) -> list[int]:
-        """Adopt re-optimised plans (one route per rider); returns the riders whose plan changed.
+        """Adopt new plans (one route per rider); returns the riders whose plan changed.
 
-        Only the order of stops and which rider serves a not-yet-picked-up order may change:
-        the same orders stay planned, each keeps its quote, and a picked-up order stays with
-        its rider. A plan that breaks this is refused before anything changes.
+        The order of stops and which rider serves a not-yet-picked-up order may change, and
+        pending orders may join a plan (they are assigned, and quoted from it). Every planned
+        order stays planned and keeps its quote, and a picked-up order stays with its rider.
+        A plan that breaks this is refused before anything changes.
         """
         where = {stop.order_id: r for r, route in enumerate(routes) for stop in route.stops}
         planned = {stop.order_id: r for r, rs in enumerate(self.riders) for stop in rs.stops}
-        if set(where) != set(planned):
-            raise ValueError(f"a plan must keep the planned orders; differs in {sorted(set(where) ^ set(planned))}")
+        if not set(planned) <= set(where):
+            raise ValueError(f"a plan must keep the planned orders; it drops {sorted(set(planned) - set(where))}")
+        joining = [self._order_index[o] for o in where if o not in planned]
+        not_pending = [k for k in joining if self.records[k].status != OrderStatus.PENDING]
+        if not_pending:
+            raise ValueError(f"only pending orders may join a plan; orders {not_pending} are not pending")
         for order_id, r in planned.items():
             if self.records[self._order_index[order_id]].status == OrderStatus.PICKED_UP and where[order_id] != r:
                 raise ValueError(f"order {order_id} is on board rider {r}; a plan may not move it")
@@ -251,9 +256,25 @@ class DispatchSimulator:
             rs.t_free_s = route.t_start_s
             for stop in route.stops:
                 self.records[self._order_index[stop.order_id]].rider = r
+            self._quote_joining(route, set(joining))
             self._forecast_legs(rs, route)
             changed.append(r)
         return changed
+
+    def _quote_joining(self, route: Route, joining: set[int]) -> None:
+        """Assign the pending orders a new plan takes on, each quoted from that plan."""
+        plan = None
+        for m, stop in enumerate(route.stops):
+            k = self._order_index[stop.order_id]
+            if k not in joining or stop.kind != StopKind.DROPOFF:
+                continue
+            plan = plan or simulate_route(route, self.paths, self._plan_params)
+            record = self.records[k]
+            record.status = OrderStatus.ASSIGNED
+            record.t_assigned_s = self.now
+            record.quote_s = plan.arrival_s[m]
+            record.quote_sigma_s = plan.arrival_sigma_s[m]
+            self._pending.remove(k)
 
     def _forecast_legs(self, rs: RiderState, route: Route) -> None:
         """Record every leg of the new plan, as the dispatcher's tables predict it now."""

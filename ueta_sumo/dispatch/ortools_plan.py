@@ -1,0 +1,217 @@
+"""The rolling-horizon OR-Tools baseline (the ``ortools`` method): a pickup-and-delivery problem per epoch.
+
+At every epoch the pending orders and the planned, not-yet-picked-up ones are routed
+anew with OR-Tools' routing solver, under a time limit, on the dispatcher's own
+planned travel times (the tables at the epoch's time, as a static matrix, the usual
+rolling-horizon approximation):
+
+* one vehicle per rider, starting where and when its plan starts, with what it carries;
+  routes are open (they end at a dummy node reached at no cost);
+* a pickup and its drop-off on the same vehicle, the pickup first; an order on board
+  is a drop-off fixed to its rider; capacities as loads;
+* service time at every stop; a pickup not before its ready time (waiting allowed);
+  the last stop within the shift; deadlines soft, at ``late_weight`` per second late,
+  the kernel's Ψ;
+* a pending order may be left unplanned at ``drop_penalty_s`` (it stays pending, and
+  is rejected if it waits too long); planned orders must stay planned (a promise).
+
+The objective is the riders' travel and service time, plus every drop-off's time from
+now (a click-to-door term: without it the solver piles orders on few riders, which is
+cheapest in travel), plus Ψ per second late. ``ortools`` is an optional dependency (the ``ortools`` extra).
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ueta_sumo.dispatch.domain import Order, Route, Stop, StopKind
+from ueta_sumo.dispatch.kernel import fast_candidates
+from ueta_sumo.dispatch.params import KernelParams
+from ueta_sumo.errors import ConfigError, UetaError
+from ueta_sumo.traffic.paths import SlotPaths
+
+
+def require_ortools() -> None:
+    """Raise a one-line UetaError naming the extra when OR-Tools is not installed."""
+    try:
+        importlib.import_module("ortools.constraint_solver.pywrapcp")
+    except ImportError:
+        raise UetaError("the 'ortools' method needs the 'ortools' extra: pip install -e '.[ortools]'") from None
+
+
+DELIVERY_WEIGHT = 1  # per second from now until a drop-off (the riders' travel has weight 1 too)
+SHIFT_PENALTY_PER_S = 100  # per second of a route past its rider's shift (against Ψ = 2 for lateness)
+
+
+@dataclass(frozen=True)
+class OrtoolsConfig:
+    """The solver's budget and the price of leaving an order for later (service and Ψ are the kernel's)."""
+
+    time_limit_ms: float = 200.0  # solver wall time per epoch
+    drop_penalty_s: float = 3600.0  # cost of leaving a pending order unplanned this epoch
+
+    def __post_init__(self) -> None:
+        for name in ("time_limit_ms", "drop_penalty_s"):
+            if not getattr(self, name) > 0:
+                raise ConfigError("<ortools>", name, "a number > 0", getattr(self, name))
+
+
+@dataclass(frozen=True)
+class _Node:
+    location: int
+    stop: Stop | None  # None: a rider's start or the dummy end
+
+
+def _planned_orders(routes: Sequence[Route], orders: dict[str, Order]) -> list[tuple[int, Order | None, Stop]]:
+    """Per planned stop set: (rider, order if its pickup is planned, else None with the on-board drop-off)."""
+    out: list[tuple[int, Order | None, Stop]] = []
+    for r, route in enumerate(routes):
+        picks = {s.order_id for s in route.stops if s.kind == StopKind.PICKUP}
+        for s in route.stops:
+            if s.kind == StopKind.PICKUP:
+                out.append((r, orders[s.order_id], s))
+            elif s.order_id not in picks:
+                out.append((r, None, s))
+    return out
+
+
+def cheapest_insertions(
+    routes: Sequence[Route], pending: Sequence[Order], paths: SlotPaths, params: KernelParams
+) -> list[Route]:
+    """The routes with the pending orders inserted one by one, oldest first, each where ΔC is least."""
+    out = list(routes)
+    best = replace(params, top_k=1)
+    for order in pending:
+        found = fast_candidates(out, [order], paths, best)
+        if len(found):
+            r = int(found.rider[0])
+            out[r] = out[r].insert(order, int(found.i[0]), int(found.j[0]))
+    return out
+
+
+def solve_epoch(
+    routes: Sequence[Route],
+    pending: Sequence[Order],
+    orders: dict[str, Order],
+    paths: SlotPaths,
+    now_s: float,
+    params: KernelParams,
+    config: OrtoolsConfig,
+) -> list[Route] | None:
+    """New routes for every rider (pending orders the solver takes included), or None if it found none."""
+    require_ortools()
+    from ortools.constraint_solver import pywrapcp, routing_enums_pb2
+
+    nodes: list[_Node] = [_Node(route.location, None) for route in routes]  # vehicle starts
+    end = len(nodes)
+    nodes.append(_Node(-1, None))
+    pairs: list[tuple[int, int, bool]] = []  # (pickup node, drop-off node, optional)
+    fixed: list[tuple[int, int]] = []  # (drop-off node, rider) for orders on board
+    for r, order, stop in _planned_orders(routes, orders):
+        if order is None:
+            fixed.append((len(nodes), r))
+            nodes.append(_Node(stop.location, stop))
+        else:
+            pairs.append((len(nodes), len(nodes) + 1, False))
+            nodes += [_Node(order.pickup, order.pickup_stop()), _Node(order.dropoff, order.dropoff_stop())]
+    for order in pending:
+        pairs.append((len(nodes), len(nodes) + 1, True))
+        nodes += [_Node(order.pickup, order.pickup_stop()), _Node(order.dropoff, order.dropoff_stop())]
+
+    n = len(nodes)
+    loc = np.array([max(node.location, 0) for node in nodes], dtype=np.int64)
+    eta, _ = paths.eta(loc[:, None], loc[None, :], np.full((n, n), now_s))
+    service = np.array([params.service_s if node.stop is not None else 0.0 for node in nodes])
+    transit = np.rint(eta + service[:, None]).astype(np.int64)
+    transit[:, end] = np.rint(service).astype(np.int64)  # open routes: ending costs nothing but the service
+    transit[end, :] = 0
+    np.fill_diagonal(transit, 0)
+    transit[:end, :end] = 0  # starts never follow each other
+    transit[np.arange(n), np.arange(n)] = 0
+
+    manager = pywrapcp.RoutingIndexManager(n, len(routes), list(range(len(routes))), [end] * len(routes))
+    model = pywrapcp.RoutingModel(manager)
+    arc = model.RegisterTransitMatrix(transit.tolist())
+    model.SetArcCostEvaluatorOfAllVehicles(arc)
+    horizon = int(max(r.shift_end_s for r in routes) - now_s + 4 * 3600)
+    model.AddDimension(arc, horizon, horizon, False, "time")
+    time_dim = model.GetDimensionOrDie("time")
+    # a copy of the clock, so that a drop-off can carry two soft costs: its delivery time (on "time")
+    # and its lateness (on "late"); the solver has one soft upper bound per variable
+    model.AddDimension(arc, horizon, horizon, False, "late")
+    late_dim = model.GetDimensionOrDie("late")
+    demand = [node.stop.load if node.stop is not None else 0 for node in nodes]
+    load = model.RegisterUnaryTransitVector(demand)
+    model.AddDimensionWithVehicleCapacity(load, 0, [r.capacity for r in routes], False, "load")
+    load_dim = model.GetDimensionOrDie("load")
+    solver = model.solver()
+    for v, route in enumerate(routes):
+        start, finish = model.Start(v), model.End(v)
+        time_dim.CumulVar(start).SetValue(round(max(route.t_start_s - now_s, 0.0)))
+        # the last arrival within the shift (the end is one service later); soft, at a high price,
+        # so that a plan the day already pushed past the shift stays a solution
+        shift = max(0, int(route.shift_end_s - now_s + params.service_s))
+        time_dim.SetCumulVarSoftUpperBound(finish, shift, SHIFT_PENALTY_PER_S)
+        load_dim.CumulVar(start).SetValue(route.onboard)
+    for k, node in enumerate(nodes):
+        if node.stop is None:
+            continue
+        index = manager.NodeToIndex(k)
+        solver.Add(late_dim.CumulVar(index) == time_dim.CumulVar(index))
+        if node.stop.kind == StopKind.PICKUP:
+            time_dim.CumulVar(index).SetMin(int(max(0.0, np.ceil(node.stop.ready_s - now_s))))
+            continue
+        time_dim.SetCumulVarSoftUpperBound(index, 0, DELIVERY_WEIGHT)  # every second until delivery
+        if params.late_weight > 0:
+            late_dim.SetCumulVarSoftUpperBound(
+                index, max(0, int(node.stop.deadline_s - now_s)), round(params.late_weight)
+            )
+    for pick, drop, optional in pairs:
+        p, d = manager.NodeToIndex(pick), manager.NodeToIndex(drop)
+        model.AddPickupAndDelivery(p, d)
+        solver.Add(model.VehicleVar(p) == model.VehicleVar(d))
+        solver.Add(time_dim.CumulVar(p) <= time_dim.CumulVar(d))
+        if optional:
+            model.AddDisjunction([p], int(config.drop_penalty_s))
+            model.AddDisjunction([d], int(config.drop_penalty_s))
+            solver.Add(model.ActiveVar(p) == model.ActiveVar(d))
+    for drop, rider in fixed:  # mandatory: its vehicle is its rider's
+        solver.Add(model.VehicleVar(manager.NodeToIndex(drop)) == rider)
+
+    search = pywrapcp.DefaultRoutingSearchParameters()
+    search.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PARALLEL_CHEAPEST_INSERTION
+    search.local_search_metaheuristic = routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
+    search.time_limit.FromMilliseconds(max(1, int(config.time_limit_ms)))
+    # start from the plans as they are, with each pending order at its cheapest insertion (the
+    # kernel's): from there the solver improves; left to find a first solution itself under
+    # the time limit, it often found none, or left the pending orders out
+    node_of_stop = {(node.stop.order_id, node.stop.kind): k for k, node in enumerate(nodes) if node.stop is not None}
+    initial_routes = [
+        [manager.NodeToIndex(node_of_stop[(s.order_id, s.kind)]) for s in route.stops]
+        for route in cheapest_insertions(routes, pending, paths, params)
+    ]
+    model.CloseModelWithParameters(search)
+    initial = model.ReadAssignmentFromRoutes(initial_routes, True)
+    solution = (
+        model.SolveFromAssignmentWithParameters(initial, search)
+        if initial is not None
+        else model.SolveWithParameters(search)
+    )
+    if solution is None:
+        return None
+    out = []
+    for v, route in enumerate(routes):
+        stops = []
+        index = solution.Value(model.NextVar(model.Start(v)))
+        while not model.IsEnd(index):
+            stop = nodes[manager.IndexToNode(index)].stop
+            assert stop is not None
+            stops.append(stop)
+            index = solution.Value(model.NextVar(index))
+        out.append(Route(route.location, route.t_start_s, route.onboard, route.capacity, route.shift_end_s,
+                         tuple(stops)))  # fmt: skip
+    return out
