@@ -23,7 +23,7 @@ from ueta_sumo.scenario.build import make_scenario
 from ueta_sumo.scenario.manifest import load_scenario
 from ueta_sumo.scenario.tables import read_day_tables
 
-from .conftest import GRID3
+from .conftest import GRID3, TINY_TOML
 
 
 def _edit(path: Path, column: str, value: object, row: int = 0) -> None:
@@ -171,21 +171,22 @@ def test_a_seed_range_above_the_cap_needs_the_flag() -> None:
 
 
 INTERRUPTIBLE = """
-import sys, time
+import os, sys, time
 from ueta_sumo.workers import run_parallel
 try:
-    for _ in run_parallel(time.sleep, [(60,)] * 4, jobs=2):
+    for _ in run_parallel(time.sleep, [(60,)] * 4, jobs=2, fresh_process={fresh}):
         pass
 except KeyboardInterrupt:
-    print("interrupted", file=sys.stderr)
-    sys.exit(130)
+    print("interrupted", file=sys.stderr, flush=True)
+    os._exit(130)  # as the CLI does
 """
 
 
-def test_ctrl_c_stops_the_workers_at_once_and_quietly() -> None:
+@pytest.mark.parametrize("fresh", [False, True])
+def test_ctrl_c_stops_the_workers_at_once_and_quietly(fresh: bool) -> None:
     """Ctrl-C reaches the whole process group: one line from the parent, nothing from the workers."""
     child = subprocess.Popen(
-        [sys.executable, "-c", INTERRUPTIBLE],
+        [sys.executable, "-c", INTERRUPTIBLE.format(fresh=fresh)],
         start_new_session=True,
         stderr=subprocess.PIPE,
         text=True,
@@ -196,3 +197,141 @@ def test_ctrl_c_stops_the_workers_at_once_and_quietly() -> None:
     _, err = child.communicate(timeout=30)  # the tasks sleep 60 s: returning proves the workers were stopped
     assert child.returncode == 130
     assert err.strip() == "interrupted"
+    leftover = subprocess.run(["pgrep", "-f", "multiprocessing.spawn"], capture_output=True, text=True).stdout.split()
+    assert not set(leftover) & {str(p) for p in _children_of(child.pid)}
+
+
+def _children_of(pid: int) -> list[int]:
+    out = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout.split()
+    return [int(p) for p in out]
+
+
+@pytest.mark.sumo
+def test_a_bad_day_among_many_is_one_line_not_a_hang(tmp_path: Path, tiny_config: ScaleConfig) -> None:
+    """One day of a folder cannot be simulated: the run ends with its error; the other days are kept."""
+    from ueta_sumo.pipeline import day_folder, make_days
+
+    out = tmp_path / "days"
+    make_days(tiny_config, GRID3, [0, 1, 2], out, jobs=2, show_progress=False)
+    shutil.rmtree(day_folder(out, 1) / "traces")
+    _edit(day_folder(out, 1) / "orders.csv", "t_placed_s", "abc")
+    argv = [sys.executable, "-m", "ueta_sumo.cli", "simulate", "--scale", str(TINY_TOML), "--seeds", "0-3",
+            "--out", str(out), "--network", str(GRID3), "--jobs", "2"]  # fmt: skip
+    proc = subprocess.run(argv, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines()[-1].startswith("ueta: error: ") and "t_placed_s" in proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["network", "--scale", "small", "--out", "{tmp}"], "expected a .net.xml file, found a folder"),
+        (["scenario", "--scale", "small", "--seed", "0", "--out", "{file}/sub"], "is a file"),
+        (["evaluate", "--out", "{tmp}/e", "--days", "{file}"], "--days: expected a folder, found a file"),
+        (["train-rl", "--scale", "small", "--out", "{tmp}/r", "--eta-lambda", "-1"], "field 'eta_lambda'"),
+        (["train-rl", "--scale", "small", "--out", "{tmp}/r", "--eta-lambda", "nan"], "field 'eta_lambda'"),
+        (["simulate", "--scale", "small", "--seeds", "0-2000000", "--many-days", "--out", "{tmp}/x"], "even with"),
+    ],
+)
+def test_bad_paths_and_values_are_refused_before_any_work(
+    argv: list[str], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "f").write_text("")
+    filled = [a.format(tmp=tmp_path, file=tmp_path / "f") for a in argv]
+    assert main(filled) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0], err
+
+
+@pytest.mark.sumo
+def test_traces_damaged_behind_an_intact_footer_are_made_again(fresh_scenario: Path) -> None:
+    from ueta_sumo.sumo.run import simulate_scenario, traces_complete
+
+    simulate_scenario(fresh_scenario)
+    edges = fresh_scenario / "traces" / "edges.parquet"
+    good = edges.read_bytes()
+    damaged = bytearray(good)
+    damaged[100:400] = bytes(300)  # inside the data pages; the footer still reads
+    edges.write_bytes(bytes(damaged))
+    assert not traces_complete(fresh_scenario / "traces")
+    simulate_scenario(fresh_scenario)
+    assert edges.read_bytes() == good
+
+
+@pytest.mark.parametrize(
+    ("edit", "message"),
+    [
+        ({"sumo_seed": "abc"}, "field 'scenario.sumo_seed': expected a int"),
+        ({"horizon_s": 100.0}, "field 'scenario.horizon_s': expected the [config] value 300.0"),
+    ],
+)
+def test_a_manifest_with_wrong_types_or_values_is_refused(
+    fresh_scenario: Path, edit: dict[str, object], message: str
+) -> None:
+    import tomllib
+
+    import tomli_w
+
+    path = fresh_scenario / "scenario.toml"
+    doc = tomllib.loads(path.read_text())
+    doc["scenario"].update(edit)
+    path.write_text(tomli_w.dumps(doc))
+    with pytest.raises(ScenarioError, match=message.replace("[", r"\[").replace("]", r"\]")):
+        load_scenario(fresh_scenario)
+
+
+@pytest.mark.sumo
+def test_manifest_counts_must_be_those_of_the_tables(fresh_scenario: Path) -> None:
+    from ueta_sumo.sumo.run import simulate_scenario
+
+    path = fresh_scenario / "scenario.toml"
+    path.write_text(path.read_text().replace("riders = 3", "riders = 30"))
+    with pytest.raises(ScenarioError, match=r"field 'scenario.riders': expected the 3 rows of riders.csv, got 30"):
+        simulate_scenario(fresh_scenario)
+
+
+@pytest.mark.sumo
+def test_days_made_with_another_config_or_grid_are_refused(tmp_path: Path, tiny_config: ScaleConfig) -> None:
+    from dataclasses import replace
+
+    from ueta_sumo.pipeline import make_days
+
+    make_days(tiny_config, GRID3, [0], tmp_path / "days", jobs=1, show_progress=False)
+    fewer = replace(tiny_config, riders=replace(tiny_config.riders, count=2))
+    with pytest.raises(ScenarioError, match=r"field 'config.riders.count': the day was made with 3, .* has 2"):
+        make_days(fewer, GRID3, [0], tmp_path / "days", jobs=1, show_progress=False)
+    bigger = replace(tiny_config, network=replace(tiny_config.network, grid_x=4))
+    with pytest.raises(ScenarioError, match=r"expected the 4x3 grid of the scale config"):
+        make_scenario(bigger, GRID3, 0, tmp_path / "other")
+
+
+def test_a_mismatched_ensemble_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Hand-edited ensemble.json files that disagree with their checkpoint or the command."""
+    pytest.importorskip("torch")
+    import json as json_
+
+    from ueta_sumo.eta.dataset import DYNAMIC_FEATURES, STATIC_FEATURES
+    from ueta_sumo.eta.ensemble import Ensemble, EnsembleConfig
+    from ueta_sumo.eta.model import EdgeGNN, line_graph
+    from ueta_sumo.roadnet import load_network
+
+    network = load_network(GRID3)
+    edge_index, n_in = line_graph(network), len(STATIC_FEATURES) + len(DYNAMIC_FEATURES)
+    config = EnsembleConfig(members=2, hidden=8, layers=1)
+    members = [EdgeGNN(n_in, config.hidden, config.layers) for _ in range(2)]
+    model = tmp_path / "model"
+    Ensemble(members, edge_index, config).save(
+        model, {"scale": "tiny", "split": {"train": [1], "val": [2], "test": [3]}}
+    )
+    Ensemble.load(model, edge_index, n_in)  # as written: fine
+    meta = json_.loads((model / "ensemble.json").read_text())
+    for change, message in (({"members": 5}, "field 'config.members': expected 2"),
+                            ({"hidden": 16}, "field 'config.hidden'/'config.layers'")):  # fmt: skip
+        edited = {**meta, "config": {**meta["config"], **change}}
+        (model / "ensemble.json").write_text(json_.dumps(edited))
+        with pytest.raises(ScenarioError, match=message):
+            Ensemble.load(model, edge_index, n_in)
+    (model / "ensemble.json").write_text(json_.dumps(meta))
+    assert main(["eval-eta", "--model", str(model), "--scale", "small", "--days", str(tmp_path / "d")]) == 2
+    assert "field 'scale': expected 'small' (--scale), got 'tiny'" in capsys.readouterr().err

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -294,9 +296,22 @@ def check_common(args: argparse.Namespace) -> None:
         value = getattr(args, name, None)
         if value is not None and value < 1:
             raise ConfigError(f"--{name.replace('_', '-')}", name, "an integer >= 1", value)
-    out = getattr(args, "out", None)
-    if out is not None and Path(out).exists() and not Path(out).is_dir() and args.command != "network":
-        raise UetaError(f"{out}: --out: expected a folder, found a file")
+    if getattr(args, "eta_lambda", None) is not None and not (math.isfinite(args.eta_lambda) and args.eta_lambda >= 0):
+        raise ConfigError("--eta-lambda", "eta_lambda", "a finite number >= 0", args.eta_lambda)
+    for option in ("out", "days", "folder", "model"):
+        value = getattr(args, option, None)
+        if value is None:
+            continue
+        path = Path(value)
+        blocker = next((p for p in [path, *path.parents] if p.exists() and not p.is_dir()), None)
+        if args.command == "network" and option == "out":
+            if path.is_dir():
+                raise UetaError(f"{path}: --out: expected a .net.xml file, found a folder")
+            blocker = next((p for p in path.parents if p.exists() and not p.is_dir()), None)
+        if blocker is not None:
+            label = "FOLDER" if option == "folder" else f"--{option}"
+            found = "found a file" if blocker == path else f"{blocker} is a file"
+            raise UetaError(f"{path}: {label}: expected a folder, {found}")
 
 
 def output_folder(args: argparse.Namespace) -> Path | None:
@@ -324,8 +339,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"ueta: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("ueta: interrupted; finished files are complete, rerun to resume", file=sys.stderr)
-        return 130
+        print("ueta: interrupted; finished files are complete, rerun to resume", file=sys.stderr, flush=True)
+        sys.stdout.flush()
+        # leave now: waiting at exit on a worker pool's threads could hang (its workers were stopped)
+        os._exit(130)
 
 
 if __name__ == "__main__":

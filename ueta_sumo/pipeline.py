@@ -13,9 +13,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from ueta_sumo.config import ScaleConfig
-from ueta_sumo.errors import ConfigError
+from ueta_sumo.config import ScaleConfig, config_to_dict
+from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.fileio import folder_lock, write_csv_atomic, write_text_atomic
+from ueta_sumo.fingerprints import first_difference
 from ueta_sumo.report.congestion import (
     CongestionFigures,
     congestion_figures,
@@ -29,6 +30,7 @@ from ueta_sumo.sumo.run import EDGES_FILE, DaySummary, read_summary, simulate_sc
 from ueta_sumo.workers import run_parallel
 
 MAX_SEEDS = 10_000  # more days than any study here needs; a typo like 0-999999999 must not start them
+CEILING_SEEDS = 1_000_000  # even with --many-days: a million days is beyond any machine's disk
 
 
 def parse_seeds(text: str, limit: int | None = MAX_SEEDS) -> list[int]:
@@ -45,6 +47,8 @@ def parse_seeds(text: str, limit: int | None = MAX_SEEDS) -> list[int]:
                 raise ValueError
             if limit is not None and last - first + 1 + len(seeds) > limit:
                 raise ConfigError("--seeds", "seeds", f"at most {limit} days (--many-days lifts the cap)", text)
+            if last - first + 1 + len(seeds) > CEILING_SEEDS:
+                raise ConfigError("--seeds", "seeds", f"at most {CEILING_SEEDS} days, even with --many-days", text)
             seeds.update(range(first, last + 1))
     except ValueError:
         raise ConfigError("--seeds", "seeds", expected, text) from None
@@ -53,6 +57,25 @@ def parse_seeds(text: str, limit: int | None = MAX_SEEDS) -> list[int]:
 
 def day_folder(out: Path, seed: int) -> Path:
     return out / f"day_{seed:03d}"
+
+
+def check_day_matches(folder: Path, config: ScaleConfig, network_path: Path) -> None:
+    """Refuse an existing day made with another scale config or network (its results would be mislabelled)."""
+    if not (folder / MANIFEST).exists():
+        return
+    scenario = load_scenario(folder)
+    found = first_difference(config_to_dict(scenario.config), config_to_dict(config))
+    if found is not None:
+        field, was, now = found
+        raise ScenarioError(
+            f"{folder / MANIFEST}: field 'config.{field}': the day was made with {was!r}, this run's scale config "
+            f"has {now!r}; use another folder of days or delete {folder}"
+        )
+    if scenario.network_path != network_path.resolve():
+        raise ScenarioError(
+            f"{folder / MANIFEST}: field 'network': the day was made on {scenario.network_path}, this run uses "
+            f"{network_path.resolve()}; use another folder of days or delete {folder}"
+        )
 
 
 def make_day(config: ScaleConfig, network_path: Path, seed: int, folder: Path) -> DaySummary:
@@ -76,7 +99,7 @@ def simulate_locked(folder: Path) -> DaySummary:
 def simulate_folders(folders: Sequence[Path], jobs: int = 2) -> list[DaySummary]:
     """Simulate the given scenario folders that lack traces, one process per day."""
     todo = [f for f in folders if not traces_complete(f / TRACES)]
-    for _ in run_parallel(simulate_locked, [(f,) for f in todo], jobs, max_tasks_per_child=1):
+    for _ in run_parallel(simulate_locked, [(f,) for f in todo], jobs, fresh_process=True):
         pass
     return [read_summary(load_scenario(f)) for f in folders]
 
@@ -88,6 +111,8 @@ def make_days(
     from tqdm import tqdm
 
     results: dict[int, DaySummary] = {}
+    for s in seeds:  # a day made otherwise is never taken for one of these
+        check_day_matches(day_folder(out, s), config, network_path)
     for s in seeds:  # finished days are read, not handed to a worker; a damaged one is made again
         if traces_complete(day_folder(out, s) / TRACES):
             results[s] = read_summary(load_scenario(day_folder(out, s)))
@@ -96,19 +121,18 @@ def make_days(
         return [results[s] for s in sorted(results)]
     # one fresh process per day: libsumo holds one simulation per process
     tasks = [(config, network_path, s, day_folder(out, s)) for s in todo]
-    bar = tqdm(total=len(seeds), initial=len(results), desc=f"{config.name} days", unit="day",
-               disable=not show_progress)  # fmt: skip
-    for summary in run_parallel(make_day, tasks, jobs, max_tasks_per_child=1):
-        results[summary.seed] = summary
-        bar.set_postfix(seed=summary.seed, wall_s=summary.wall_s)
-        bar.update()
-    bar.close()
+    with tqdm(total=len(seeds), initial=len(results), desc=f"{config.name} days", unit="day",
+              disable=not show_progress) as bar:  # fmt: skip
+        for summary in run_parallel(make_day, tasks, jobs, fresh_process=True):
+            results[summary.seed] = summary
+            bar.set_postfix(seed=summary.seed, wall_s=summary.wall_s)
+            bar.update()
     return [results[s] for s in sorted(results)]
 
 
 def day_row(summary: DaySummary, figures: CongestionFigures, orders: int, riders: int) -> dict[str, float | int | str]:
     return {
-        **asdict(summary),
+        **{k: v for k, v in asdict(summary).items() if k != "files_sha256"},
         **asdict(figures),
         "teleport_pct": 100.0 * summary.teleports / max(1, summary.vehicles_inserted),
         "orders": orders,

@@ -1,53 +1,150 @@
 """Worker processes for the long runs (SUMO days, episodes), and how they stop.
 
-Every pool is started with ``spawn`` (libsumo and torch do not survive ``fork``).
-Workers ignore SIGINT: on Ctrl-C (which the terminal sends to the whole process
-group) only the parent reacts. It terminates the workers at once, without a
-traceback from any of them, and re-raises ``KeyboardInterrupt`` so the CLI
-prints its one line. Results are written atomically, so what an interrupted
-worker leaves is a temporary, never a file that looks finished, and a rerun
-resumes.
+Every worker is started with ``spawn`` (libsumo and torch do not survive ``fork``).
+Two shapes, one function (:func:`run_parallel`):
+
+* ``fresh_process=True`` (SUMO days): one new process per task, in a process group
+  of its own, so that SUMO's tools it starts (randomTrips, duarouter) go with it. The
+  terminal's Ctrl-C does not reach the group; the parent ends it (``killpg``) on
+  Ctrl-C or on another task's error. Results come back through a pipe per task, so
+  a killed worker cannot leave a shared queue locked.
+* a pool (episodes): workers that keep what they loaded between tasks. They ignore
+  SIGINT; on Ctrl-C the parent terminates them; on a task's error it lets the running
+  tasks finish and cancels the rest.
+
+Either way the parent raises the task's error (a :class:`UetaError` as the same
+one-line message) or ``KeyboardInterrupt``, and a worker never prints a traceback.
+Results are written atomically, so what an interrupted worker leaves is a temporary,
+never a file that looks finished; a rerun resumes.
 """
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
 import multiprocessing
+import os
 import signal
+import sys
+import threading
+import traceback
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from multiprocessing.connection import Connection, wait
 from typing import Any, TypeVar
 
+from ueta_sumo.errors import SimulationError, UetaError
+
 R = TypeVar("R")
+PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 
 
 def _worker_signals() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-def run_parallel(
-    fn: Callable[..., R], tasks: Sequence[tuple[Any, ...]], jobs: int, max_tasks_per_child: int | None = None
-) -> Iterator[R]:
-    """``fn(*args)`` for every ``args`` in ``tasks`` on ``jobs`` processes, yielded as they finish.
+def _die_with_parent() -> None:
+    """Linux: a fresh worker is killed when its parent dies (a SIGKILL to the run ends it too)."""
+    if sys.platform.startswith("linux"):
+        with contextlib.suppress(OSError, AttributeError):
+            ctypes.CDLL("libc.so.6", use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
 
-    A task's exception is raised here, as in a plain loop, and the other tasks are
-    stopped as on Ctrl-C. A worker that dies (killed, out of memory) is an error,
-    never a hang (``BrokenProcessPool``).
-    """
+
+def _run_one(fn: Callable[..., Any], args: tuple[Any, ...], conn: Connection) -> None:
+    """A fresh worker: its own process group, then one task; the outcome goes back through ``conn``."""
+    os.setpgrp()
+    _die_with_parent()
+    try:
+        conn.send(("ok", fn(*args)))
+    except UetaError as exc:
+        conn.send(("user", str(exc)))
+    except BaseException:
+        conn.send(("bug", traceback.format_exc()))
+    finally:
+        conn.close()
+
+
+def _kill_group(process: multiprocessing.process.BaseProcess) -> None:
+    """End a fresh worker and whatever it started (its group; itself too, if it had not made it yet)."""
+    if process.pid is not None:
+        with contextlib.suppress(ProcessLookupError, PermissionError):
+            os.killpg(process.pid, signal.SIGKILL)
+    process.kill()
+    process.join()
+
+
+def _fresh_processes(fn: Callable[..., R], tasks: Sequence[tuple[Any, ...]], jobs: int) -> Iterator[R]:
+    context = multiprocessing.get_context("spawn")
+    queue = list(enumerate(tasks))
+    running: dict[Connection, tuple[multiprocessing.process.BaseProcess, int]] = {}
+    process: multiprocessing.process.BaseProcess
+    try:
+        while queue or running:
+            while queue and len(running) < max(1, jobs):
+                index, args = queue.pop(0)
+                receive, send = context.Pipe(duplex=False)
+                process = context.Process(target=_run_one, args=(fn, args, send), daemon=True)
+                process.start()
+                send.close()
+                running[receive] = (process, index)
+            for conn in wait(list(running)):
+                assert isinstance(conn, Connection)
+                process, index = running.pop(conn)
+                try:
+                    kind, value = conn.recv()
+                except EOFError:
+                    process.join()
+                    raise SimulationError(
+                        f"the worker of task {index + 1} of {len(tasks)} died (exit code {process.exitcode}); "
+                        "rerun to resume"
+                    ) from None
+                finally:
+                    conn.close()
+                process.join()
+                if kind == "user":
+                    raise UetaError(value)
+                if kind == "bug":
+                    raise RuntimeError(f"a worker failed:\n{value}")
+                yield value
+    finally:  # an error, Ctrl-C or a caller that stopped early: nothing may outlive the run
+        for process, _ in running.values():
+            _kill_group(process)
+
+
+def _pool(fn: Callable[..., R], tasks: Sequence[tuple[Any, ...]], jobs: int) -> Iterator[R]:
     others = set(multiprocessing.active_children())
     pool = ProcessPoolExecutor(
-        max_workers=max(1, jobs),
-        mp_context=multiprocessing.get_context("spawn"),
-        initializer=_worker_signals,
-        max_tasks_per_child=max_tasks_per_child,
+        max_workers=max(1, jobs), mp_context=multiprocessing.get_context("spawn"), initializer=_worker_signals
     )
     try:
         futures = [pool.submit(fn, *args) for args in tasks]
         for future in as_completed(futures):
             yield future.result()
-    except BaseException:
-        # the pool has no public "terminate" before Python 3.14: stop its workers as children of ours
+    except KeyboardInterrupt:
+        # no public "terminate" before Python 3.14: stop the workers as children of ours; the CLI
+        # then leaves without waiting on the pool's manager thread
         for worker in set(multiprocessing.active_children()) - others:
             worker.terminate()
-        pool.shutdown(wait=True, cancel_futures=True)
+        # wait a little for the pool to wind down (it frees its queues), never for long: a worker
+        # stopped while sending a result can leave the pool's queue locked
+        closer = threading.Thread(target=pool.shutdown, kwargs={"wait": True, "cancel_futures": True}, daemon=True)
+        closer.start()
+        closer.join(timeout=5.0)
+        raise
+    except BaseException:
+        pool.shutdown(wait=True, cancel_futures=True)  # the running tasks finish; the rest is cancelled
         raise
     pool.shutdown(wait=True)
+
+
+def run_parallel(
+    fn: Callable[..., R], tasks: Sequence[tuple[Any, ...]], jobs: int, fresh_process: bool = False
+) -> Iterator[R]:
+    """``fn(*args)`` for every ``args`` in ``tasks`` on ``jobs`` processes, yielded as they finish.
+
+    ``fresh_process`` gives each task a new process (libsumo holds one simulation per
+    process). A task's error is raised here, as in a plain loop.
+    """
+    if fresh_process:
+        return _fresh_processes(fn, tasks, jobs)
+    return _pool(fn, tasks, jobs)

@@ -166,14 +166,21 @@ class Ensemble:
         path = folder / CHECKPOINT
         try:
             payload = torch.load(path, weights_only=True)
-            meta = read_ensemble_meta(folder, with_split=False)
-            config = EnsembleConfig(**{**meta["config"], "horizons": tuple(meta["config"]["horizons"])})
         except FileNotFoundError as exc:
             raise ScenarioError(f"{exc.filename}: checkpoint not found (train one with `ueta train-eta`)") from None
-        except ScenarioError:
-            raise
         except Exception as exc:  # torch raises many types for a corrupt file
             raise ScenarioError(f"{path}: not a readable ensemble checkpoint: {exc}") from None
+        meta = read_ensemble_meta(folder, with_split=False)
+        meta_path = folder / "ensemble.json"
+        try:
+            config = EnsembleConfig(**{**meta["config"], "horizons": tuple(meta["config"]["horizons"])})
+        except (KeyError, TypeError, ConfigError) as exc:
+            raise ScenarioError(f"{meta_path}: field 'config': expected the ensemble's settings ({exc})") from None
+        if len(payload.get("members", [])) != config.members:
+            raise ScenarioError(
+                f"{meta_path}: field 'config.members': expected {len(payload.get('members', []))} "
+                f"(the members in {path.name}), got {config.members}"
+            )
         if payload.get("in_dim") != in_dim or payload.get("n_edges_edge_index") != int(edge_index.shape[1]):
             got = f"{payload.get('in_dim')} features, {payload.get('n_edges_edge_index')} links"
             raise ScenarioError(
@@ -183,7 +190,13 @@ class Ensemble:
         members = []
         for state in payload["members"]:
             model = EdgeGNN(in_dim, config.hidden, config.layers)
-            model.load_state_dict(state)
+            try:
+                model.load_state_dict(state)
+            except RuntimeError:
+                raise ScenarioError(
+                    f"{meta_path}: field 'config.hidden'/'config.layers': expected the shape of the weights "
+                    f"in {path.name}, got hidden {config.hidden}, layers {config.layers}"
+                ) from None
             model.eval()
             members.append(model)
         return cls(members, edge_index, config, float(payload["scale"]))
@@ -206,7 +219,8 @@ def read_ensemble_meta(folder: Path, with_split: bool = True) -> dict[str, Any]:
     split = meta.get("split")
     parts = ("train", "val", "test")
     if not isinstance(split, dict) or not all(
-        isinstance(split.get(k), list) and all(isinstance(s, int) and s >= 0 for s in split[k]) for k in parts
+        isinstance(split.get(k), list) and split[k] and all(isinstance(s, int) and s >= 0 for s in split[k])
+        for k in parts
     ):
-        raise ScenarioError(f"{path}: field 'split': expected lists of day seeds under {list(parts)}")
+        raise ScenarioError(f"{path}: field 'split': expected non-empty lists of day seeds under {list(parts)}")
     return meta

@@ -160,6 +160,11 @@ def evaluate_eta(
         if not (model_dir / name).is_file():
             raise ScenarioError(f"{model_dir / name}: --model: expected a folder written by `ueta train-eta`")
     meta = read_ensemble_meta(model_dir)
+    if meta.get("scale") not in (None, config.name):
+        got = meta.get("scale")
+        raise ScenarioError(
+            f"{model_dir / 'ensemble.json'}: field 'scale': expected {config.name!r} (--scale), got {got!r}"
+        )
     split = Split(*(tuple(meta["split"][k]) for k in ("train", "val", "test")))
     network, train, val, test = loaded or prepare_days(config, split, days_root, jobs)
     ha = historical(train, network)

@@ -19,6 +19,7 @@ from ueta_sumo.experiments.report import write_report
 from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, EpisodeKey, LearnedModels, read_episodes, run_episodes
 from ueta_sumo.experiments.spec import Experiment, with_ueta
 from ueta_sumo.fileio import write_text_atomic
+from ueta_sumo.fingerprints import first_difference
 from ueta_sumo.pipeline import day_folder, make_days, simulate_folders
 from ueta_sumo.scenario.manifest import file_sha256, load_scenario
 from ueta_sumo.sumo.network import build_network, default_network_path
@@ -70,28 +71,6 @@ def run_fingerprint(
         "planner": "historical average" if eta_model is None else str(eta_model.resolve()),
         "eta_model_sha256": None if eta_model is None else file_sha256(eta_model / "ensemble.pt"),
     }
-
-
-_ABSENT = object()
-
-
-def first_difference(old: object, new: object, path: str = "") -> tuple[str, object, object] | None:
-    """The first (dotted) field where two fingerprints differ, with both values; None if they agree.
-
-    A field the old fingerprint lacks counts as equal when the new value is None: a setting
-    added to the code later and left off cannot have changed the old results.
-    """
-    if isinstance(old, dict) and isinstance(new, dict):
-        for key in [*old, *(k for k in new if k not in old)]:
-            found = first_difference(old.get(key, _ABSENT), new.get(key, _ABSENT), f"{path}.{key}" if path else key)
-            if found is not None:
-                return found
-        return None
-    if old is _ABSENT and new is None:
-        return None
-    if old != new:
-        return path, "nothing" if old is _ABSENT else old, "nothing" if new is _ABSENT else new
-    return None
 
 
 def check_fingerprint(folder: Path, fingerprint: dict[str, object]) -> None:

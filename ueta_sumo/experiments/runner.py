@@ -154,12 +154,12 @@ def run_episodes(
     models = models or LearnedModels()
     out.mkdir(parents=True, exist_ok=True)
     todo = sorted((k for k in keys if _read_episode(out / k.file_name) is None), key=lambda k: (k.scale, k.seed))
-    bar = tqdm(total=len(keys), initial=len(keys) - len(todo), desc="episodes", unit="ep", disable=not show_progress)
     tasks = [(days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, models) for k in todo]
-    for done in run_parallel(run_and_store, tasks, jobs):
-        bar.set_postfix(last=f"{done.setting.name}/{done.scale}/{done.method}/{done.seed}")
-        bar.update()
-    bar.close()
+    with tqdm(total=len(keys), initial=len(keys) - len(todo), desc="episodes", unit="ep",
+              disable=not show_progress) as bar:  # fmt: skip
+        for done in run_parallel(run_and_store, tasks, jobs):
+            bar.set_postfix(last=f"{done.setting.name}/{done.scale}/{done.method}/{done.seed}")
+            bar.update()
 
 
 def _read_episode(path: Path) -> dict[str, float | str] | None:

@@ -226,7 +226,9 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     from stable_baselines3.common.vec_env import SubprocVecEnv, VecNormalize
 
     from ueta_sumo.config import load_config
+    from ueta_sumo.errors import UetaError
     from ueta_sumo.fileio import write_text_atomic
+    from ueta_sumo.fingerprints import first_difference
     from ueta_sumo.pipeline import day_folder, make_days
     from ueta_sumo.sumo.network import build_network, default_network_path
 
@@ -234,6 +236,20 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     cfg = RLConfig.quick() if quick else RLConfig()
     cfg = replace(cfg, **(overrides or {}))
     env_config = cfg.env_config()
+    settings = json.loads(json.dumps({"scale": scale, **asdict(cfg)}))
+    previous = out / "rl_config.json"
+    if previous.is_file() and any((out / "checkpoints").glob("ppo_*_steps.zip")):
+        # a checkpoint resumes only the run that wrote it
+        try:
+            old = json.loads(previous.read_text())
+        except (OSError, json.JSONDecodeError) as exc:
+            raise UetaError(f"{previous}: unreadable ({exc}); delete {out} to start over") from None
+        found = first_difference(old, settings)
+        if found is not None:
+            raise UetaError(
+                f"{previous}: field '{found[0]}': the checkpoints there were made with {found[1]!r}, this run has "
+                f"{found[2]!r}; use another --out or delete {out} to start over"
+            )
     scale_config = load_config(scale)
     network = default_network_path(scale_config.name)
     if not network.exists():
@@ -248,7 +264,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     train_worlds = [load_world(d, planning) for d in train_days]
     val_worlds = [load_world(day_folder(folder, s), planning) for s in val_seeds]
     out.mkdir(parents=True, exist_ok=True)
-    write_text_atomic(out / "rl_config.json", json.dumps({"scale": scale, **asdict(cfg)}, indent=2) + "\n")
+    write_text_atomic(previous, json.dumps(settings, indent=2) + "\n")
     started = time.perf_counter()
 
     # --- warm start: clone Pareto -------------------------------------------------------------

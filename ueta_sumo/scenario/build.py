@@ -47,6 +47,13 @@ def make_scenario(config: ScaleConfig, network_path: Path, seed: int, out: Path,
     if out.exists() and not (out / MANIFEST).exists() and any(out.iterdir()):
         raise ScenarioError(f"{out}: exists and is not a scenario folder; refusing to overwrite it")
     network = load_network(network_path)
+    grid = config.network.grid_x * config.network.grid_y
+    if len(network.node_ids) != grid:
+        raise ScenarioError(
+            f"{network_path}: expected the {config.network.grid_x}x{config.network.grid_y} grid of the scale config "
+            f"(network.grid_x, network.grid_y), got {len(network.node_ids)} junctions; rebuild it with "
+            f"`ueta network --scale ...` or give the matching --network"
+        )
     sumo_seed, trips_seed, orders_rng, riders_rng = derive_seeds(seed)
     orders = generate_orders(config, network, orders_rng)
     riders = generate_riders(config, network, riders_rng)

@@ -77,6 +77,17 @@ class Scenario:
         return self.folder / TRACES
 
 
+def check_counts(scenario: Scenario, orders: int, riders: int) -> None:
+    """The manifest's counts are those of the tables (reports take them from the manifest)."""
+    for name, recorded, rows, table in (("orders", scenario.manifest.orders, orders, ORDERS),
+                                         ("riders", scenario.manifest.riders, riders, RIDERS)):  # fmt: skip
+        if recorded != rows:
+            raise ScenarioError(
+                f"{scenario.folder / MANIFEST}: field 'scenario.{name}': expected the {rows} rows of {table}, "
+                f"got {recorded}"
+            )
+
+
 def load_scenario(folder: Path) -> Scenario:
     """Open a scenario folder; a missing or inconsistent manifest raises ScenarioError."""
     path = folder / MANIFEST
@@ -91,11 +102,25 @@ def load_scenario(folder: Path) -> Scenario:
     if not isinstance(raw, dict) or set(fields) - set(raw):
         missing = sorted(set(fields) - set(raw or {}))
         raise ScenarioError(f"{path}: field 'scenario': expected a [scenario] table with {missing}")
+    kinds: dict[str, tuple[type, ...]] = {"scale": (str,), "network": (str,), "network_sha256": (str,),
+                                          "horizon_s": (int, float)}  # fmt: skip
+    for name in fields:
+        kind = kinds.get(name, (int,))
+        value = raw[name]
+        if not isinstance(value, kind) or isinstance(value, bool):
+            expected = "a number" if float in kind else f"a {kind[0].__name__}"
+            raise ScenarioError(f"{path}: field 'scenario.{name}': expected {expected}, got {value!r}")
     try:
         manifest = Manifest(**{k: raw[k] for k in fields})
         config = config_from_dict(doc.get("config", {}), source=f"{path} [config]")
     except (TypeError, ConfigError) as exc:
         raise ScenarioError(str(exc)) from None
+    for name, recorded, configured in (("horizon_s", manifest.horizon_s, config.horizon_s),
+                                       ("scale", manifest.scale, config.name)):  # fmt: skip
+        if recorded != configured:
+            raise ScenarioError(
+                f"{path}: field 'scenario.{name}': expected the [config] value {configured!r}, got {recorded!r}"
+            )
     network_path = (folder / manifest.network).resolve()
     if not network_path.is_file():
         raise ScenarioError(f"{path}: field 'network': expected an existing .net.xml, got {manifest.network!r}")

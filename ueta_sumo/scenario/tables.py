@@ -45,8 +45,10 @@ RIDER_COLUMNS = (
 
 def _fail(path: Path, column: str, expected: str, frame: pd.DataFrame, bad: pd.Series) -> None:
     row = int(np.flatnonzero(bad.to_numpy())[0])
+    value = frame[column].iloc[row]
+    value = value.item() if isinstance(value, np.generic) else value  # 423.0, not np.float64(423.0)
     raise ScenarioError(
-        f"{path}: field '{column}': expected {expected}, got {frame[column].iloc[row]!r} "
+        f"{path}: field '{column}': expected {expected}, got {value!r} "
         f"in data row {row + 1} ({int(bad.sum())} bad rows)"
     )
 

@@ -22,7 +22,7 @@ import pandas as pd
 from ueta_sumo.dispatch.domain import Order, Rider
 from ueta_sumo.errors import ScenarioError
 from ueta_sumo.roadnet import RoadNetwork, load_network
-from ueta_sumo.scenario.manifest import ORDERS, RIDERS, load_scenario
+from ueta_sumo.scenario.manifest import ORDERS, RIDERS, check_counts, load_scenario
 from ueta_sumo.scenario.tables import read_day_tables
 from ueta_sumo.sim.planning import Planner
 from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths
@@ -109,6 +109,7 @@ def load_world(day: Path, training_days: Sequence[Path]) -> World:
             raise ScenarioError(f"{folder}: field 'network': expected the network of {day}")
         training.append(_edges_table(folder))
     orders, riders = read_day_tables(day / ORDERS, day / RIDERS, network, scenario.config.horizon_s)
+    check_counts(scenario, len(orders), len(riders))
     truth = travel_times_from_traces([_edges_table(day)], network)
     planning_tt = travel_times_from_traces(training, network) if training else TravelTimes.free_flow(network)
     return World(

@@ -12,13 +12,21 @@ import tempfile
 import time
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 from ueta_sumo.errors import ScenarioError, SimulationError
 from ueta_sumo.fileio import atomic_dir, remove_stale_temporaries, write_parquet_atomic, write_text_atomic
 from ueta_sumo.roadnet import RoadNetwork, load_network
-from ueta_sumo.scenario.manifest import BACKGROUND, ORDERS, RIDERS, Scenario, load_scenario
+from ueta_sumo.scenario.manifest import (
+    BACKGROUND,
+    ORDERS,
+    RIDERS,
+    Scenario,
+    check_counts,
+    file_sha256,
+    load_scenario,
+)
 from ueta_sumo.scenario.tables import read_day_tables
 from ueta_sumo.sumo.sumocfg import as_arguments, day_options
 from ueta_sumo.sumo.tools import binary
@@ -43,6 +51,7 @@ class DaySummary:
     vehicles_inserted: int
     teleports: int
     traversals: int
+    files_sha256: dict[str, str] = field(default_factory=dict)  # the trace files as written (empty: an older day)
 
 
 def check_background_edges(routes: Path, network: RoadNetwork) -> None:
@@ -96,14 +105,22 @@ def _run_libsumo(args: list[str], horizon_s: float, progress: Progress | None, c
 
 
 def traces_complete(traces_dir: Path) -> bool:
-    """Every trace file is there and the Parquet files' footers read (a truncated file does not)."""
+    """Every trace file is there and is the file that was written: its sha256 is the one in
+    ``summary.json`` (a day made before the hashes were recorded: its Parquet footers read)."""
     import pyarrow.parquet as pq
 
-    if not (traces_dir / SUMMARY_FILE).is_file():
+    try:
+        recorded = json.loads((traces_dir / SUMMARY_FILE).read_text()).get("files_sha256") or {}
+    except (OSError, json.JSONDecodeError, AttributeError):
         return False
     for name in (EDGES_FILE, TRAVERSALS_FILE):
+        path = traces_dir / name
         try:
-            pq.read_metadata(traces_dir / name)
+            if recorded:
+                if file_sha256(path) != recorded.get(name):
+                    return False
+            else:
+                pq.read_metadata(path)
         except Exception:  # missing, truncated, not Parquet: all mean "make it again"
             return False
     return True
@@ -118,7 +135,8 @@ def simulate_scenario(folder: Path, progress: Progress | None = None, force: boo
     scenario = load_scenario(folder)
     network = load_network(scenario.network_path)
     # validated before the early return: a day with traces but broken tables is not "done"
-    read_day_tables(folder / ORDERS, folder / RIDERS, network, scenario.config.horizon_s)
+    orders, riders = read_day_tables(folder / ORDERS, folder / RIDERS, network, scenario.config.horizon_s)
+    check_counts(scenario, len(orders), len(riders))
     if not force and traces_complete(scenario.traces_dir):
         return read_summary(scenario)
     check_background_edges(folder / BACKGROUND, network)
@@ -166,6 +184,7 @@ def simulate_scenario(folder: Path, progress: Progress | None = None, force: boo
     with atomic_dir(scenario.traces_dir) as tmp:
         write_parquet_atomic(tmp / EDGES_FILE, edges)
         write_parquet_atomic(tmp / TRAVERSALS_FILE, traversals)
+        summary = replace(summary, files_sha256={n: file_sha256(tmp / n) for n in (EDGES_FILE, TRAVERSALS_FILE)})
         write_text_atomic(tmp / SUMMARY_FILE, json.dumps(asdict(summary), indent=2) + "\n")
     return summary
 
