@@ -61,9 +61,9 @@ def headline(runs: Path) -> list[str]:
     summary, stats = base
     ueta = {"main": _evaluation(runs / "eval_ueta"), "large": _evaluation(runs / "eval_ueta_large")}
     lines = [
-        "| scale | fleet | Greedy | Pareto | Ablation (β = 0) | UETA (Holm p vs Pareto) | on-time Pareto → UETA "
-        "| rejected Pareto → UETA |",
-        "|---|---|---|---|---|---|---|---|",
+        "| scale | fleet | Greedy | Pareto | Ablation (β = 0) | reopt (Holm p vs Pareto) | UETA (Holm p vs Pareto) "
+        "| on-time Pareto → UETA | rejected Pareto → UETA |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for scale in ("small", "main", "large"):
         for setting, fleet in (("final", "normal"), ("tight", "tight")):
@@ -82,7 +82,15 @@ def headline(runs: Path) -> list[str]:
                     f"{_mean(us, setting, scale, 'pareto', 'rejected'):.0f} → "
                     f"{_mean(us, setting, scale, 'ueta', 'rejected'):.0f}",
                 ]
-            lines.append(f"| {scale} | {fleet} | {g:.1f} | {p:.1f} | {a:.1f} | " + " | ".join(u_cells) + " |")
+            r = _mean(summary, setting, scale, "reopt", "outcome_return")
+            r_cell = (
+                "—"
+                if math.isnan(r)
+                else f"{r:.1f} ({_p(_holm(stats, setting, scale, 'reopt', 'pareto', 'outcome_return'))})"
+            )
+            lines.append(
+                f"| {scale} | {fleet} | {g:.1f} | {p:.1f} | {a:.1f} | {r_cell} | " + " | ".join(u_cells) + " |"
+            )
     pg = [_p(_holm(stats, "final", s, "pareto", "greedy", "outcome_return")) for s in ("small", "main", "large")]
     lines += [
         "",
@@ -118,6 +126,52 @@ def table_one(runs: Path) -> list[str]:
             cells = [fmt.format(v) for (_, _, fmt), v in zip(metrics, minutes, strict=True)]
             lines.append(f"| {LABELS[method]} | " + " | ".join(cells) + " |")
         lines.append("")
+    return lines
+
+
+def routing_table(runs: Path) -> list[str]:
+    """Group F: Pareto, reopt and OR-Tools on the same days, with wall time per day and Holm p values."""
+    found = _evaluation(runs / "eval_routing")
+    if found is None:
+        return [
+            "(no `runs/eval_routing`: `ueta evaluate --experiment routing --scales small,main --out runs/eval_routing`)"
+        ]
+    summary, stats = found
+    episodes = _episodes(runs / "eval_routing")
+    lines = [
+        "| scale | fleet | method | outcome return | on-time | click-to-door [min] | rejected | wall s/day "
+        "| vs Pareto: outcome (Holm p), on-time (Holm p) |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for scale in ("small", "main", "large"):
+        for setting, fleet in (("final", "normal"), ("tight", "tight")):
+            for method in ("pareto", "reopt", "ortools"):
+                o = _mean(summary, setting, scale, method, "outcome_return")
+                if math.isnan(o):
+                    continue
+                wall = math.nan
+                if episodes is not None and "wall_s" in episodes:
+                    rows = episodes[
+                        (episodes.setting == setting) & (episodes.scale == scale) & (episodes.method == method)
+                    ]
+                    wall = float(rows.wall_s.mean())
+                test = "—"
+                if method != "pareto":
+                    po = _p(_holm(stats, setting, scale, method, "pareto", "outcome_return"))
+                    pt = _p(_holm(stats, setting, scale, method, "pareto", "on_time_rate"))
+                    do = o - _mean(summary, setting, scale, "pareto", "outcome_return")
+                    dt = _mean(summary, setting, scale, method, "on_time_rate") - _mean(
+                        summary, setting, scale, "pareto", "on_time_rate"
+                    )
+                    test = f"{do:+.1f} ({po}), {dt:+.3f} ({pt})"
+                on_time = _mean(summary, setting, scale, method, "on_time_rate")
+                c2d = _mean(summary, setting, scale, method, "mean_click_to_door_s") / 60
+                rejected = _mean(summary, setting, scale, method, "rejected")
+                wall_cell = "n/a" if math.isnan(wall) else f"{wall:.1f}"
+                lines.append(
+                    f"| {scale} | {fleet} | {method} | {o:.1f} | {on_time:.3f} | {c2d:.1f} | {rejected:.1f} "
+                    f"| {wall_cell} | {test} |"
+                )
     return lines
 
 
@@ -163,6 +217,16 @@ def benchmarks(runs: Path) -> list[str]:
                 lines.append(
                     f"| environment, main, {method} | {row['steps_per_s']:.0f} steps/s, decision p50 "
                     f"{row['decision_ms_p50']:.2f} ms, p99 {row['decision_ms_p99']:.2f} ms |"
+                )
+    for scale in ("small", "main", "large"):
+        b = _bench(runs, f"reopt_{scale}")
+        if b and isinstance(b.get("budgets"), dict):
+            for budget, row in b["budgets"].items():
+                lines.append(
+                    f"| reopt, {scale}, budget {budget} ms | epoch p50 {row['epoch_ms_p50']:.1f} ms, "
+                    f"p99 {row['epoch_ms_p99']:.1f} ms, cut by the budget {row['cut_by_budget_share']:.0%}; "
+                    f"outcome {row['outcome_minus_pareto']:+.1f}, on-time {row['on_time_minus_pareto']:+.3f} "
+                    f"vs Pareto, {row['wall_s_per_day']:.1f} s/day |"
                 )
     c = _bench(runs, "crn_main")
     if c:
@@ -252,11 +316,12 @@ def block(runs: Path, docs: Path) -> str:
         BEGIN,
         f"## Results ({today}, a 2-core machine)",
         "",
-        "Made by `scripts/reproduce.sh` (about 2 h 45 min here; every step resumes), which runs",
-        "`ueta evaluate --experiment all --scales small,main,large --out runs/eval_all`, `ueta train-rl --scale main`,",
-        "`ueta evaluate --rl-model runs/ueta_main` (every group at main, the final group at large), `ueta train-eta",
-        "--scale main` and the benchmarks, then this block (`scripts/readme_results.py`). Evaluated days 0–9,",
-        "planning tables from days 1000–1007, UETA trained on 2000–2011; nothing is trained or tuned on 0–9.",
+        "Made by `scripts/reproduce.sh` (about 3 h 30 min here; every step resumes), which runs the experiment",
+        "groups A–E at small, main and large (`runs/eval_all`), group F (Pareto, reopt, OR-Tools) at small and main",
+        "(`runs/eval_routing`), `ueta train-rl --scale main`, `ueta evaluate --rl-model runs/ueta_main` (every group",
+        "at main, the final group at large), `ueta train-eta --scale main` and the benchmarks, then this block",
+        "(`scripts/readme_results.py`). Evaluated days 0–9, planning tables from days 1000–1007, UETA trained on",
+        "2000–2011, reopt's budget curve on 3000–3001; nothing is trained or tuned on 0–9.",
         "",
         "### Outcome return (the primary yardstick), mean over the 10 days",
         "",
@@ -265,6 +330,10 @@ def block(runs: Path, docs: Path) -> str:
         "### Table I: the final setting at each scale (normal fleet)",
         "",
         *table_one(runs),
+        "### Group F: re-optimisation and the OR-Tools baseline (days 0–9)",
+        "",
+        *routing_table(runs),
+        "",
         "### ETA at main: edge level, at the peak (test days)",
         "",
         *eta_table(runs),

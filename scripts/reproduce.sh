@@ -14,13 +14,14 @@ PY=${PY:-.venv/bin/python}
 JOBS=${JOBS:-2}
 
 cat <<'PLAN'
-Expected wall time on a 2-core machine: about 2 h 45 min in all —
+Expected wall time on a 2-core machine: about 3 h 30 min in all —
   days (small, main, large; evaluated 0-9, planning 1000-1007)   ~20 min
-  experiment groups A-E at every scale (480 episodes)             ~35 min
+  experiment groups A-E at every scale (660 episodes)             ~55 min
+  group F (Pareto, reopt, OR-Tools) at small and main             ~20 min
   UETA training at main (clone Pareto, 200k PPO steps)            ~30 min
   UETA in every group at main, and the final group at large       ~45 min
   GNN ETA ensemble at main (train and score)                      ~15 min
-  benchmarks (kernel, paths, environment, common random numbers)  ~10 min
+  benchmarks (kernel, paths, environment, CRN, reopt's budget)   ~25 min
 PLAN
 
 step() { printf '\n== %s  (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
@@ -29,8 +30,11 @@ bench() {  # bench NAME ARGS...: run a benchmark unless its JSON is there
   if [[ -s "$out" ]]; then echo "kept $out"; else "$PY" "$@" --out "$out" | tail -n 3; fi
 }
 
-step "experiment groups A-E, small, main, large"
-"$UETA" evaluate --experiment all --scales small,main,large --out runs/eval_all --jobs "$JOBS" | tail -n 1
+step "experiment groups A-E, small, main, large (reopt included)"
+"$UETA" evaluate --experiment final,runtime,noise,ablation,random --scales small,main,large --out runs/eval_all \
+  --jobs "$JOBS" | tail -n 1
+step "group F: Pareto, reopt and the OR-Tools baseline, small and main (ortools at large: ~1 h more)"
+"$UETA" evaluate --experiment routing --scales small,main --out runs/eval_routing --jobs "$JOBS" | tail -n 1
 step "UETA: train at main"
 "$UETA" train-rl --scale main --out runs/ueta_main --jobs "$JOBS" | tail -n 1
 step "UETA: every group at main"
@@ -46,5 +50,6 @@ for scale in small main large; do bench "kernel_$scale" scripts/benchmarks/kerne
 bench paths_main scripts/benchmarks/paths.py --scale main --days runs/days/main
 bench env_main scripts/benchmarks/env.py --scale main --days runs/days --rl-model runs/ueta_main
 bench crn_main scripts/benchmarks/crn.py --scale main --days runs/days
+for scale in small main large; do bench "reopt_$scale" scripts/benchmarks/reopt.py --scale "$scale" --days runs/days; done
 step "README results block and docs/results/"
 "$PY" scripts/readme_results.py

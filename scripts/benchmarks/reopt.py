@@ -6,8 +6,9 @@ Plays Pareto and ``reopt`` at each budget on benchmark days (seeds 3000…, made
 SUMO if missing: neither evaluated days 0–9 nor training days, so the curve cannot
 tune anything that is evaluated), planning on days 1000–1007, in this process, one
 after the other. Per budget: the re-optimisation's wall time per epoch (p50, p99),
-the share of epochs the budget cut short, the planned cost it saved, and the outcome
-return and on-time rate against Pareto on the same days. The last line is JSON.
+the share of epochs the budget cut short, the planned cost it saved, the outcome return
+and on-time rate against Pareto on the same days, and the wall time per day; and the
+OR-Tools baseline's wall time per day (``--no-ortools`` skips it). The last line is JSON.
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ def main() -> None:
     parser.add_argument("--days", type=Path, default=Path("runs/days"))
     parser.add_argument("--seeds", default="3000-3001", help="benchmark days (default 3000-3001)")
     parser.add_argument("--budgets", default="10,50,200", help="per-epoch budgets in ms")
+    parser.add_argument("--no-ortools", action="store_true", help="do not time the OR-Tools baseline")
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     config, _ = scale_network(args.scale)
@@ -70,6 +72,15 @@ def main() -> None:
         }
         result["budgets"][f"{budget:g}"] = row  # type: ignore[index]
         print(f"{config.name} budget {budget:g} ms: " + ", ".join(f"{k} {v:.3g}" for k, v in row.items()), flush=True)
+    if not args.no_ortools:  # at its default time limit per epoch (OrtoolsConfig)
+        walls, d_on_time = [], []
+        for s in seeds:
+            started = time.perf_counter()
+            kpis = play_episode(worlds[s], EnvConfig(), "ortools", s)[1]
+            walls.append(time.perf_counter() - started)
+            d_on_time.append(kpis["on_time_rate"] - pareto[s]["on_time_rate"])
+        result["ortools"] = {"wall_s_per_day": float(np.mean(walls)), "on_time_minus_pareto": float(np.mean(d_on_time))}
+        print(f"{config.name} ortools: {np.mean(walls):.1f} s/day", flush=True)
     emit(result, args.out)
 
 

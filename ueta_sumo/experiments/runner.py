@@ -132,8 +132,11 @@ def run_and_store(
     """One episode (in a worker process); its result file is written atomically when it finishes."""
     world = _cached_world(day, training, models.eta_model)
     world = setting_world(world, key.setting)
+    started = time.perf_counter()
     result = run_episode(world, setting_config(base, key.setting, world), key.method, key.seed, models.rl_model)
-    row = {"setting": key.setting.name, "scale": key.scale, "method": key.method, "seed": key.seed, **result}
+    wall = time.perf_counter() - started  # a timing column: machine-dependent, like decision_ms
+    row = {"setting": key.setting.name, "scale": key.scale, "method": key.method, "seed": key.seed, **result,
+           "wall_s": wall}  # fmt: skip
     write_text_atomic(out / key.file_name, json.dumps(row, sort_keys=True) + "\n")
     return key
 
