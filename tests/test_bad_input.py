@@ -335,3 +335,25 @@ def test_a_mismatched_ensemble_is_one_line(tmp_path: Path, capsys: pytest.Captur
     (model / "ensemble.json").write_text(json_.dumps(meta))
     assert main(["eval-eta", "--model", str(model), "--scale", "small", "--days", str(tmp_path / "d")]) == 2
     assert "field 'scale': expected 'small' (--scale), got 'tiny'" in capsys.readouterr().err
+
+
+def test_train_rl_resumes_only_the_run_its_checkpoints_came_from(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    pytest.importorskip("sb3_contrib")
+    import json as json_
+
+    from ueta_sumo.rl.train import RLConfig
+
+    out = tmp_path / "rl"
+    (out / "checkpoints").mkdir(parents=True)
+    (out / "checkpoints" / "ppo_2048_steps.zip").write_bytes(b"")
+    from dataclasses import asdict
+
+    made = json_.loads(json_.dumps({"scale": "small", **asdict(RLConfig.quick())}))
+    (out / "rl_config.json").write_text(json_.dumps(made))
+    argv = ["train-rl", "--scale", "small", "--out", str(out), "--quick", "--days", str(tmp_path / "days")]
+    assert main([*argv, "--eta-lambda", "0.5"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "field 'eta_lambda': the checkpoints there were made with" in err[0]
+    assert not (tmp_path / "days").exists()  # refused before any day was made

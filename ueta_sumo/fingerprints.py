@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
+from ueta_sumo.errors import UetaError
+
 _ABSENT = object()
 
 
@@ -22,3 +27,21 @@ def first_difference(old: object, new: object, path: str = "") -> tuple[str, obj
     if old != new:
         return path, "nothing" if old is _ABSENT else old, "nothing" if new is _ABSENT else new
     return None
+
+
+def refuse_if_made_otherwise(recorded: Path, current: dict[str, object], what: str, folder: Path) -> None:
+    """Raise a one-line UetaError when the inputs ``recorded`` (a JSON file) differ from ``current``.
+
+    ``what`` names the results at stake ("the episodes", "the checkpoints") in the message.
+    """
+    try:
+        old = json.loads(recorded.read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise UetaError(f"{recorded}: unreadable ({exc}); delete {folder} to start over") from None
+    found = first_difference(old, current)
+    if found is not None:
+        field, was, now = found
+        raise UetaError(
+            f"{recorded}: field '{field}': {what} there were made with {was!r}, this run has {now!r}; "
+            f"use another --out or delete {folder} to start over"
+        )

@@ -19,7 +19,7 @@ from ueta_sumo.experiments.report import write_report
 from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, EpisodeKey, LearnedModels, read_episodes, run_episodes
 from ueta_sumo.experiments.spec import Experiment, with_ueta
 from ueta_sumo.fileio import write_text_atomic
-from ueta_sumo.fingerprints import first_difference
+from ueta_sumo.fingerprints import refuse_if_made_otherwise
 from ueta_sumo.pipeline import day_folder, make_days, simulate_folders
 from ueta_sumo.scenario.manifest import file_sha256, load_scenario
 from ueta_sumo.sumo.network import build_network, default_network_path
@@ -77,17 +77,7 @@ def check_fingerprint(folder: Path, fingerprint: dict[str, object]) -> None:
     """Refuse to resume into ``folder`` when its episodes were made otherwise; record the fingerprint."""
     path = folder / FINGERPRINT
     if path.exists():
-        try:
-            old = json.loads(path.read_text())
-        except (OSError, json.JSONDecodeError) as exc:
-            raise UetaError(f"{path}: unreadable ({exc}); delete {folder} to start over") from None
-        found = first_difference(old, fingerprint)
-        if found is not None:
-            field, was, now = found
-            raise UetaError(
-                f"{path}: field '{field}': the episodes there were made with {was!r}, this run has "
-                f"{now!r}; use another --out or delete {folder} to start over"
-            )
+        refuse_if_made_otherwise(path, fingerprint, "the episodes", folder)
     elif any(folder.glob("*.json")):
         raise UetaError(f"{folder}: episodes without a {FINGERPRINT}; delete {folder} to start over")
     folder.mkdir(parents=True, exist_ok=True)

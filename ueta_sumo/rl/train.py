@@ -226,9 +226,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     from stable_baselines3.common.vec_env import SubprocVecEnv, VecNormalize
 
     from ueta_sumo.config import load_config
-    from ueta_sumo.errors import UetaError
     from ueta_sumo.fileio import write_text_atomic
-    from ueta_sumo.fingerprints import first_difference
+    from ueta_sumo.fingerprints import refuse_if_made_otherwise
     from ueta_sumo.pipeline import day_folder, make_days
     from ueta_sumo.sumo.network import build_network, default_network_path
 
@@ -239,17 +238,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     settings = json.loads(json.dumps({"scale": scale, **asdict(cfg)}))
     previous = out / "rl_config.json"
     if previous.is_file() and any((out / "checkpoints").glob("ppo_*_steps.zip")):
-        # a checkpoint resumes only the run that wrote it
-        try:
-            old = json.loads(previous.read_text())
-        except (OSError, json.JSONDecodeError) as exc:
-            raise UetaError(f"{previous}: unreadable ({exc}); delete {out} to start over") from None
-        found = first_difference(old, settings)
-        if found is not None:
-            raise UetaError(
-                f"{previous}: field '{found[0]}': the checkpoints there were made with {found[1]!r}, this run has "
-                f"{found[2]!r}; use another --out or delete {out} to start over"
-            )
+        refuse_if_made_otherwise(previous, settings, "the checkpoints", out)  # they resume only their own run
     scale_config = load_config(scale)
     network = default_network_path(scale_config.name)
     if not network.exists():
