@@ -20,8 +20,9 @@ from pathlib import Path
 import pandas as pd
 
 BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
-METHODS = ("greedy", "pareto", "ablation", "random", "ueta")
-LABELS = {"greedy": "Greedy", "pareto": "Pareto", "ablation": "Ablation (β = 0)", "random": "Random", "ueta": "UETA"}
+METHODS = ("greedy", "pareto", "ablation", "reopt", "random", "ueta")
+LABELS = {"greedy": "Greedy", "pareto": "Pareto", "ablation": "Ablation (β = 0)", "reopt": "reopt", "random": "Random",
+          "ueta": "UETA"}  # fmt: skip
 PLOT_WIDTH_PX = 900
 
 
@@ -137,11 +138,10 @@ def routing_table(runs: Path) -> list[str]:
             "(no `runs/eval_routing`: `ueta evaluate --experiment routing --scales small,main --out runs/eval_routing`)"
         ]
     summary, stats = found
-    episodes = _episodes(runs / "eval_routing")
     lines = [
-        "| scale | fleet | method | outcome return | on-time | click-to-door [min] | rejected | wall s/day "
+        "| scale | fleet | method | outcome return | on-time | click-to-door [min] | rejected "
         "| vs Pareto: outcome (Holm p), on-time (Holm p) |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for scale in ("small", "main", "large"):
         for setting, fleet in (("final", "normal"), ("tight", "tight")):
@@ -149,12 +149,6 @@ def routing_table(runs: Path) -> list[str]:
                 o = _mean(summary, setting, scale, method, "outcome_return")
                 if math.isnan(o):
                     continue
-                wall = math.nan
-                if episodes is not None and "wall_s" in episodes:
-                    rows = episodes[
-                        (episodes.setting == setting) & (episodes.scale == scale) & (episodes.method == method)
-                    ]
-                    wall = float(rows.wall_s.mean())
                 test = "—"
                 if method != "pareto":
                     po = _p(_holm(stats, setting, scale, method, "pareto", "outcome_return"))
@@ -167,11 +161,10 @@ def routing_table(runs: Path) -> list[str]:
                 on_time = _mean(summary, setting, scale, method, "on_time_rate")
                 c2d = _mean(summary, setting, scale, method, "mean_click_to_door_s") / 60
                 rejected = _mean(summary, setting, scale, method, "rejected")
-                wall_cell = "n/a" if math.isnan(wall) else f"{wall:.1f}"
                 lines.append(
-                    f"| {scale} | {fleet} | {method} | {o:.1f} | {on_time:.3f} | {c2d:.1f} | {rejected:.1f} "
-                    f"| {wall_cell} | {test} |"
+                    f"| {scale} | {fleet} | {method} | {o:.1f} | {on_time:.3f} | {c2d:.1f} | {rejected:.1f} | {test} |"
                 )
+    lines += ["", "Wall time per day: see the reopt benchmark below (the same days for reopt and OR-Tools)."]
     return lines
 
 
@@ -206,7 +199,8 @@ def benchmarks(runs: Path) -> list[str]:
     p = _bench(runs, "paths_main")
     if p:
         lines.append(
-            f"| fast η vs exact time-dependent Dijkstra, main | |rel. error| p95 {float(p['rel_error_abs_p95']):.2%}, "
+            "| fast η vs exact time-dependent Dijkstra, main | relative error (absolute) p95 "
+            f"{float(p['rel_error_abs_p95']):.2%}, "
             f"{float(p['speedup']):.0f}× faster |"
         )
     e = _bench(runs, "env_main")
@@ -220,8 +214,12 @@ def benchmarks(runs: Path) -> list[str]:
                 )
     for scale in ("small", "main", "large"):
         b = _bench(runs, f"reopt_{scale}")
+        ort = b.get("ortools") if b else None
+        if isinstance(ort, dict):
+            lines.append(f"| OR-Tools baseline, {scale} (200 ms/epoch) | {ort['wall_s_per_day']:.1f} s/day, on-time "
+                         f"{ort['on_time_minus_pareto']:+.3f} vs Pareto |")  # fmt: skip
         if b and isinstance(b.get("budgets"), dict):
-            for budget, row in b["budgets"].items():
+            for budget, row in sorted(b["budgets"].items(), key=lambda item: float(item[0])):
                 lines.append(
                     f"| reopt, {scale}, budget {budget} ms | epoch p50 {row['epoch_ms_p50']:.1f} ms, "
                     f"p99 {row['epoch_ms_p99']:.1f} ms, cut by the budget {row['cut_by_budget_share']:.0%}; "
@@ -262,15 +260,15 @@ def plot_paired_differences(runs: Path, target: Path) -> bool:
             wide = ep[(ep.setting == setting) & (ep.scale == scale)].pivot(
                 index="seed", columns="method", values="outcome_return"
             )
-            for method in ("greedy", "ablation", "ueta"):
+            for method in ("greedy", "ablation", "reopt", "ueta"):
                 if method in wide and "pareto" in wide:
                     d = (wide[method] - wide["pareto"]).dropna()
                     half = stats.t.ppf(0.975, len(d) - 1) * d.std(ddof=1) / math.sqrt(len(d)) if len(d) > 1 else 0
                     rows.append((scale, method, d.mean(), half))
         labels = sorted({r[0] for r in rows}, key=["small", "main", "large"].index)
-        colours = {"greedy": "tab:blue", "ablation": "tab:red", "ueta": "tab:purple"}
-        for k, method in enumerate(("greedy", "ablation", "ueta")):
-            pts = [(labels.index(r[0]) + (k - 1) * 0.22, r[2], r[3]) for r in rows if r[1] == method]
+        colours = {"greedy": "tab:blue", "ablation": "tab:red", "reopt": "tab:green", "ueta": "tab:purple"}
+        for k, method in enumerate(("greedy", "ablation", "reopt", "ueta")):
+            pts = [(labels.index(r[0]) + (k - 1.5) * 0.18, r[2], r[3]) for r in rows if r[1] == method]
             if pts:
                 x, y, e = zip(*pts, strict=True)
                 ax.errorbar(x, y, yerr=e, fmt="o", capsize=3, color=colours[method], label=LABELS[method])
