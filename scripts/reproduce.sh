@@ -50,6 +50,7 @@ for scale in small main large; do bench "kernel_$scale" scripts/benchmarks/kerne
 bench paths_main scripts/benchmarks/paths.py --scale main --days runs/days/main
 bench env_main scripts/benchmarks/env.py --scale main --days runs/days --rl-model runs/ueta_main
 bench crn_main scripts/benchmarks/crn.py --scale main --days runs/days
-for scale in small main large; do bench "reopt_$scale" scripts/benchmarks/reopt.py --scale "$scale" --days runs/days; done
+for scale in small main; do bench "reopt_$scale" scripts/benchmarks/reopt.py --scale "$scale" --days runs/days; done
+bench reopt_large scripts/benchmarks/reopt.py --scale large --days runs/days --no-ortools
 step "README results block and docs/results/"
 "$PY" scripts/readme_results.py
