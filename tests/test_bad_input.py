@@ -357,3 +357,32 @@ def test_train_rl_resumes_only_the_run_its_checkpoints_came_from(
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "field 'eta_lambda': the checkpoints there were made with" in err[0]
     assert not (tmp_path / "days").exists()  # refused before any day was made
+
+
+def test_atomic_dir_replaces_a_folder_whole(tmp_path: Path) -> None:
+    target = tmp_path / "traces"
+    with atomic_dir(target) as tmp:
+        (tmp / "old").write_text("1")
+    with atomic_dir(target) as tmp:
+        (tmp / "new").write_text("2")
+    assert sorted(p.name for p in target.iterdir()) == ["new"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["traces"]  # the old one moved aside, then deleted
+
+
+def test_a_config_error_crosses_from_a_worker_unchanged() -> None:
+    import pickle
+
+    from ueta_sumo.errors import ConfigError
+
+    error = ConfigError("<reopt>", "budget_ms", "a time > 0 ms", 0.0)
+    again = pickle.loads(pickle.dumps(error))
+    assert isinstance(again, ConfigError) and str(again) == str(error) and again.field == "budget_ms"
+
+
+@pytest.mark.sumo
+def test_a_day_folder_holding_another_seed_is_refused(tmp_path: Path, tiny_config: ScaleConfig) -> None:
+    from ueta_sumo.pipeline import day_folder, make_days
+
+    make_scenario(tiny_config, GRID3, 7, day_folder(tmp_path, 5))  # day_005 holds seed 7
+    with pytest.raises(ScenarioError, match=r"field 'scenario.seed': expected 5 \(the folder's\), got 7"):
+        make_days(tiny_config, GRID3, [5], tmp_path, jobs=1, show_progress=False)

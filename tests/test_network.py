@@ -28,7 +28,8 @@ def test_netgenerate_builds_the_configured_grid(tmp_path: Path) -> None:
     recorded = shlex.split(command_file(out).read_text())
     assert recorded[0] == "netgenerate"
     assert recorded[recorded.index("--grid.x-number") + 1] == "3"
-    assert not list(tmp_path.glob(".*")), "no temporary file is left behind"
+    leftovers = [p for p in tmp_path.glob(".*") if not p.name.endswith(".lock")]  # the lock file stays, by design
+    assert not leftovers, "no temporary file is left behind"
 
 
 @pytest.mark.sumo

@@ -181,3 +181,31 @@ def test_replan_refuses_to_move_an_order_on_board(tiny_world) -> None:  # type: 
     with pytest.raises(ValueError, match="must keep the planned orders"):
         sim.replan(dropped)
     assert sim.replan(routes) == []  # the same plan changes nothing
+
+
+@pytest.mark.sumo
+def test_replan_refuses_split_orders_half_plans_and_moved_riders(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    from dataclasses import replace
+
+    from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
+
+    env = DispatchEnv(tiny_world, EnvConfig(observe=False))
+    env.reset(seed=0)
+    sim = env.sim
+    assert sim is not None and sim.pending()
+    order = tiny_world.orders[sim.pending()[0]]
+    routes = [sim.route(r) for r in range(len(sim.riders))]
+    split = list(routes)
+    split[0] = replace(routes[0], stops=(*routes[0].stops, order.pickup_stop()))
+    split[1] = replace(routes[1], stops=(*routes[1].stops, order.dropoff_stop()))
+    with pytest.raises(ValueError, match="pickup, then its drop-off, on one rider"):
+        sim.replan(split)
+    half = list(routes)
+    half[0] = replace(routes[0], stops=(*routes[0].stops, order.pickup_stop()))
+    with pytest.raises(ValueError, match="pickup, then its drop-off"):
+        sim.replan(half)
+    moved = list(routes)
+    moved[0] = replace(routes[0], t_start_s=routes[0].t_start_s - 500.0)
+    with pytest.raises(ValueError, match="start where and when the rider is"):
+        sim.replan(moved)
+    assert sim.pending()[0] == tiny_world.orders.index(order)  # nothing changed

@@ -27,7 +27,7 @@ def _network_for(config: ScaleConfig, given: Path | None) -> Path:
     path = default_network_path(config.name)
     if not path.exists():
         print(f"building missing network {path}", file=sys.stderr)
-        build_network(config.network, path)
+        build_network(config.network, path, only_if_missing=True)
     return path
 
 
@@ -112,6 +112,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     scales, seeds = parse_scales(args.scales), parse_seeds(args.seeds, limit=_seed_limit(args))
     eta_model = getattr(args, "eta_model", None)
     models = LearnedModels(eta_model=eta_model, rl_model=getattr(args, "rl_model", None))
+    if eta_model is not None and args.scenario:
+        raise UetaError(
+            "ueta evaluate: --eta-model with --scenario is not supported yet (the model's training days are "
+            "looked up next to the evaluated day); evaluate generated days with --scales/--seeds"
+        )
     if eta_model is not None and len(scales) != 1:
         raise UetaError("ueta evaluate: --eta-model is trained for one scale; give exactly one in --scales")
     scenarios = tuple(args.scenario or ())

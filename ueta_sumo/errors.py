@@ -21,6 +21,10 @@ class ConfigError(UetaError):
         got_part = "" if got is None else f", got {got!r}"
         super().__init__(f"{source}: field '{field}': expected {expected}{got_part}")
 
+    def __reduce__(self) -> tuple[type[ConfigError], tuple[str, str, str, object]]:
+        # rebuilt from its parts, so that it crosses from a worker process unchanged
+        return (ConfigError, (self.source, self.field, self.expected, self.got))
+
 
 class ScenarioError(UetaError):
     """A scenario or network file is missing, malformed or inconsistent."""

@@ -73,8 +73,15 @@ def atomic_dir(target: Path) -> Iterator[Path]:
         yield tmp
         os.chmod(tmp, 0o777 & ~_umask())
         if target.exists():
-            shutil.rmtree(target)
-        os.replace(tmp, target)
+            # move the old folder aside under a temporary's name first: a kill at any point leaves
+            # the old folder, or the new one, or none (remade), never a half-deleted one
+            aside = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
+            aside.rmdir()
+            os.replace(target, aside)
+            os.replace(tmp, target)
+            shutil.rmtree(aside, ignore_errors=True)
+        else:
+            os.replace(tmp, target)
     finally:
         if tmp.exists():
             shutil.rmtree(tmp)

@@ -59,11 +59,14 @@ def day_folder(out: Path, seed: int) -> Path:
     return out / f"day_{seed:03d}"
 
 
-def check_day_matches(folder: Path, config: ScaleConfig, network_path: Path) -> None:
-    """Refuse an existing day made with another scale config or network (its results would be mislabelled)."""
+def check_day_matches(folder: Path, config: ScaleConfig, network_path: Path, seed: int) -> None:
+    """Refuse an existing day made with another seed, scale config or network (its results would be mislabelled)."""
     if not (folder / MANIFEST).exists():
         return
     scenario = load_scenario(folder)
+    if scenario.manifest.seed != seed:
+        raise ScenarioError(f"{folder / MANIFEST}: field 'scenario.seed': expected {seed} (the folder's), "
+                            f"got {scenario.manifest.seed}")  # fmt: skip
     found = first_difference(config_to_dict(scenario.config), config_to_dict(config))
     if found is not None:
         field, was, now = found
@@ -85,6 +88,7 @@ def make_day(config: ScaleConfig, network_path: Path, seed: int, folder: Path) -
     evaluation and a training sharing ``runs/days``) make it once.
     """
     with folder_lock(folder, wait=True):
+        check_day_matches(folder, config, network_path, seed)  # again: another run may have made it meanwhile
         if not (folder / MANIFEST).exists():
             make_scenario(config, network_path, seed, folder)
         return simulate_scenario(folder)
@@ -112,7 +116,7 @@ def make_days(
 
     results: dict[int, DaySummary] = {}
     for s in seeds:  # a day made otherwise is never taken for one of these
-        check_day_matches(day_folder(out, s), config, network_path)
+        check_day_matches(day_folder(out, s), config, network_path, s)
     for s in seeds:  # finished days are read, not handed to a worker; a damaged one is made again
         if traces_complete(day_folder(out, s) / TRACES):
             results[s] = read_summary(load_scenario(day_folder(out, s)))

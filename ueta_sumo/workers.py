@@ -9,8 +9,7 @@ Two shapes, one function (:func:`run_parallel`):
   Ctrl-C or on another task's error. Results come back through a pipe per task, so
   a killed worker cannot leave a shared queue locked.
 * a pool (episodes): workers that keep what they loaded between tasks. They ignore
-  SIGINT; on Ctrl-C the parent terminates them; on a task's error it lets the running
-  tasks finish and cancels the rest.
+  SIGINT; on Ctrl-C or on a task's error the parent terminates them and cancels the rest.
 
 Either way the parent raises the task's error (a :class:`UetaError` as the same
 one-line message) or ``KeyboardInterrupt``, and a worker never prints a traceback.
@@ -30,6 +29,7 @@ import threading
 import traceback
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 from multiprocessing.connection import Connection, wait
 from typing import Any, TypeVar
 
@@ -107,8 +107,9 @@ def _fresh_processes(fn: Callable[..., R], tasks: Sequence[tuple[Any, ...]], job
                     raise RuntimeError(f"a worker failed:\n{value}")
                 yield value
     finally:  # an error, Ctrl-C or a caller that stopped early: nothing may outlive the run
-        for process, _ in running.values():
+        for conn, (process, _) in running.items():
             _kill_group(process)
+            conn.close()
 
 
 def _pool(fn: Callable[..., R], tasks: Sequence[tuple[Any, ...]], jobs: int) -> Iterator[R]:
@@ -120,19 +121,18 @@ def _pool(fn: Callable[..., R], tasks: Sequence[tuple[Any, ...]], jobs: int) -> 
         futures = [pool.submit(fn, *args) for args in tasks]
         for future in as_completed(futures):
             yield future.result()
-    except KeyboardInterrupt:
-        # no public "terminate" before Python 3.14: stop the workers as children of ours; the CLI
-        # then leaves without waiting on the pool's manager thread
+    except BaseException as exc:
+        # a task's error or Ctrl-C: stop now, not after the running episodes. There is no public
+        # "terminate" before Python 3.14: the workers are stopped as children of ours. The pool is
+        # then given a little time to wind down (it frees its queues), never long: a worker stopped
+        # while sending a result can leave the pool's queue locked
         for worker in set(multiprocessing.active_children()) - others:
             worker.terminate()
-        # wait a little for the pool to wind down (it frees its queues), never for long: a worker
-        # stopped while sending a result can leave the pool's queue locked
         closer = threading.Thread(target=pool.shutdown, kwargs={"wait": True, "cancel_futures": True}, daemon=True)
         closer.start()
         closer.join(timeout=5.0)
-        raise
-    except BaseException:
-        pool.shutdown(wait=True, cancel_futures=True)  # the running tasks finish; the rest is cancelled
+        if isinstance(exc, BrokenProcessPool):
+            raise SimulationError("a worker process died (killed, or out of memory?); rerun to resume") from None
         raise
     pool.shutdown(wait=True)
 

@@ -19,7 +19,7 @@ def scale_network(scale: str) -> tuple[ScaleConfig, RoadNetwork]:
     config = load_config(scale)
     path = default_network_path(config.name)
     if not path.exists():
-        build_network(config.network, path)
+        build_network(config.network, path, only_if_missing=True)
     return config, load_network(path)
 
 

@@ -12,7 +12,7 @@ rolling-horizon approximation):
 * service time at every stop; a pickup not before its ready time (waiting allowed);
   the last stop within the shift; deadlines soft, at ``late_weight`` per second late,
   the kernel's Ψ;
-* a pending order may be left unplanned at ``drop_penalty_s`` (it stays pending, and
+* a pending order may be left unplanned at 2 × ``drop_penalty_s`` (it stays pending, and
   is rejected if it waits too long); planned orders must stay planned (a promise).
 
 The objective is the riders' travel and service time, plus every drop-off's time from
@@ -52,7 +52,7 @@ class OrtoolsConfig:
     """The solver's budget and the price of leaving an order for later (service and Ψ are the kernel's)."""
 
     time_limit_ms: float = 200.0  # solver wall time per epoch
-    drop_penalty_s: float = 3600.0  # cost of leaving a pending order unplanned this epoch
+    drop_penalty_s: float = 3600.0  # per node: leaving a pending order (two nodes) unplanned costs twice this
 
     def __post_init__(self) -> None:
         for name in ("time_limit_ms", "drop_penalty_s"):

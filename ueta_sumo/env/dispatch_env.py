@@ -162,13 +162,14 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._rejected = 0
         self.candidates_ms = 0.0  # the refresh that produced the current decision's candidates
         self.step_candidates_ms = 0.0  # every refresh during the last step (not the env's own time)
+        self.step_plan_ms = 0.0  # every epoch re-plan during the last step
         self._outcome = 0.0  # outcome credit earned since the last step returned
         self._finished = False
         self._slack: dict[int, tuple[Route, float]] = {}  # rider -> (route, its tightest slack), cached
         self._ff_mean = float(np.mean(world.network.free_flow_s))
         self._orders_by_id = {o.order_id: o for o in world.orders}
-        self._reopt_ms = 0.0  # re-optimisation time not yet counted in a decision
         self.reopt_stats: list[ReoptEpoch] = []
+        self.epoch_plan_ms: list[float] = []  # per epoch that a method re-planned (reopt, ortools): its time
         self._blank: Obs = {name: np.zeros(space.shape, np.float32) for name, space in self.observation_space.items()}  # type: ignore[attr-defined]
 
     # --- gymnasium API ------------------------------------------------------------------------
@@ -183,8 +184,8 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._outcome = 0.0
         self._finished = False  # the last step returned done (an episode may also end during reset)
         self._slack = {}
-        self._reopt_ms = 0.0
         self.reopt_stats = []
+        self.epoch_plan_ms = []
         self._plan_epoch()
         self._to_next_decision()
         return self._obs() if self.config.observe else self._blank, self._info()
@@ -197,6 +198,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         yardstick = self.config.reward
         reward = 0.0
         self.step_candidates_ms = 0.0
+        self.step_plan_ms = 0.0
         action = int(action)
         if action == k:
             reward += yardstick.r_wait + self._advance_epoch()
@@ -273,7 +275,9 @@ class DispatchEnv(gym.Env[Obs, int]):
                                   self.config.ortools)  # fmt: skip
             if planned is not None:
                 sim.replan(planned)
-        self._reopt_ms += 1e3 * (time.perf_counter() - started)  # part of the next decision's time
+        ms = 1e3 * (time.perf_counter() - started)
+        self.epoch_plan_ms.append(ms)  # a decision of its own
+        self.step_plan_ms += ms
 
     def _outcome_credit(self, events: AdvanceEvents) -> float:
         """The outcome terms of the orders delivered or rejected in one advance."""
@@ -301,7 +305,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         pending = sim.pending()
         self.candidates_ms = 0.0
         if not pending or sim.now >= sim.end_s:
-            return Candidates.empty()  # re-optimisation time waits for the next decision
+            return Candidates.empty()
         started = time.perf_counter()
         routes = [sim.route(r) for r in range(len(sim.riders))]
         rows = self._cache.refresh(routes, pending, self._world.orders, sim.paths)
@@ -311,8 +315,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             )
         else:
             best = rows.best(self.config.top_k)
-        self.candidates_ms = self._reopt_ms + 1e3 * (time.perf_counter() - started)
-        self._reopt_ms = 0.0
+        self.candidates_ms = 1e3 * (time.perf_counter() - started)
         self.step_candidates_ms += self.candidates_ms
         return best
 

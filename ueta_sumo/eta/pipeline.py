@@ -76,7 +76,7 @@ def training_snapshots(days: Days, network: RoadNetwork, horizons: Sequence[int]
 def prepare_days(config: ScaleConfig, split: Split, days_root: Path, jobs: int) -> tuple[RoadNetwork, Days, Days, Days]:
     network_path = default_network_path(config.name)
     if not network_path.exists():
-        build_network(config.network, network_path)
+        build_network(config.network, network_path, only_if_missing=True)
     folder = days_root / config.name
     seeds = [*split.train, *split.val, *split.test]
     make_days(config, network_path, seeds, folder, jobs=jobs)

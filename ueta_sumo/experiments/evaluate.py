@@ -167,7 +167,7 @@ def evaluate(
         config = load_config(scale)
         network = default_network_path(config.name)
         if not network.exists():
-            build_network(config.network, network)
+            build_network(config.network, network, only_if_missing=True)
         folder = days_root / scale
         make_days(config, network, [*seeds, *training_seeds], folder, jobs=jobs)
         days.update({(scale, s): day_folder(folder, s) for s in seeds})

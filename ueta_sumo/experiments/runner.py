@@ -83,16 +83,19 @@ def play_episode(
         decision_ms.append(env.candidates_ms + 1e3 * (time.perf_counter() - started))
         started = time.perf_counter()
         _, _, done, _, info = env.step(action)
-        env_step_ms.append(1e3 * (time.perf_counter() - started) - env.step_candidates_ms)
+        env_step_ms.append(1e3 * (time.perf_counter() - started) - env.step_candidates_ms - env.step_plan_ms)
         algorithm1 += info["reward_algorithm1"]
         outcome += info["reward_outcome"]
         steps += 1
     assert env.sim is not None
-    kpis = episode_kpis(env.sim, decision_ms, env_step_ms, config.outcome)
+    # an epoch planner's work (reopt, ortools) is a decision of its own (taken out of the step times)
+    kpis = episode_kpis(env.sim, decision_ms + env.epoch_plan_ms, env_step_ms, config.outcome)
     # the step credits and the return computed from the records are the same number, two ways
     assert abs(outcome - kpis["outcome_return"]) < 1e-6 * max(1.0, abs(outcome)), (outcome, kpis["outcome_return"])
     fallbacks = float(getattr(policy, "fallbacks", 0))
-    return env, {"reward": algorithm1, "steps": float(steps), "fallbacks": fallbacks, **kpis}
+    cut = [e.timed_out for e in env.reopt_stats]
+    extra = {"reopt_cut_share": float(sum(cut)) / len(cut)} if cut else {}  # epochs the budget cut short
+    return env, {"reward": algorithm1, "steps": float(steps), "fallbacks": fallbacks, **kpis, **extra}
 
 
 def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig:

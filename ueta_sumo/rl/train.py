@@ -242,7 +242,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     scale_config = load_config(scale)
     network = default_network_path(scale_config.name)
     if not network.exists():
-        build_network(scale_config.network, network)
+        build_network(scale_config.network, network, only_if_missing=True)
     folder = days_root / scale_config.name
     planning_seeds = [TRAINING_SEED_BASE + k for k in range(cfg.planning_days)]
     train_seeds = [RL_TRAIN_SEED_BASE + k for k in range(cfg.train_days)]

@@ -40,7 +40,7 @@ class Manifest:
 
 
 @functools.lru_cache(maxsize=64)
-def _cached_sha256(path: Path, size: int, mtime_ns: int) -> str:
+def _cached_sha256(path: Path, size: int, mtime_ns: int, ctime_ns: int, inode: int) -> str:
     digest = hashlib.sha256()
     with path.open("rb") as fh:
         for block in iter(lambda: fh.read(1 << 20), b""):
@@ -49,9 +49,9 @@ def _cached_sha256(path: Path, size: int, mtime_ns: int) -> str:
 
 
 def file_sha256(path: Path) -> str:
-    """The file's sha256, hashed once per process while its size and mtime stay the same."""
+    """The file's sha256, hashed once per process while the file (inode, size, times) stays the same."""
     stat = path.stat()
-    return _cached_sha256(path.resolve(), stat.st_size, stat.st_mtime_ns)
+    return _cached_sha256(path.resolve(), stat.st_size, stat.st_mtime_ns, stat.st_ctime_ns, stat.st_ino)
 
 
 def relative_network(network: Path, folder: Path) -> str:

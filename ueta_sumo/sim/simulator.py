@@ -228,20 +228,38 @@ class DispatchSimulator:
         order stays planned and keeps its quote, and a picked-up order stays with its rider.
         A plan that breaks this is refused before anything changes.
         """
-        where = {stop.order_id: r for r, route in enumerate(routes) for stop in route.stops}
+        if len(routes) != len(self.riders):
+            raise ValueError(f"a plan needs one route per rider ({len(self.riders)}), got {len(routes)}")
+        for r, route in enumerate(routes):
+            now = self.route(r)
+            if (route.location, route.t_start_s, route.onboard, route.capacity, route.shift_end_s) != (
+                now.location, now.t_start_s, now.onboard, now.capacity, now.shift_end_s):  # fmt: skip
+                raise ValueError(f"rider {r}: a plan must start where and when the rider is, with what it carries")
+        stops: dict[str, list[tuple[int, StopKind]]] = {}
+        for r, route in enumerate(routes):
+            for stop in route.stops:
+                stops.setdefault(stop.order_id, []).append((r, stop.kind))
         planned = {stop.order_id: r for r, rs in enumerate(self.riders) for stop in rs.stops}
-        if not set(planned) <= set(where):
-            raise ValueError(f"a plan must keep the planned orders; it drops {sorted(set(planned) - set(where))}")
-        joining = [self._order_index[o] for o in where if o not in planned]
-        not_pending = [k for k in joining if self.records[k].status != OrderStatus.PENDING]
-        if not_pending:
-            raise ValueError(f"only pending orders may join a plan; orders {not_pending} are not pending")
-        for order_id, r in planned.items():
-            if self.records[self._order_index[order_id]].status == OrderStatus.PICKED_UP and where[order_id] != r:
-                raise ValueError(f"order {order_id} is on board rider {r}; a plan may not move it")
-        for r, (rs, route) in enumerate(zip(self.riders, routes, strict=True)):
-            if route.location != rs.edge or route.onboard != rs.onboard:
-                raise ValueError(f"rider {r}: a plan must start where the rider is, with what it carries")
+        if not set(planned) <= set(stops):
+            raise ValueError(f"a plan must keep the planned orders; it drops {sorted(set(planned) - set(stops))}")
+        for order_id, seen in stops.items():
+            k = self._order_index[order_id]
+            status = self.records[k].status
+            on_board = status == OrderStatus.PICKED_UP
+            if on_board and seen != [(planned.get(order_id, -1), StopKind.DROPOFF)]:
+                raise ValueError(f"order {order_id} is on board rider {planned.get(order_id)}; a plan may not move it")
+            if not on_board and (len({r for r, _ in seen}) != 1 or [kind for _, kind in seen] != [
+                    StopKind.PICKUP, StopKind.DROPOFF]):  # fmt: skip
+                raise ValueError(f"order {order_id}: a plan needs its pickup, then its drop-off, on one rider")
+            if order_id not in planned and status != OrderStatus.PENDING:
+                raise ValueError(f"only pending orders may join a plan; order {order_id} is {status.name}")
+        for r, route in enumerate(routes):
+            load = route.onboard
+            for stop in route.stops:
+                load += stop.load
+                if not 0 <= load <= route.capacity:
+                    raise ValueError(f"rider {r}: a plan must keep the load within [0, {route.capacity}], got {load}")
+        joining = [self._order_index[o] for o in stops if o not in planned]
         changed = []
         for r, (rs, route) in enumerate(zip(self.riders, routes, strict=True)):
             if tuple(rs.stops) == route.stops:

@@ -6,7 +6,7 @@ import shlex
 from pathlib import Path
 
 from ueta_sumo.config import NETWORK_DIR, NetworkConfig
-from ueta_sumo.fileio import atomic_path, write_text_atomic
+from ueta_sumo.fileio import atomic_path, folder_lock, write_text_atomic
 from ueta_sumo.sumo.tools import binary, run_checked
 
 
@@ -33,18 +33,24 @@ def command_file(net_path: Path) -> Path:
     return net_path.with_name(net_path.name.removesuffix(".net.xml") + ".netgenerate.txt")
 
 
-def build_network(config: NetworkConfig, out: Path) -> Path:
+def build_network(config: NetworkConfig, out: Path, only_if_missing: bool = False) -> Path:
     """Run ``netgenerate`` and write ``out`` (atomically) and its command file.
+
+    The network is locked while it is built, so two runs that need it build it one after
+    the other (with ``only_if_missing``, the second finds it made).
 
     Returns:
         The path of the written network.
     """
     out.parent.mkdir(parents=True, exist_ok=True)
-    with atomic_path(out) as tmp:
-        args = netgenerate_args(config, tmp)
-        run_checked([str(binary("netgenerate")), *args], f"netgenerate for {out}")
-    recorded = ["netgenerate", *netgenerate_args(config, Path(out.name))]
-    write_text_atomic(command_file(out), shlex.join(recorded) + "\n")
+    with folder_lock(out, wait=True):
+        if only_if_missing and out.exists():
+            return out
+        with atomic_path(out) as tmp:
+            args = netgenerate_args(config, tmp)
+            run_checked([str(binary("netgenerate")), *args], f"netgenerate for {out}")
+        recorded = ["netgenerate", *netgenerate_args(config, Path(out.name))]
+        write_text_atomic(command_file(out), shlex.join(recorded) + "\n")
     return out
 
 
