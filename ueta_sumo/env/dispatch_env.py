@@ -270,6 +270,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             ms = 1e3 * (time.perf_counter() - started)
             self.reopt_stats.append(ReoptEpoch(len(result.moves), saved, result.timed_out, ms))
         if self.config.ortools is not None and (sim.pending() or any(route.stops for route in routes)):
+            routes = [sim.route(r) for r in range(len(sim.riders))]  # as re-optimised, if reopt ran too
             pending = [self._world.orders[k] for k in sim.pending()]
             planned = solve_epoch(routes, pending, self._orders_by_id, sim.paths, sim.now, self._kernel,
                                   self.config.ortools)  # fmt: skip
