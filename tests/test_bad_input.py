@@ -193,17 +193,29 @@ def test_ctrl_c_stops_the_workers_at_once_and_quietly(fresh: bool) -> None:
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),  # a background shell ignores it
     )
     time.sleep(4)  # the two workers are asleep in their first task
+    workers = [p for p in _children_of(child.pid) if _is_worker(p)]
+    assert len(workers) >= 2, "the workers had started"
     os.killpg(child.pid, signal.SIGINT)
     _, err = child.communicate(timeout=30)  # the tasks sleep 60 s: returning proves the workers were stopped
     assert child.returncode == 130
     assert err.strip() == "interrupted"
-    leftover = subprocess.run(["pgrep", "-f", "multiprocessing.spawn"], capture_output=True, text=True).stdout.split()
-    assert not set(leftover) & {str(p) for p in _children_of(child.pid)}
+    time.sleep(0.5)
+    assert not [p for p in workers if _is_worker(p)], "no worker outlives the run"
 
 
 def _children_of(pid: int) -> list[int]:
     out = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout.split()
     return [int(p) for p in out]
+
+
+def _is_worker(pid: int) -> bool:
+    """A live (not zombie) multiprocessing worker with this pid."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+        cmdline = Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return False
+    return stat.split(") ", 1)[1][0] != "Z" and b"multiprocessing" in cmdline
 
 
 @pytest.mark.sumo

@@ -308,11 +308,11 @@ def check_common(args: argparse.Namespace) -> None:
         if value is None:
             continue
         path = Path(value)
-        blocker = next((p for p in [path, *path.parents] if p.exists() and not p.is_dir()), None)
-        if args.command == "network" and option == "out":
-            if path.is_dir():
-                raise UetaError(f"{path}: --out: expected a .net.xml file, found a folder")
-            blocker = next((p for p in path.parents if p.exists() and not p.is_dir()), None)
+        writes_a_file = args.command == "network" and option == "out"
+        if writes_a_file and path.is_dir():
+            raise UetaError(f"{path}: --out: expected a .net.xml file, found a folder")
+        above = path.parents if writes_a_file else [path, *path.parents]
+        blocker = next((p for p in above if p.exists() and not p.is_dir()), None)
         if blocker is not None:
             label = "FOLDER" if option == "folder" else f"--{option}"
             found = "found a file" if blocker == path else f"{blocker} is a file"
