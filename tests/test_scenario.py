@@ -21,7 +21,7 @@ pytestmark = pytest.mark.sumo  # scenarios run SUMO's randomTrips and duarouter
 
 def test_scenario_folder_has_the_contract_files(fresh_scenario: Path, tiny_config: ScaleConfig) -> None:
     names = sorted(p.name for p in fresh_scenario.iterdir())
-    assert names == ["background.rou.xml", "day.sumocfg", "orders.csv", "riders.csv", "scenario.toml"]
+    assert names == ["background.rou.xml", "day.sumocfg", "incidents.csv", "orders.csv", "riders.csv", "scenario.toml"]
     scenario = load_scenario(fresh_scenario)
     assert scenario.config == tiny_config
     assert scenario.manifest.seed == 0

@@ -120,9 +120,16 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if eta_model is not None and len(scales) != 1:
         raise UetaError("ueta evaluate: --eta-model is trained for one scale; give exactly one in --scales")
     scenarios = tuple(args.scenario or ())
-    evaluate(
-        experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, models=models, scenarios=scenarios
-    )
+    base = None
+    if args.beta is not None:  # the planner's risk weight in c = μ + βσ; the yardsticks do not change
+        from dataclasses import replace
+
+        from ueta_sumo.env.dispatch_env import EnvConfig
+
+        base = EnvConfig()
+        base = replace(base, kernel=replace(base.kernel, beta=args.beta))
+    evaluate(experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, base=base, models=models,
+             scenarios=scenarios)  # fmt: skip
     print((args.out / "tables.md").read_text())
     print(f"results in {args.out}: episodes.csv, summary.csv, stats.csv, tables.md, plots/, manifest.json")
     return 0
@@ -136,11 +143,19 @@ def cmd_train_eta(args: argparse.Namespace) -> int:
     return 0
 
 
+def eval_eta_out(args: argparse.Namespace) -> Path:
+    """Where eval-eta writes: --out; else the model folder (its own test days) or ``<model>/eval_<days>``."""
+    if args.out is not None:
+        return Path(args.out)
+    return Path(args.model) / f"eval_{Path(args.days).name}" if args.days is not None else Path(args.model)
+
+
 def cmd_eval_eta(args: argparse.Namespace) -> int:
     from ueta_sumo.eta.pipeline import evaluate_eta
 
-    evaluate_eta(args.model, args.scale, args.days, jobs=args.jobs)
-    print((args.model / "eta_report.md").read_text())
+    out = eval_eta_out(args)
+    evaluate_eta(args.model, args.scale, Path("runs/days"), jobs=args.jobs, test_days=args.days, out=out)
+    print((out / "eta_report.md").read_text())
     return 0
 
 
@@ -242,6 +257,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     p.add_argument("--eta-model", type=Path, help="plan on this trained ETA model (a train-eta folder)")
+    p.add_argument("--beta", type=float, help="risk weight β of the planned cost μ + βσ (default 0.5)")
     p.add_argument("--rl-model", type=Path, help="add the UETA method with this model (a train-rl folder)")
     p.add_argument(
         "--scenario",
@@ -260,10 +276,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", type=int, default=2, help="processes and threads (default 2)")
     p.set_defaults(func=cmd_train_eta)
 
-    p = sub.add_parser("eval-eta", help="score a trained ETA ensemble on its test days")
+    p = sub.add_parser("eval-eta", help="score a trained ETA ensemble on its test days or any folder of days")
     p.add_argument("--model", type=Path, required=True, help="a folder written by train-eta")
-    p.add_argument("--scale", required=True, help=scale_help)
-    p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are (default runs/days)")
+    p.add_argument("--days", type=Path, help="a folder of simulated days (day_<seed>/) to score; default: the "
+                   "model's own test days")  # fmt: skip
+    p.add_argument("--scale", help="the model's scale (default: the one it was trained for)")
+    p.add_argument("--out", type=Path, help="report folder (default: the model folder, or <model>/eval_<days>)")
     p.add_argument("--jobs", type=int, default=2, help="processes and threads (default 2)")
     p.set_defaults(func=cmd_eval_eta)
 
@@ -301,8 +319,10 @@ def check_common(args: argparse.Namespace) -> None:
         value = getattr(args, name, None)
         if value is not None and value < 1:
             raise ConfigError(f"--{name.replace('_', '-')}", name, "an integer >= 1", value)
-    if getattr(args, "eta_lambda", None) is not None and not (math.isfinite(args.eta_lambda) and args.eta_lambda >= 0):
-        raise ConfigError("--eta-lambda", "eta_lambda", "a finite number >= 0", args.eta_lambda)
+    for name in ("eta_lambda", "beta"):
+        value = getattr(args, name, None)
+        if value is not None and not (math.isfinite(value) and value >= 0):
+            raise ConfigError(f"--{name.replace('_', '-')}", name, "a finite number >= 0", value)
     for option in ("out", "days", "folder", "model"):
         value = getattr(args, option, None)
         if value is None:
@@ -324,7 +344,7 @@ def output_folder(args: argparse.Namespace) -> Path | None:
     if args.command == "network":
         return None
     if args.command == "eval-eta":
-        return Path(args.model)
+        return eval_eta_out(args)
     folder = getattr(args, "folder", None) or getattr(args, "out", None)
     return None if folder is None else Path(folder)
 

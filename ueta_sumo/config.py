@@ -159,9 +159,75 @@ class TraceConfig:
         _require(10.0 <= self.interval_s <= 3600.0, "interval_s", "an interval in [10, 3600] s", self.interval_s)
 
 
+def _range(name: str, value: tuple[float, float], lo: float, hi: float, unit: str = "") -> None:
+    a, b = value
+    ok = math.isfinite(a) and math.isfinite(b) and lo <= a <= b <= hi
+    _require(ok, name, f"[min, max] with {lo:g} <= min <= max <= {hi:g}{unit}", list(value))
+
+
+@dataclass(frozen=True)
+class ConditionsConfig:
+    """What makes one day unlike another; drawn per seed (``ueta_sumo.scenario.conditions``).
+
+    ``preset`` names a set of defaults: ``calm`` (nothing drawn: every day has the
+    same profile, bit for bit the days made before conditions existed) or ``varied``
+    (incidents, rain, a demand level and surges); a field given in the file overrides
+    the preset's value. Ranges are ``[min, max]`` of a uniform draw.
+    """
+
+    preset: str = "calm"
+    incidents_per_hour: float = 0.0  # Poisson mean per hour of the horizon
+    incident_duration_s: tuple[float, float] = (900.0, 3600.0)
+    incident_speed_fraction: tuple[float, float] = (0.1, 0.3)  # the edge's speed limit falls to this share
+    rain_probability: float = 0.0
+    rain_speed_factor: tuple[float, float] = (0.75, 0.9)  # drivers' desired speed, as a share of the usual
+    rain_headway_s: float = 1.5  # drivers' time headway in rain (SUMO's tau; 1 s when dry)
+    rain_order_factor: tuple[float, float] = (1.1, 1.3)  # rain brings more orders
+    demand_sigma: float = 0.0  # σ of the lognormal day factor on background traffic and orders
+    surges_per_day: float = 0.0  # Poisson mean of one-OD-pair surges (a stadium empties)
+    surge_duration_s: tuple[float, float] = (1800.0, 3600.0)
+    surge_vehicles_per_hour: float = 600.0
+    rerouting_period_s: float = 0.0  # background drivers reroute on current travel times this often (0: never)
+
+    def __post_init__(self) -> None:
+        _require(self.preset in CONDITION_PRESETS, "preset", f"one of {', '.join(CONDITION_PRESETS)}", self.preset)
+        for name in ("incidents_per_hour", "surges_per_day", "demand_sigma", "rerouting_period_s"):
+            value = getattr(self, name)
+            _require(math.isfinite(value) and value >= 0, name, "a number >= 0", value)
+        _require(self.incidents_per_hour <= 60, "incidents_per_hour", "at most 60", self.incidents_per_hour)
+        _require(self.demand_sigma <= 1.0, "demand_sigma", "a number in [0, 1]", self.demand_sigma)
+        _fraction("rain_probability", self.rain_probability)
+        _range("incident_duration_s", self.incident_duration_s, 60.0, 86400.0, " s")
+        _range("incident_speed_fraction", self.incident_speed_fraction, 0.01, 1.0)
+        _range("rain_speed_factor", self.rain_speed_factor, 0.2, 1.0)
+        _range("rain_order_factor", self.rain_order_factor, 0.5, 3.0)
+        _range("surge_duration_s", self.surge_duration_s, 60.0, 86400.0, " s")
+        _require(0.1 <= self.rain_headway_s <= 5.0, "rain_headway_s", "a headway in [0.1, 5] s", self.rain_headway_s)
+        _positive("surge_vehicles_per_hour", self.surge_vehicles_per_hour)
+        _require(
+            self.rerouting_period_s == 0 or self.rerouting_period_s >= 1,
+            "rerouting_period_s",
+            "0 (no rerouting) or a period >= 1 s",
+            self.rerouting_period_s,
+        )
+
+
+# the defaults each preset stands for; ``calm`` is the dataclass's own defaults
+CONDITION_PRESETS: dict[str, dict[str, Any]] = {
+    "calm": {},
+    "varied": {
+        "incidents_per_hour": 2.0,
+        "rain_probability": 0.3,
+        "demand_sigma": 0.15,
+        "surges_per_day": 1.0,
+        "rerouting_period_s": 120.0,
+    },
+}
+
+
 @dataclass(frozen=True)
 class ScaleConfig:
-    """Everything that defines one scale: network, traffic, orders, riders, traces."""
+    """Everything that defines one scale: network, traffic, orders, riders, traces, day conditions."""
 
     name: str
     horizon_s: float
@@ -171,6 +237,7 @@ class ScaleConfig:
     orders: OrdersConfig
     riders: RidersConfig
     traces: TraceConfig = field(default_factory=TraceConfig)
+    conditions: ConditionsConfig = field(default_factory=ConditionsConfig)
 
     def __post_init__(self) -> None:
         _require(bool(self.name) and self.name.isidentifier(), "name", "a short identifier", self.name)
@@ -229,6 +296,11 @@ def _coerce(value: Any, hint: Any, name: str) -> Any:
 
 
 def _from_mapping(cls: type[T], data: dict[str, Any], prefix: str = "") -> T:
+    if cls is ConditionsConfig:  # a preset supplies defaults; the file's own fields override them
+        preset = data.get("preset", "calm")
+        if preset not in CONDITION_PRESETS:
+            raise ConfigError(_INLINE, prefix + "preset", f"one of {', '.join(CONDITION_PRESETS)}", preset)
+        data = {**CONDITION_PRESETS[preset], **data}
     hints = typing.get_type_hints(cls)
     known = {f.name: f for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
     for key in data:

@@ -25,6 +25,7 @@ from ueta_sumo.report.congestion import (
 )
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.scenario.build import make_scenario
+from ueta_sumo.scenario.conditions import DayConditions, read_conditions
 from ueta_sumo.scenario.manifest import MANIFEST, TRACES, load_scenario
 from ueta_sumo.sumo.run import EDGES_FILE, DaySummary, read_summary, simulate_scenario, traces_complete
 from ueta_sumo.workers import run_parallel
@@ -134,35 +135,46 @@ def make_days(
     return [results[s] for s in sorted(results)]
 
 
-def day_row(summary: DaySummary, figures: CongestionFigures, orders: int, riders: int) -> dict[str, float | int | str]:
+def day_row(
+    summary: DaySummary, figures: CongestionFigures, orders: int, riders: int, conditions: DayConditions
+) -> dict[str, float | int | str]:
     return {
         **{k: v for k, v in asdict(summary).items() if k != "files_sha256"},
         **asdict(figures),
         "teleport_pct": 100.0 * summary.teleports / max(1, summary.vehicles_inserted),
         "orders": orders,
         "riders": riders,
+        "conditions": conditions.label,
+        "demand_factor": conditions.demand_factor,
+        "rain": conditions.rain,
+        "incidents": len(conditions.incidents),
+        "surges": len(conditions.surges),
     }
 
 
 def world_report(out: Path, summaries: Sequence[DaySummary], network: RoadNetwork, config: ScaleConfig) -> pd.DataFrame:
     """Write ``days.csv``, ``congestion.md`` and the plots for a folder of days; return the table."""
-    rows, edge_tables = [], []
+    rows, edge_tables, day_conditions = [], [], []
     for summary in summaries:
         scenario = load_scenario(day_folder(out, summary.seed))
         edges = pd.read_parquet(scenario.traces_dir / EDGES_FILE)
         edge_tables.append(edges)
+        conditions = read_conditions(scenario.folder, network, config.horizon_s)
+        day_conditions.append(conditions)
         figures = congestion_figures(edges, network, config.profile.peak_center_s)
-        rows.append(day_row(summary, figures, scenario.manifest.orders, scenario.manifest.riders))
+        rows.append(day_row(summary, figures, scenario.manifest.orders, scenario.manifest.riders, conditions))
     table = pd.DataFrame(rows)
     write_csv_atomic(out / "days.csv", table)
     plots = out / "plots"
-    plot_ratio_over_day(
-        edge_tables, network, f"{config.name}: travel time over free flow", plots / "ratio_over_day.png"
-    )
-    peak_t = float(table.peak_t_s.iloc[0])
-    plot_congestion_map(
-        edge_tables[0], network, peak_t, f"{config.name} day {summaries[0].seed} at the peak", plots / "peak_map.png"
-    )
+    title = f"{config.name}: travel time over free flow"
+    labels = [c.label for c in day_conditions]
+    plot_ratio_over_day(edge_tables, network, title, plots / "ratio_over_day.png", labels=labels)
+    # the map shows the first day with incidents (what a user wants to see), else the first day
+    shown = next((k for k, c in enumerate(day_conditions) if c.incidents), 0)
+    peak_t = float(table.peak_t_s.iloc[shown])
+    plot_congestion_map(edge_tables[shown], network, peak_t,
+                        f"{config.name} day {summaries[shown].seed} ({day_conditions[shown].label}) at the peak",
+                        plots / "peak_map.png", incidents=day_conditions[shown].incidents)  # fmt: skip
     write_text_atomic(out / "congestion.md", congestion_markdown(table, config))
     return table
 
@@ -187,7 +199,20 @@ def congestion_markdown(table: pd.DataFrame, config: ScaleConfig) -> str:
         ("offpeak_p90", "off-peak (first interval) p90 ratio"),
         ("orders", "orders"),
         ("riders", "riders"),
+        ("demand_factor", "demand factor (traffic and orders)"),
+        ("incidents", "incidents"),
+        ("surges", "surges"),
     ):
         lines.append(f"| {label} | {mean[column]:.2f} | {table[column].min():.2f} | {table[column].max():.2f} |")
-    lines += ["", "Plots: `plots/ratio_over_day.png`, `plots/peak_map.png`.", ""]
+    c = config.conditions
+    lines += ["", f"Conditions (`[conditions]`, preset `{c.preset}`): {c.incidents_per_hour:g} incidents/h, "
+              f"rain on {c.rain_probability:.0%} of days, demand σ {c.demand_sigma:g}, "
+              f"{c.surges_per_day:g} surges/day, rerouting every {c.rerouting_period_s:g} s (0: none).", "",
+              "| conditions | days | peak median ratio | peak p90 ratio | orders |",
+              "|---|---|---|---|---|"]  # fmt: skip
+    for label, group in table.groupby("conditions"):  # type: ignore[assignment]
+        lines.append(f"| {label} | {len(group)} | {group.peak_median.mean():.2f} | {group.peak_p90.mean():.2f} | "
+                     f"{group.orders.mean():.0f} |")  # fmt: skip
+    lines += ["", "Plots: `plots/ratio_over_day.png` (a colour per conditions), `plots/peak_map.png` (incident "
+              "edges outlined).", ""]  # fmt: skip
     return "\n".join(lines)

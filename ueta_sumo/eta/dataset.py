@@ -8,6 +8,13 @@ The target is the traversal time of an edge entered in slot ``k + h`` (h = 0 …
 slots ahead). Training uses per-cell moments (n, mean, var) of those traversals, so
 the Gaussian NLL is exactly that of the individual traversals; evaluation uses the
 traversals themselves.
+
+On days that differ (incidents, rain, demand) the features say how today departs from
+history: each edge's recent ratio to its historical average (``anomaly1``), its
+neighbours' (``nbr_anomaly1``, the mean over the edges it feeds and is fed by), how many
+slots in a row it has run well above history (``anomaly_age``: the time since an
+anomaly began) and the network's level today (``day_level``: the median over observed
+edges of log(observed / historical) in the last slot, which rain and busy days raise).
 """
 
 from __future__ import annotations
@@ -19,15 +26,20 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 import pandas as pd
+from scipy import sparse
 
 from ueta_sumo.errors import ScenarioError
 from ueta_sumo.roadnet import RoadNetwork
+from ueta_sumo.scenario.conditions import DayConditions, read_conditions
+from ueta_sumo.scenario.manifest import load_scenario
 from ueta_sumo.traffic.travel_times import TravelTimes, travel_times_from_traces
 
 FloatArray = npt.NDArray[np.float64]
 STATIC_FEATURES = ("log_length", "speed", "lanes", "tls", "in_degree", "out_degree")
 DYNAMIC_FEATURES = ("ha_ratio", "ha_cv", "recent1_ratio", "recent1_known", "recent2_ratio", "anomaly1",
-                    "tod_sin", "tod_cos", "horizon")  # fmt: skip
+                    "nbr_anomaly1", "anomaly_age", "day_level", "tod_sin", "tod_cos", "horizon")  # fmt: skip
+ANOMALY_RATIO = 1.5  # an edge runs "anomalously" in a slot when it is this much slower than its history
+MAX_AGE_SLOTS = 6
 
 
 @dataclass(frozen=True)
@@ -41,6 +53,7 @@ class Days:
     slot_s: float
     edges: tuple[pd.DataFrame, ...]  # the edges.parquet tables, for the historical average
     traversals: tuple[pd.DataFrame, ...]
+    conditions: tuple[DayConditions, ...] = ()  # per day (empty: unknown, treated as calm)
 
     @property
     def n_slots(self) -> int:
@@ -50,13 +63,14 @@ class Days:
 def load_days(folders: Sequence[Path], network: RoadNetwork) -> Days:
     """Read ``traces/`` of each scenario folder."""
     index = network.edge_index()
-    edges, travs = [], []
+    edges, travs, conditions = [], [], []
     for folder in folders:
         path = folder / "traces" / "edges.parquet"
         if not path.exists():
             raise ScenarioError(f"{path}: no traces; run `ueta simulate {folder}` first")
         edges.append(pd.read_parquet(path))
         travs.append(pd.read_parquet(folder / "traces" / "traversals.parquet"))
+        conditions.append(read_conditions(folder, network, load_scenario(folder).config.horizon_s))
     slot_s = float((edges[0].t_end_s - edges[0].t_begin_s).max())
     n_slots = round(float(edges[0].t_begin_s.max()) / slot_s) + 1
     shape = (len(folders), network.n_edges, n_slots)
@@ -68,7 +82,8 @@ def load_days(folders: Sequence[Path], network: RoadNetwork) -> Days:
         mean[d, e, k] = table.mean_tt_s.to_numpy(dtype=float)
         var[d, e, k] = np.nan_to_num(table.std_tt_s.to_numpy(dtype=float)) ** 2
     mean[count == 0] = np.nan
-    return Days(tuple(f.name for f in folders), count, mean, var, slot_s, tuple(edges), tuple(travs))
+    names = tuple(f.name for f in folders)
+    return Days(names, count, mean, var, slot_s, tuple(edges), tuple(travs), tuple(conditions))
 
 
 def historical(days: Days, network: RoadNetwork) -> TravelTimes:
@@ -86,8 +101,34 @@ def static_features(network: RoadNetwork) -> FloatArray:
     return np.stack(cols, axis=1)
 
 
-def dynamic_features(days: Days, d: int, k: int, h: int, ha: TravelTimes, horizon_max: int) -> FloatArray:
-    """(E, len(DYNAMIC_FEATURES)) for day ``d``, decision slot ``k``, target slot ``k + h``."""
+def line_graph_adjacency(network: RoadNetwork) -> sparse.csr_matrix:
+    """(E, E) 0/1: edge e and e' are neighbours when one feeds the other (to(e) == from(e'), either way)."""
+    feeds = network.to_node[:, None] == network.from_node[None, :]
+    a = sparse.csr_matrix((feeds | feeds.T).astype(np.float64))
+    a.setdiag(0.0)
+    a.eliminate_zeros()
+    return a
+
+
+def neighbour_mean(network: RoadNetwork) -> sparse.csr_matrix:
+    """(E, E) operator: the mean over each edge's line-graph neighbours."""
+    a = line_graph_adjacency(network)
+    degree = np.asarray(a.sum(axis=1)).ravel()
+    return sparse.csr_matrix(sparse.diags(1.0 / np.maximum(degree, 1.0)) @ a)
+
+
+def observed_ratio(days: Days, d: int, slot: int, ha: TravelTimes) -> tuple[FloatArray, npt.NDArray[np.bool_]]:
+    """(observed / historical mean, known) per edge in ``slot`` of day ``d``; 1 where unobserved."""
+    obs = days.mean[d, :, slot] / ha.mean_s[:, slot]
+    known = ~np.isnan(obs)
+    return np.where(known, obs, 1.0), known
+
+
+def dynamic_features(
+    days: Days, d: int, k: int, h: int, ha: TravelTimes, horizon_max: int, neighbours: sparse.csr_matrix
+) -> FloatArray:
+    """(E, len(DYNAMIC_FEATURES)) for day ``d``, decision slot ``k``, target slot ``k + h``;
+    ``neighbours`` is :func:`neighbour_mean` of the network."""
     ff = ha.free_flow_s
     target = min(k + h, days.n_slots - 1)
     ha_ratio = ha.mean_s[:, target] / ff
@@ -102,12 +143,26 @@ def dynamic_features(days: Days, d: int, k: int, h: int, ha: TravelTimes, horizo
         else:
             recent.append((ha_ratio.copy(), np.zeros_like(ha_ratio)))
     prev_ha = ha.mean_s[:, max(k - 1, 0)] / ff
+    anomaly = recent[0][0] - prev_ha
+    age = np.zeros_like(ff)
+    running = np.ones(ff.shape, dtype=bool)
+    for back in range(1, MAX_AGE_SLOTS + 1):  # slots in a row, up to k - 1, that ran well above history
+        if k - back < 0:
+            break
+        ratio, known = observed_ratio(days, d, k - back, ha)
+        running &= known & (ratio > ANOMALY_RATIO)
+        age += running
+    level = 0.0
+    if k >= 1:
+        ratio, known = observed_ratio(days, d, k - 1, ha)
+        level = float(np.median(np.log(ratio[known]))) if known.sum() >= 5 else 0.0
     phase = 2 * np.pi * (target + 0.5) / days.n_slots
 
     def const(v: float) -> FloatArray:
         return np.full_like(ff, v)
 
-    cols = (ha_ratio, ha_cv, recent[0][0], recent[0][1], recent[1][0], recent[0][0] - prev_ha,
+    cols = (ha_ratio, ha_cv, recent[0][0], recent[0][1], recent[1][0], anomaly,
+            neighbours @ anomaly, age / MAX_AGE_SLOTS, const(level),
             const(np.sin(phase)), const(np.cos(phase)), const(h / max(horizon_max, 1)))  # fmt: skip
     return np.stack(cols, axis=1)
 
@@ -130,6 +185,7 @@ def snapshots(
 ) -> Snapshots:
     """Every (day, decision slot, horizon) whose target slot lies in the day (decision slots ``slots``, or all)."""
     static = static_features(network)
+    neighbours = neighbour_mean(network)
     hmax = max(horizons)
     xs, cs, ms, vs, hm, hs, keys = [], [], [], [], [], [], []
     for d in range(len(days.names)):
@@ -137,7 +193,7 @@ def snapshots(
             for h in horizons:
                 if k + h >= days.n_slots:
                     continue
-                xs.append(np.concatenate([static, dynamic_features(days, d, k, h, ha, hmax)], axis=1))
+                xs.append(np.concatenate([static, dynamic_features(days, d, k, h, ha, hmax, neighbours)], axis=1))
                 cs.append(days.count[d, :, k + h])
                 ms.append(np.nan_to_num(days.mean[d, :, k + h]))
                 vs.append(days.var[d, :, k + h])

@@ -3,7 +3,8 @@
 Nodes are road edges; two edges are neighbours when one feeds the other (messages
 flow both ways: congestion spills back upstream). The head predicts a multiplicative
 correction of the historical average and a spread:
-``μ = HA · exp(clip(o₀, ±1.5))``, ``σ = HA · softplus(o₁) / 2 + σ_floor``.
+``μ = HA · exp(clip(o₀, −1.5, 3))``, ``σ = HA · softplus(o₁) / 2 + σ_floor``: up to 20 × the
+historical average, since an edge behind an incident runs 3–10 × slower than usual.
 """
 
 from __future__ import annotations
@@ -59,7 +60,7 @@ class EdgeGNN(nn.Module):
         for conv in self.convs:
             h = h + torch.relu(conv(h, edge_index))
         out = self.head(torch.cat([h0, h], dim=-1))
-        mu = ha_mean * torch.exp(out[:, 0].clamp(-1.5, 1.5))
+        mu = ha_mean * torch.exp(out[:, 0].clamp(-1.5, 3.0))
         sigma = ha_mean * nn.functional.softplus(out[:, 1] - 1.0) + SIGMA_FLOOR_S
         return mu, sigma
 

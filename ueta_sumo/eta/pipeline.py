@@ -1,8 +1,12 @@
 """Composition root of ETA learning: days → baselines and GNN ensemble → metrics, report, checkpoint.
 
-Days are split by whole day: training days (seeds 1000…, the same family the
-dispatcher plans on), validation days (1100…, early stopping, σ calibration and the
-trip-level correlation ρ) and test days (0…, the days dispatch is evaluated on).
+Days are split by whole day: training days (seeds 1000–1009, the same family the
+dispatcher plans on), validation days (1010–1011: early stopping, σ calibration and the
+trip-level correlation ρ) and test days (0–9, the days dispatch is evaluated on) —
+the days of ``ueta simulate --scale S --seeds 0-9,1000-1011``. ``ueta eval-eta --days
+DIR`` scores a model on any other folder of days of its network (days made with
+another scale file: conditions it never saw), against the historical average of its
+own training days.
 Training snapshots take their historical-average features *leave-one-day-out*, so the
 model never sees a day's own traces in its "history".
 """
@@ -49,8 +53,8 @@ class Split:
     @classmethod
     def default(cls, quick: bool) -> Split:
         if quick:
-            return cls((1000, 1001, 1002), (1100,), (0,))
-        return cls(tuple(range(1000, 1008)), (1100, 1101), (0, 1))
+            return cls((1000, 1001, 1002), (1003,), (0,))
+        return cls(tuple(range(1000, 1010)), (1010, 1011), tuple(range(10)))
 
 
 def _concat(parts: Sequence[Snapshots]) -> Snapshots:
@@ -73,11 +77,14 @@ def training_snapshots(days: Days, network: RoadNetwork, horizons: Sequence[int]
     return _concat(parts)
 
 
-def prepare_days(config: ScaleConfig, split: Split, days_root: Path, jobs: int) -> tuple[RoadNetwork, Days, Days, Days]:
+def prepare_days(
+    config: ScaleConfig, split: Split, days_root: Path, jobs: int, folder: Path | None = None
+) -> tuple[RoadNetwork, Days, Days, Days]:
+    """Make (if needed) and load the split's days, in ``folder`` (default ``days_root/<scale>``)."""
     network_path = default_network_path(config.name)
     if not network_path.exists():
         build_network(config.network, network_path, only_if_missing=True)
-    folder = days_root / config.name
+    folder = folder or days_root / config.name
     seeds = [*split.train, *split.val, *split.test]
     make_days(config, network_path, seeds, folder, jobs=jobs)
     network = load_network(network_path)
@@ -96,6 +103,7 @@ def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs:
     import torch
     from tqdm import tqdm
 
+    from ueta_sumo.eta.dataset import DYNAMIC_FEATURES
     from ueta_sumo.eta.ensemble import Ensemble, EnsembleConfig, train_member
     from ueta_sumo.eta.model import line_graph
 
@@ -131,6 +139,7 @@ def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs:
     ensemble.scale = scale_c
     train_s = time.perf_counter() - started
     extra = {"scale": scale, "split": split.__dict__, "train_wall_s": train_s, "sigma_scale": scale_c,
+             "days_folder": str((days_root / config.name).resolve()), "features": list(DYNAMIC_FEATURES),
              "sigma_scale_nll_optimal": nll_scale,
              "free_flow_cv": ff_cv, "history": [h.__dict__ for h in histories]}  # fmt: skip
     ensemble.save(out, extra)
@@ -139,13 +148,18 @@ def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs:
 
 def evaluate_eta(
     model_dir: Path,
-    scale: str,
+    scale: str | None,
     days_root: Path,
     jobs: int = 2,
     loaded: tuple[RoadNetwork, Days, Days, Days] | None = None,
+    test_days: Path | None = None,
+    out: Path | None = None,
 ) -> pd.DataFrame:
-    """Score free flow, the historical average and the saved ensemble on the test days; write the report.
+    """Score free flow, the historical average and the saved ensemble; write the report to ``out``.
 
+    The test days are the model's own (its split, in its days folder) unless ``test_days``
+    names a folder of days (``day_<seed>/`` with traces) to score instead. The baselines'
+    history and the calibration always come from the model's training and validation days.
     ``loaded`` (network, train, val, test days) saves reading the days again right after training.
     """
     from ueta_sumo.eta import require_learn
@@ -155,18 +169,29 @@ def evaluate_eta(
     from ueta_sumo.eta.ensemble import Ensemble, read_ensemble_meta
     from ueta_sumo.eta.model import line_graph
 
-    config = load_config(scale)
     for name in ("ensemble.pt", "ensemble.json"):
         if not (model_dir / name).is_file():
             raise ScenarioError(f"{model_dir / name}: --model: expected a folder written by `ueta train-eta`")
     meta = read_ensemble_meta(model_dir)
-    if meta.get("scale") not in (None, config.name):
-        got = meta.get("scale")
+    trained_for = meta.get("scale")
+    if scale is not None and trained_for not in (None, scale):
+        raise ScenarioError(f"{model_dir / 'ensemble.json'}: field 'scale': expected {scale!r} (--scale), "
+                            f"got {trained_for!r}")  # fmt: skip
+    config = load_config(scale or str(trained_for))
+    if meta.get("features", list(DYNAMIC_FEATURES)) != list(DYNAMIC_FEATURES):
         raise ScenarioError(
-            f"{model_dir / 'ensemble.json'}: field 'scale': expected {config.name!r} (--scale), got {got!r}"
+            f"{model_dir / 'ensemble.json'}: field 'features': the model was trained on {meta['features']}, "
+            f"this code computes {list(DYNAMIC_FEATURES)}; train it again"
         )
     split = Split(*(tuple(meta["split"][k]) for k in ("train", "val", "test")))
-    network, train, val, test = loaded or prepare_days(config, split, days_root, jobs)
+    own = Path(str(meta["days_folder"])) if meta.get("days_folder") else days_root / config.name
+    if loaded is None:
+        network, train, val, test = prepare_days(config, split, own.parent, jobs, folder=own)
+    else:
+        network, train, val, test = loaded
+    if test_days is not None:
+        test = load_day_folder(test_days, network)
+    out = out or model_dir
     ha = historical(train, network)
     ensemble = Ensemble.load(model_dir, line_graph(network), len(STATIC_FEATURES) + len(DYNAMIC_FEATURES))
     ff_cv = free_flow_cv(train, network)
@@ -179,31 +204,74 @@ def evaluate_eta(
     rho = {m: fit_rho(trip_predictions(val, val_preds, network, m, 2)) for m in test_preds.mu}
     rows = edge_rows(test, test_preds, network, config) + trip_rows(test, test_preds, network, config, rho)
     metrics = pd.DataFrame(rows)
-    write_csv_atomic(model_dir / "eta_metrics.csv", metrics)
+    write_csv_atomic(out / "eta_metrics.csv", metrics)
     n_snap = test.count.shape[0] * test.n_slots * len(EVAL_HORIZONS)
     latency = {"inference_ms_per_network_snapshot": 1e3 * infer_s / max(1, n_snap), "rho": rho}
-    write_text_atomic(model_dir / "eta_report.md", report_markdown(metrics, meta, latency, scale))
-    plot_reliability(test, test_preds, network, model_dir / "plots" / "reliability.png")
+    tested = list(test.names) if test_days is not None else split.test
+    write_text_atomic(out / "eta_report.md", report_markdown(metrics, meta, latency, config.name, tested, test_days))
+    plot_reliability(test, test_preds, network, out / "plots" / "reliability.png")
     return metrics
 
 
-def report_markdown(metrics: pd.DataFrame, meta: dict[str, object], latency: dict[str, object], scale: str) -> str:
+def load_day_folder(folder: Path, network: RoadNetwork) -> Days:
+    """Every simulated day (``day_*/`` with traces) of ``folder``, checked to be on ``network``."""
+    from ueta_sumo.scenario.manifest import MANIFEST, load_scenario
+
+    days = sorted(p for p in folder.glob("day_*") if (p / MANIFEST).is_file()) if folder.is_dir() else []
+    if not days:
+        raise ScenarioError(f"{folder}: --days: expected a folder of days (day_<seed>/ made by `ueta simulate`)")
+    for day in days:
+        scenario = load_scenario(day)
+        if scenario.network_path != network.path.resolve():
+            raise ScenarioError(f"{day / MANIFEST}: field 'network': expected the model's network {network.path}, "
+                                f"got {scenario.network_path}")  # fmt: skip
+        if not (scenario.traces_dir / "edges.parquet").is_file():
+            raise ScenarioError(f"{day}: no traces; run `ueta simulate {day}` first")
+    return load_days(days, network)
+
+
+def report_markdown(
+    metrics: pd.DataFrame,
+    meta: dict[str, object],
+    latency: dict[str, object],
+    scale: str,
+    tested: Sequence[object] = (),
+    folder: Path | None = None,
+) -> str:
     cols = ["model", "level", "regime", "horizon_min", "mae_s", "rmse_s", "mape", "nll", "crps", "picp50", "picp90",
             "picp95", "width90_s", "n"]  # fmt: skip
-    pick = metrics[metrics.regime.isin(["all", "peak"]) & metrics.horizon_min.isin([0.0, 10.0, 20.0, 30.0])]
     infer = latency["inference_ms_per_network_snapshot"]
-    split = meta.get("split")
-    test_days = split.get("test") if isinstance(split, dict) else ""
-    lines = [f"# ETA models on {scale}: test days {test_days}", "",
+    where = f" in {folder}" if folder is not None else ""
+    lines = [f"# ETA models on {scale}: test days {', '.join(map(str, tested))}{where}", "",
              f"Training wall time {meta.get('train_wall_s', float('nan')):.1f} s; σ calibration factor "
              f"{meta.get('sigma_scale', float('nan')):.3f}; inference {infer:.2f} ms per network snapshot "
              f"(all edges, one horizon); trip correlation ρ {latency['rho']}. The ensemble's edge-level intervals "
-             "are recalibrated on the validation days' PIT values; NLL and CRPS are those of its Gaussian.", "",
+             "are recalibrated on the validation days' PIT values; NLL and CRPS are those of its Gaussian. "
+             "Regimes: peak (rush hour), incident (within two hops of an active incident), rain and dry days.", "",
+             "## At 10 min ahead, by regime", "", *regime_table(metrics), "",
+             "## Every model, all and peak, 0–30 min ahead", "",
              "| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]  # fmt: skip
+    pick = metrics[metrics.regime.isin(["all", "peak"]) & metrics.horizon_min.isin([0.0, 10.0, 20.0, 30.0])]
     for r in pick[cols].to_dict("records"):
         lines.append("| " + " | ".join(f"{v:.3f}" if isinstance(v, float) else str(v) for v in r.values()) + " |")
     lines += ["", "Full table: `eta_metrics.csv`; reliability diagram: `plots/reliability.png`.", ""]
     return "\n".join(lines)
+
+
+def regime_table(metrics: pd.DataFrame, horizon_min: float = 10.0) -> list[str]:
+    """MAE of each model and the GNN's gain over the historical average, PICP90, per level and regime."""
+    at = metrics[(metrics.horizon_min == horizon_min) & ~metrics.model.str.contains("independent")]
+    lines = ["| level | regime | n | MAE free flow [s] | MAE history [s] | MAE GNN [s] | GNN vs history | "
+             "PICP90 history | PICP90 GNN |", "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    for (level, regime), g in at.groupby(["level", "regime"], sort=False):
+        by = g.set_index("model")
+        if "gnn_ensemble" not in by.index:
+            continue
+        ha, gnn = by.loc["historical_average"], by.loc["gnn_ensemble"]
+        gain = 1.0 - gnn.mae_s / ha.mae_s
+        lines.append(f"| {level} | {regime} | {gnn.n:.0f} | {by.loc['free_flow'].mae_s:.2f} | {ha.mae_s:.2f} | "
+                     f"{gnn.mae_s:.2f} | {gain:+.1%} | {ha.picp90:.3f} | {gnn.picp90:.3f} |")  # fmt: skip
+    return lines
 
 
 def plot_reliability(days: Days, preds: Predictions, network: RoadNetwork, out: Path) -> None:

@@ -3,9 +3,13 @@
 At time ``t`` (slot ``k``) the ensemble predicts μ, σ of every edge for the slots
 ``k … k + H`` from what is known then (the day's traces of finished slots, see
 :mod:`ueta_sumo.eta.dataset`); later slots keep the historical average. Each μ is
-clipped to ``[0.5, 1.5] ×`` the historical average — Algorithm 1, line 17, applied
-per edge against the fall-back. The tables and their shortest paths are built once
-per slot and cached.
+clipped to ``[0.5, 1.5] ×`` its reference — Algorithm 1, line 17, applied per edge
+against the fall-back. The thesis's reference is the historical average; here the
+upper bound is 1.5 × the larger of the historical average and what the edge took in
+the last finished slot today, so that an incident seen in the traces is believed
+(an edge at 10% of its speed limit runs 5–10 × its history) while a prediction
+beyond anything observed is still cut. The tables and their shortest paths are built
+once per slot and cached.
 
 σ is the ensemble's own (``predict_raw``), without the validation-fitted scale: the
 historical-average planner's σ is not recalibrated either, and dispatch-level ETA
@@ -63,8 +67,10 @@ class GnnPlanner:
         mean, std = ha.mean_s.copy(), ha.std_s.copy()
         snaps = snapshots(self.day, ha, self.network, self.horizons, slots=[k])
         mu, sigma = self.ensemble.predict_raw(snaps)
+        seen = self.day.mean[0, :, k - 1] if k >= 1 else np.full(ha.free_flow_s.shape, np.nan)
         for row, (_, _, h) in enumerate(snaps.keys):
             target = k + h
-            mean[:, target] = np.clip(mu[row], CLIP_LOW * ha.mean_s[:, target], CLIP_HIGH * ha.mean_s[:, target])
+            reference = np.fmax(ha.mean_s[:, target], seen)  # fmax: an unobserved edge keeps its history
+            mean[:, target] = np.clip(mu[row], CLIP_LOW * ha.mean_s[:, target], CLIP_HIGH * reference)
             std[:, target] = sigma[row]
         return TravelTimes(enforce_fifo(mean, ha.slot_s), std, ha.count, ha.slot_s, ha.free_flow_s)

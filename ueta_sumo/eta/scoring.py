@@ -4,6 +4,11 @@ Models are free flow (σ: its RMS relative error on training traversals), the
 historical average (σ: the cell's traversal std, floored like the GNN's) and the GNN
 ensemble. Trip σ adds a common correlation ρ between a trip's edges, fitted on the
 validation days; with ρ = 0 (independent edges) trips under-cover.
+
+Regimes: ``all``; ``peak`` and ``free`` (inside or outside the profile's rush hour);
+``incident`` (a traversal of an edge within two hops of an incident active in the
+slot it was entered; a trip is an incident trip when one of its traversals is); and
+the weather of the day, ``rain`` or ``dry``.
 """
 
 from __future__ import annotations
@@ -12,9 +17,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
+from scipy import sparse
 
 from ueta_sumo.config import ScaleConfig
-from ueta_sumo.eta.dataset import Days, snapshots
+from ueta_sumo.eta.dataset import Days, line_graph_adjacency, snapshots
 from ueta_sumo.eta.metrics import SIGMA_FLOOR_S, gaussian_metrics
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.traffic.travel_times import TravelTimes
@@ -61,6 +67,37 @@ def _regime(slot: np.ndarray, slot_s: float, config: ScaleConfig) -> np.ndarray:
     return np.abs(centre - config.profile.peak_center_s) <= config.profile.peak_width_s
 
 
+def incident_zone(days: Days, network: RoadNetwork, hops: int = 2) -> np.ndarray:
+    """(D, E, S) bool: the edge is within ``hops`` line-graph hops of an incident active in the slot."""
+    n_d, n_e, n_s = days.count.shape
+    zone = np.zeros((n_d, n_e, n_s), dtype=bool)
+    if not any(c.incidents for c in days.conditions):
+        return zone
+    a = line_graph_adjacency(network)
+    reach = sparse.identity(n_e, format="csr")
+    step = reach
+    for _ in range(hops):
+        step = step @ a
+        reach = reach + step
+    near = (reach > 0).toarray()
+    index = network.edge_index()
+    for d, conditions in enumerate(days.conditions):
+        for incident in conditions.incidents:
+            first = int(incident.t_start_s // days.slot_s)
+            last = int(np.ceil(incident.t_end_s / days.slot_s))  # slots overlapping [t_start, t_end)
+            zone[d, near[index[incident.edge_id]], first : min(last, n_s)] = True
+    return zone
+
+
+def _regimes(peak: np.ndarray, incident: np.ndarray, rain: np.ndarray) -> tuple[tuple[str, np.ndarray], ...]:
+    every = np.ones_like(peak)
+    return (("all", every), ("peak", peak), ("free", ~peak), ("incident", incident), ("rain", rain), ("dry", ~rain))
+
+
+def _rain(days: Days) -> np.ndarray:
+    return np.array([c.rain for c in days.conditions] or [False] * days.count.shape[0], dtype=bool)
+
+
 def edge_rows(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig) -> list[dict[str, object]]:
     """Edge-level metrics per model, horizon and regime over the days' traversals."""
     index = network.edge_index()
@@ -71,6 +108,7 @@ def edge_rows(days: Days, preds: Predictions, network: RoadNetwork, config: Scal
         days_rows = trav.assign(d=d, y=trav.t_exit_s - trav.t_enter_s)
         rows.append(days_rows[["d", "e", "s", "y"]])
     table = pd.concat(rows, ignore_index=True)
+    zone, rain = incident_zone(days, network), _rain(days)
     out = []
     for h in EVAL_HORIZONS:
         t = table[table.s - h >= 0]
@@ -78,7 +116,9 @@ def edge_rows(days: Days, preds: Predictions, network: RoadNetwork, config: Scal
         peak = _regime(s, days.slot_s, config)
         for model in preds.mu:
             mu, sig = preds.mu[model][d, h, s - h, e], preds.sigma[model][d, h, s - h, e]
-            for regime, mask in (("all", np.ones_like(peak)), ("peak", peak), ("free", ~peak)):
+            for regime, mask in _regimes(peak, zone[d, e, s], rain[d]):
+                if not mask.any():
+                    continue
                 out.append({"model": model, "level": "edge", "regime": regime, "horizon_min": h * days.slot_s / 60,
                             **gaussian_metrics(y[mask], mu[mask], sig[mask], preds.pit.get(model))})  # fmt: skip
     return out
@@ -110,11 +150,14 @@ def trip_predictions(days: Days, preds: Predictions, network: RoadNetwork, model
     d, e, s = t.d.to_numpy(), t.e.to_numpy(), k.to_numpy()
     mu = preds.mu[model][d, hi.to_numpy(), s, e]
     sig = preds.sigma[model][d, hi.to_numpy(), s, e]
+    slot = np.minimum(t.s.to_numpy(), days.n_slots - 1)
     frame = pd.DataFrame({"trip": t.trip.to_numpy(), "y": t.y.to_numpy(), "mu": mu, "s2": sig**2, "s1": sig,
-                          "start": start[ok].to_numpy()})  # fmt: skip
+                          "start": start[ok].to_numpy(), "d": d,
+                          "incident": incident_zone(days, network)[d, e, slot]})  # fmt: skip
     return frame.groupby("trip").agg(
-        y=("y", "sum"), mu=("mu", "sum"), s2=("s2", "sum"), s1=("s1", "sum"), start=("start", "first")
-    )
+        y=("y", "sum"), mu=("mu", "sum"), s2=("s2", "sum"), s1=("s1", "sum"), start=("start", "first"),
+        d=("d", "first"), incident=("incident", "max"),
+    )  # fmt: skip
 
 
 def trip_sigma(g: pd.DataFrame, rho: float) -> pd.Series:
@@ -137,11 +180,14 @@ def trip_rows(
         for model in preds.mu:
             g = trip_predictions(days, preds, network, model, h)
             peak = _regime(g.start.to_numpy(), days.slot_s, config)
+            rain = _rain(days)[g.d.to_numpy()]
             for label, r in ((model, rho.get(model, 0.0)), (f"{model} (independent σ)", 0.0)):
                 if label != model and rho.get(model, 0.0) == 0.0:
                     continue
                 sig = trip_sigma(g, r).to_numpy()
-                for regime, mask in (("all", np.ones_like(peak)), ("peak", peak), ("free", ~peak)):
+                for regime, mask in _regimes(peak, g.incident.to_numpy(dtype=bool), rain):
+                    if not mask.any():
+                        continue
                     scores = gaussian_metrics(g.y.to_numpy()[mask], g.mu.to_numpy()[mask], sig[mask])
                     out.append({"model": label, "level": "trip", "regime": regime,
                                 "horizon_min": h * days.slot_s / 60, **scores})  # fmt: skip

@@ -9,6 +9,7 @@ the *off-peak* reference is the first interval of the day.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,6 +18,7 @@ import pandas as pd
 
 from ueta_sumo.fileio import atomic_path
 from ueta_sumo.roadnet import RoadNetwork
+from ueta_sumo.scenario.conditions import Incident
 
 
 def ratio_frame(edges: pd.DataFrame, network: RoadNetwork) -> pd.DataFrame:
@@ -60,34 +62,57 @@ def congestion_figures(edges: pd.DataFrame, network: RoadNetwork, peak_center_s:
     )
 
 
-def plot_ratio_over_day(days: list[pd.DataFrame], network: RoadNetwork, title: str, out: Path) -> None:
-    """Median and p90 ratio over the day; a line per statistic, the band spans the days."""
+def plot_ratio_over_day(
+    days: list[pd.DataFrame], network: RoadNetwork, title: str, out: Path, labels: list[str] | None = None
+) -> None:
+    """Median and p90 ratio over the day. Without ``labels``: a line per statistic, the band spans the
+    days. With a label per day (its conditions: ``calm``, ``rain+incidents`` …): a colour per label, the
+    median solid and the p90 dashed, each the mean over that label's days."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     series = [ratio_by_interval(d, network).set_index("t_begin_s") for d in days]
-    fig, ax = plt.subplots(figsize=(7, 3.6))
-    for stat, colour in (("median", "tab:blue"), ("p90", "tab:red")):
-        table = pd.concat([s[stat] for s in series], axis=1)
-        minutes = table.index.to_numpy() / 60.0
-        ax.plot(minutes, table.mean(axis=1), color=colour, label=f"{stat} over edges")
-        if len(series) > 1:
-            ax.fill_between(minutes, table.min(axis=1), table.max(axis=1), color=colour, alpha=0.2)
-    ax.axhline(1.0, color="grey", lw=0.8, ls="--", label="free flow")
+    fig, ax = plt.subplots(figsize=(7.4, 3.8))
+    if labels is None or len(set(labels)) == 1:
+        for stat, colour in (("median", "tab:blue"), ("p90", "tab:red")):
+            table = pd.concat([s[stat] for s in series], axis=1)
+            minutes = table.index.to_numpy() / 60.0
+            ax.plot(minutes, table.mean(axis=1), color=colour, label=f"{stat} over edges")
+            if len(series) > 1:
+                ax.fill_between(minutes, table.min(axis=1), table.max(axis=1), color=colour, alpha=0.2)
+        suffix = f" ({len(days)} days, band = min–max)" if len(days) > 1 else ""
+    else:
+        colours = plt.get_cmap("tab10")
+        for k, label in enumerate(sorted(set(labels))):
+            group = [s for s, lab in zip(series, labels, strict=True) if lab == label]
+            for stat, style in (("median", "-"), ("p90", "--")):
+                table = pd.concat([s[stat] for s in group], axis=1)
+                ax.plot(table.index.to_numpy() / 60.0, table.mean(axis=1), color=colours(k), ls=style,
+                        label=f"{label} ({len(group)} d)" if stat == "median" else None)  # fmt: skip
+        suffix = f" ({len(days)} days; solid median, dashed p90 over edges)"
+    ax.axhline(1.0, color="grey", lw=0.8, ls=":", label="free flow")
     ax.set_xlabel("time of day [min] (interval start)")
     ax.set_ylabel("travel time / free flow")
-    ax.set_title(title + (f" ({len(days)} days, band = min–max)" if len(days) > 1 else ""))
-    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title(title + suffix, fontsize=9)
+    ax.legend(loc="upper left", fontsize=7)
     fig.tight_layout()
     with atomic_path(out) as tmp:
         fig.savefig(tmp, dpi=120)
     plt.close(fig)
 
 
-def plot_congestion_map(edges: pd.DataFrame, network: RoadNetwork, t_begin_s: float, title: str, out: Path) -> None:
-    """The network drawn edge by edge, coloured by the ratio in the interval starting at ``t_begin_s``."""
+def plot_congestion_map(
+    edges: pd.DataFrame,
+    network: RoadNetwork,
+    t_begin_s: float,
+    title: str,
+    out: Path,
+    incidents: Sequence[Incident] = (),
+) -> None:
+    """The network drawn edge by edge, coloured by the ratio in the interval starting at ``t_begin_s``;
+    the day's incident edges are outlined (black while active in that interval, grey otherwise)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -108,11 +133,19 @@ def plot_congestion_map(edges: pd.DataFrame, network: RoadNetwork, t_begin_s: fl
     lines.set_array(ratio[~unsampled])
     lines.set_clim(1.0, max(3.0, float(np.nanpercentile(ratio, 95)) if (~unsampled).any() else 3.0))
     ax.add_collection(lines)
+    index = network.edge_index()
+    for incident in incidents:
+        e = index[incident.edge_id]
+        active = incident.t_start_s < t_begin_s + 1 and incident.t_end_s > t_begin_s
+        ax.plot(*segments[e].T, color="black" if active else "grey", lw=5.0, alpha=0.45, zorder=1)
+        ax.annotate(f"{incident.severity:.0%} {incident.t_start_s / 60:.0f}–{incident.t_end_s / 60:.0f} min",
+                    segments[e].mean(axis=0), fontsize=6, color="black" if active else "grey")  # fmt: skip
     fig.colorbar(lines, ax=ax, label="travel time / free flow")
     ax.autoscale()
     ax.set_aspect("equal")
     ax.set_axis_off()
-    ax.set_title(f"{title}\ninterval from {t_begin_s / 60:.0f} min (grey: no traversal)", fontsize=10)
+    note = "; outlined: incidents (speed share, window)" if incidents else ""
+    ax.set_title(f"{title}\ninterval from {t_begin_s / 60:.0f} min (grey: no traversal{note})", fontsize=9)
     fig.tight_layout()
     with atomic_path(out) as tmp:
         fig.savefig(tmp, dpi=120)

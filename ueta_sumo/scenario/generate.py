@@ -23,9 +23,9 @@ def restaurant_edges(config: ScaleConfig, network: RoadNetwork) -> list[str]:
     return [network.edge_ids[i] for i in sorted(picks)]
 
 
-def arrival_times(config: ScaleConfig, rng: np.random.Generator) -> np.ndarray:
-    """Order placement times in ``[0, horizon_s)``, seconds, sorted."""
-    rate_max = config.orders.orders_per_hour_peak / 3600.0  # per second, the profile's maximum
+def arrival_times(config: ScaleConfig, rng: np.random.Generator, rate_factor: float = 1.0) -> np.ndarray:
+    """Order placement times in ``[0, horizon_s)``, seconds, sorted; ``rate_factor`` scales the rate (a busy day)."""
+    rate_max = config.orders.orders_per_hour_peak * rate_factor / 3600.0  # per second, the profile's maximum
     times: list[float] = []
     t = 0.0
     while True:
@@ -36,9 +36,11 @@ def arrival_times(config: ScaleConfig, rng: np.random.Generator) -> np.ndarray:
             times.append(t)
 
 
-def generate_orders(config: ScaleConfig, network: RoadNetwork, rng: np.random.Generator) -> pd.DataFrame:
+def generate_orders(
+    config: ScaleConfig, network: RoadNetwork, rng: np.random.Generator, rate_factor: float = 1.0
+) -> pd.DataFrame:
     """A day's orders in the ``orders.csv`` layout, times rounded to 0.1 s."""
-    placed = np.round(arrival_times(config, rng), 1)
+    placed = np.round(arrival_times(config, rng, rate_factor), 1)
     n = len(placed)
     shops = restaurant_edges(config, network)
     pickup = rng.integers(0, len(shops), size=n)

@@ -58,8 +58,13 @@ def relative_network(network: Path, folder: Path) -> str:
     return os.path.relpath(network.resolve(), folder.resolve())
 
 
-def write_manifest(folder: Path, manifest: Manifest, config: ScaleConfig) -> None:
+def write_manifest(
+    folder: Path, manifest: Manifest, config: ScaleConfig, conditions: dict[str, Any] | None = None
+) -> None:
+    """``scenario.toml``: the manifest, the scale config and what the day's conditions were drawn to be."""
     doc: dict[str, Any] = {"scenario": asdict(manifest), "config": config_to_dict(config)}
+    if conditions is not None:
+        doc["conditions"] = conditions
     write_text_atomic(folder / MANIFEST, tomli_w.dumps(doc))
 
 

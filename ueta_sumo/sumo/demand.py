@@ -11,20 +11,21 @@ from ueta_sumo.errors import SimulationError
 from ueta_sumo.sumo.tools import python_tool, tool_script
 
 
-def insertion_rates(config: ScaleConfig) -> list[float]:
-    """Vehicles per hour in each profile bin over the horizon (randomTrips' ``--insertion-rate``)."""
+def insertion_rates(config: ScaleConfig, demand_factor: float = 1.0) -> list[float]:
+    """Vehicles per hour in each profile bin over the horizon (randomTrips' ``--insertion-rate``),
+    scaled by the day's demand level."""
     bins = max(1, math.ceil(config.horizon_s / config.profile.bin_s))
     width = config.horizon_s / bins
-    peak = config.traffic.vehicles_per_hour_peak
+    peak = config.traffic.vehicles_per_hour_peak * demand_factor
     return [round(peak * config.profile.multiplier((k + 0.5) * width), 1) for k in range(bins)]
 
 
-def binomial_trials(config: ScaleConfig) -> int:
+def binomial_trials(config: ScaleConfig, demand_factor: float = 1.0) -> int:
     """Trials per second for ``--binomial``: enough that ``rate / n`` stays well below 1."""
-    return max(4, math.ceil(4 * config.traffic.vehicles_per_hour_peak / 3600.0))
+    return max(4, math.ceil(4 * config.traffic.vehicles_per_hour_peak * max(1.0, demand_factor) / 3600.0))
 
 
-def generate_background(config: ScaleConfig, net_path: Path, out: Path, seed: int) -> int:
+def generate_background(config: ScaleConfig, net_path: Path, out: Path, seed: int, demand_factor: float = 1.0) -> int:
     """Write validated background routes to ``out`` (a ``.rou.xml``); return the vehicle count.
 
     ``--validate`` routes every trip with ``duarouter`` and drops the unroutable ones,
@@ -38,9 +39,9 @@ def generate_background(config: ScaleConfig, net_path: Path, out: Path, seed: in
         "--validate",
         "--begin", "0",
         "--end", f"{config.horizon_s:g}",
-        "--insertion-rate", *[f"{r:g}" for r in insertion_rates(config)],
+        "--insertion-rate", *[f"{r:g}" for r in insertion_rates(config, demand_factor)],
         # departures per second drawn from Binomial(n, rate/n): Poisson-like counts, so days differ
-        "--binomial", str(binomial_trials(config)),
+        "--binomial", str(binomial_trials(config, demand_factor)),
         "--seed", str(seed),
         "--fringe-factor", f"{config.traffic.fringe_factor:g}",
         "--min-distance", f"{config.traffic.min_distance_m:g}",

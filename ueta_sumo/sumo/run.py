@@ -18,6 +18,7 @@ from pathlib import Path
 from ueta_sumo.errors import ScenarioError, SimulationError
 from ueta_sumo.fileio import atomic_dir, remove_stale_temporaries, write_parquet_atomic, write_text_atomic
 from ueta_sumo.roadnet import RoadNetwork, load_network
+from ueta_sumo.scenario.conditions import INCIDENTS, read_conditions
 from ueta_sumo.scenario.manifest import (
     BACKGROUND,
     ORDERS,
@@ -28,6 +29,7 @@ from ueta_sumo.scenario.manifest import (
     load_scenario,
 )
 from ueta_sumo.scenario.tables import read_day_tables
+from ueta_sumo.sumo.conditions import CONDITIONS_ADDITIONAL, conditions_additional
 from ueta_sumo.sumo.sumocfg import as_arguments, day_options
 from ueta_sumo.sumo.tools import binary
 from ueta_sumo.sumo.traces import edge_data_additional, edge_intervals, read_edge_data, read_traversals
@@ -104,6 +106,22 @@ def _run_libsumo(args: list[str], horizon_s: float, progress: Progress | None, c
         libsumo.close()
 
 
+def conditions_file(folder: Path, network: RoadNetwork, horizon_s: float) -> Path | None:
+    """The day's ``conditions.add.xml``, checked against what ``scenario.toml`` and ``incidents.csv`` record
+    (the file ``day.sumocfg`` loads must be the conditions the reports show); None on a day without one."""
+    expected = conditions_additional(read_conditions(folder, network, horizon_s), network)
+    path = folder / CONDITIONS_ADDITIONAL
+    found = path.read_text(encoding="utf-8") if path.is_file() else None
+    if found != expected:
+        state = "is missing" if found is None else ("is there but the day has no conditions" if expected is None
+                                                    else "differs from them")  # fmt: skip
+        raise ScenarioError(
+            f"{path}: expected the SUMO file of the conditions recorded in {folder / INCIDENTS} and the [conditions] "
+            f"of scenario.toml, but it {state}; remake the day (`ueta scenario --force`)"
+        )
+    return None if expected is None else path.resolve()
+
+
 def traces_complete(traces_dir: Path) -> bool:
     """Every trace file is there and is the file that was written: its sha256 is the one in
     ``summary.json`` (a day made before the hashes were recorded: its Parquet footers read)."""
@@ -147,11 +165,15 @@ def simulate_scenario(folder: Path, progress: Progress | None = None, force: boo
     with tempfile.TemporaryDirectory(prefix=f".{work_area.name}.", dir=folder) as work_dir:
         work = Path(work_dir).resolve()  # SUMO resolves paths in an additional file against its folder
         (work / "edgedata.add.xml").write_text(edge_data_additional(config.traces.interval_s, work / "edgedata.xml"))
-        options = day_options(scenario.network_path, folder / BACKGROUND, config, scenario.manifest.sumo_seed)
+        extra = conditions_file(folder, network, config.horizon_s)
+        options = day_options(scenario.network_path, folder / BACKGROUND, config, scenario.manifest.sumo_seed, extra)
+        # the day's conditions load before the routes (rain redefines the default vehicle type)
+        additional = [options.pop("additional-files")] if "additional-files" in options else []
+        additional.append(str(work / "edgedata.add.xml"))
         args = [
             str(binary("sumo")),
             *as_arguments(options),
-            "--additional-files", str(work / "edgedata.add.xml"),
+            "--additional-files", ",".join(additional),
             "--vehroute-output", str(work / "vehroutes.xml"),
             "--vehroute-output.exit-times", "true",
             "--vehroute-output.write-unfinished", "true",
