@@ -228,3 +228,23 @@ def test_bad_incidents_and_a_stale_sumo_file_are_one_line_errors(
         with pytest.raises(ScenarioError, match=expected) as info:
             read_conditions(folder, grid3, config.horizon_s)
         assert str(folder / INCIDENTS) in str(info.value)
+
+
+@pytest.mark.sumo
+def test_the_congestion_report_shows_each_days_conditions(tmp_path: Path) -> None:
+    from ueta_sumo.cli import main
+
+    doc = tomllib.loads((DATA / "tiny.toml").read_text())
+    doc["conditions"] = {"preset": "varied", "incidents_per_hour": 40.0, "rain_probability": 0.5}
+    scale = tmp_path / "tiny_varied.toml"
+    scale.write_text(tomli_w.dumps(doc))
+    out = tmp_path / "days"
+    assert main(["simulate", "--scale", str(scale), "--seeds", "0-3", "--out", str(out), "--network", str(GRID3)]) == 0
+    days = pd.read_csv(out / "days.csv")
+    assert {"conditions", "demand_factor", "rain", "incidents", "surges"} <= set(days)
+    assert (days.incidents > 0).all()
+    for seed, label in zip(days.seed, days.conditions, strict=True):
+        assert label == read_conditions(out / f"day_{seed:03d}", load_network_of(out / f"day_{seed:03d}"), 300).label
+    report = (out / "congestion.md").read_text()
+    assert "| conditions | days |" in report and "preset `varied`" in report
+    assert (out / "plots" / "peak_map.png").stat().st_size > 1000

@@ -1,0 +1,100 @@
+"""ETA on days that differ: anomaly features, the incident regime, and scoring on another folder of days."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy.sparse.csgraph import shortest_path
+
+from ueta_sumo.config import CONDITION_PRESETS, ConditionsConfig, load_config
+from ueta_sumo.eta.dataset import (
+    ANOMALY_RATIO,
+    DYNAMIC_FEATURES,
+    MAX_AGE_SLOTS,
+    Days,
+    dynamic_features,
+    line_graph_adjacency,
+    neighbour_mean,
+)
+from ueta_sumo.eta.scoring import incident_zone
+from ueta_sumo.roadnet import RoadNetwork
+from ueta_sumo.scenario.conditions import DayConditions, Incident
+from ueta_sumo.traffic.travel_times import TravelTimes
+
+DATA = Path(__file__).parent / "data"
+
+
+def _days(network: RoadNetwork, mean: np.ndarray, slot_s: float, conditions: tuple[DayConditions, ...]) -> Days:
+    count = np.where(np.isnan(mean), 0.0, 5.0)
+    return Days(("d",) * mean.shape[0], count, mean, np.zeros_like(mean), slot_s, (), (), conditions)
+
+
+def _history(network: RoadNetwork, n_slots: int, slot_s: float) -> TravelTimes:
+    ff = network.free_flow_s
+    mean = np.repeat((1.2 * ff)[:, None], n_slots, axis=1)
+    return TravelTimes(mean, 0.2 * mean, np.full(mean.shape, 5, dtype=np.int64), slot_s, ff)
+
+
+def test_incident_zone_is_two_hops_around_the_edge_while_it_lasts(grid3: RoadNetwork) -> None:
+    n_s, slot = 6, 60.0
+    e = 5
+    incident = Incident(grid3.edge_ids[e], 60.0, 180.0, "slowdown", 0.1)
+    days = _days(grid3, np.full((1, grid3.n_edges, n_s), np.nan), slot, (DayConditions(incidents=(incident,)),))
+    zone = incident_zone(days, grid3)
+    hops = shortest_path(line_graph_adjacency(grid3), unweighted=True)[e]
+    assert zone[0, e, 1] and zone[0, e, 2]  # the incident's own slots, [60, 180)
+    assert not zone[0, :, 0].any() and not zone[0, :, 3:].any()  # before and after: nothing
+    np.testing.assert_array_equal(zone[0, :, 1], hops <= 2)
+    assert (hops > 2).any()  # the grid is large enough for the regime to leave edges out
+
+
+def test_anomaly_features_see_how_long_an_edge_has_run_slow_and_its_neighbours(grid3: RoadNetwork) -> None:
+    n_s, slot = 8, 60.0
+    ha = _history(grid3, n_s, slot)
+    mean = np.repeat(ha.mean_s[None], 1, axis=0).copy()
+    slow = 3
+    mean[0, slow, 2:6] = ha.mean_s[slow, 2:6] * (ANOMALY_RATIO + 1.0)  # slow in slots 2..5
+    days = _days(grid3, mean, slot, (DayConditions(),))
+    column = {name: i for i, name in enumerate(DYNAMIC_FEATURES)}
+    f = dynamic_features(days, 0, 6, 0, ha, 6, neighbour_mean(grid3))
+    assert f[slow, column["anomaly_age"]] == pytest.approx(4 / MAX_AGE_SLOTS)
+    assert f[slow, column["anomaly1"]] > 1.0
+    others = np.delete(np.arange(grid3.n_edges), slow)
+    assert (f[others, column["anomaly_age"]] == 0).all()
+    near = line_graph_adjacency(grid3)[slow].toarray().ravel() > 0
+    assert (f[near, column["nbr_anomaly1"]] > 0).all()
+    assert (f[~near & (np.arange(grid3.n_edges) != slow), column["nbr_anomaly1"]] == 0).all()
+    # the day's level: rain slows every edge, and the median over edges shows it
+    rainy = _days(grid3, ha.mean_s[None] * 1.3, slot, (DayConditions(rain=True),))
+    level = dynamic_features(rainy, 0, 4, 0, ha, 6, neighbour_mean(grid3))[:, column["day_level"]]
+    np.testing.assert_allclose(level, np.log(1.3))
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_eval_eta_scores_days_made_with_another_scale_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    pytest.importorskip("torch", reason="the learn extra is not installed")
+    from ueta_sumo.cli import main
+    from ueta_sumo.eta.pipeline import train_eta
+    from ueta_sumo.pipeline import make_days
+    from ueta_sumo.sumo.network import default_network_path
+
+    train_eta(str(DATA / "tiny.toml"), tmp_path / "model", tmp_path / "days", quick=True, jobs=1)
+    calm = load_config(DATA / "tiny.toml")
+    fields = {**CONDITION_PRESETS["varied"], "incidents_per_hour": 40.0, "rain_probability": 1.0}
+    stormy = dataclasses.replace(calm, conditions=ConditionsConfig(preset="varied", **fields))
+    make_days(stormy, default_network_path("tiny"), [5, 6], tmp_path / "stormy", jobs=1, show_progress=False)
+    assert main(["eval-eta", "--model", str(tmp_path / "model"), "--days", str(tmp_path / "stormy")]) == 0
+    report = tmp_path / "model" / "eval_stormy"
+    metrics = pd.read_csv(report / "eta_metrics.csv")
+    assert {"incident", "rain"} <= set(metrics.regime)  # the unseen conditions are scored as regimes
+    assert "dry" not in set(metrics.regime)  # every stormy day rains
+    assert set(metrics.model) >= {"free_flow", "historical_average", "gnn_ensemble"}
+    assert "day_005, day_006" in (report / "eta_report.md").read_text()
+    # a folder that holds no days is a one-line error
+    assert main(["eval-eta", "--model", str(tmp_path / "model"), "--days", str(tmp_path)]) == 2
+    assert "expected a folder of days" in capsys.readouterr().err
