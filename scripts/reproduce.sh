@@ -14,13 +14,14 @@ PY=${PY:-.venv/bin/python}
 JOBS=${JOBS:-2}
 
 cat <<'PLAN'
-Expected wall time on a 2-core machine: about 3 h 30 min in all —
-  days (small, main, large; evaluated 0-9, planning 1000-1007)   ~20 min
+Expected wall time on a 2-core machine: about 4 h 30 min in all —
+  days (small, main, large; evaluated 0-9, planning 1000-1011)   ~75 min (main 88 s a varied day)
   experiment groups A-E at every scale (660 episodes)             ~55 min
   group F (Pareto, reopt, OR-Tools) at small and main             ~20 min
   UETA training at main (clone Pareto, 200k PPO steps)            ~30 min
   UETA in every group at main, and the final group at large       ~45 min
-  GNN ETA ensemble at main (train and score)                      ~15 min
+  GNN ETA ensemble at main (train on varied days, score)          ~15 min
+  dispatch on varied days: history vs GNN planner, β sweep       ~25 min
   benchmarks (kernel, paths, environment, CRN, reopt's budget)   ~25 min
 PLAN
 
@@ -42,9 +43,17 @@ step "UETA: every group at main"
 step "UETA: final group at large"
 "$UETA" evaluate --experiment final --scales large --out runs/eval_ueta_large --rl-model runs/ueta_main \
   --jobs "$JOBS" | tail -n 1
-step "GNN ETA ensemble at main"
+step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
+"$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else
   "$UETA" train-eta --scale main --out runs/eta_main --jobs "$JOBS" | tail -n 3; fi
+step "dispatch on varied days: planning on the history against planning on the GNN, and a β sweep"
+"$UETA" evaluate --experiment final --scales main --out runs/cond_ha --train-days 10 --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final --scales main --out runs/cond_gnn --train-days 10 --eta-model runs/eta_main \
+  --jobs "$JOBS" | tail -n 1
+"$PY" scripts/compare_planners.py --history runs/cond_ha --learned runs/cond_gnn --days runs/days/main \
+  --out runs/cond_planners.md | tail -n 3
+"$PY" scripts/beta_sweep.py --scale main --eta-model runs/eta_main --out runs/beta_main --jobs "$JOBS" | tail -n 12
 step "benchmarks"
 for scale in small main large; do bench "kernel_$scale" scripts/benchmarks/kernel.py --scale "$scale"; done
 bench paths_main scripts/benchmarks/paths.py --scale main --days runs/days/main

@@ -62,12 +62,12 @@ def test_anomaly_features_see_how_long_an_edge_has_run_slow_and_its_neighbours(g
     column = {name: i for i, name in enumerate(DYNAMIC_FEATURES)}
     f = dynamic_features(days, 0, 6, 0, ha, 6, neighbour_mean(grid3))
     assert f[slow, column["anomaly_age"]] == pytest.approx(4 / MAX_AGE_SLOTS)
-    assert f[slow, column["anomaly1"]] > 1.0
+    assert f[slow, column["log_anomaly1"]] == pytest.approx(np.log(ANOMALY_RATIO + 1.0))
     others = np.delete(np.arange(grid3.n_edges), slow)
     assert (f[others, column["anomaly_age"]] == 0).all()
     near = line_graph_adjacency(grid3)[slow].toarray().ravel() > 0
-    assert (f[near, column["nbr_anomaly1"]] > 0).all()
-    assert (f[~near & (np.arange(grid3.n_edges) != slow), column["nbr_anomaly1"]] == 0).all()
+    assert (f[near, column["nbr_log_anomaly1"]] > 0).all()
+    assert (f[~near & (np.arange(grid3.n_edges) != slow), column["nbr_log_anomaly1"]] == 0).all()
     # the day's level: rain slows every edge, and the median over edges shows it
     rainy = _days(grid3, ha.mean_s[None] * 1.3, slot, (DayConditions(rain=True),))
     level = dynamic_features(rainy, 0, 4, 0, ha, 6, neighbour_mean(grid3))[:, column["day_level"]]

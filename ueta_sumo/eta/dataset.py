@@ -9,9 +9,10 @@ slots ahead). Training uses per-cell moments (n, mean, var) of those traversals,
 the Gaussian NLL is exactly that of the individual traversals; evaluation uses the
 traversals themselves.
 
-On days that differ (incidents, rain, demand) the features say how today departs from
-history: each edge's recent ratio to its historical average (``anomaly1``), its
-neighbours' (``nbr_anomaly1``, the mean over the edges it feeds and is fed by), how many
+Ratios are on a log scale (a gridlocked edge runs 30 × free flow). On days that differ
+(incidents, rain, demand) the features say how today departs from history: each edge's
+log ratio of its last observed slot to its historical average (``log_anomaly1``), its
+neighbours' (``nbr_log_anomaly1``, the mean over the edges it feeds and is fed by), how many
 slots in a row it has run well above history (``anomaly_age``: the time since an
 anomaly began) and the network's level today (``day_level``: the median over observed
 edges of log(observed / historical) in the last slot, which rain and busy days raise).
@@ -36,8 +37,9 @@ from ueta_sumo.traffic.travel_times import TravelTimes, travel_times_from_traces
 
 FloatArray = npt.NDArray[np.float64]
 STATIC_FEATURES = ("log_length", "speed", "lanes", "tls", "in_degree", "out_degree")
-DYNAMIC_FEATURES = ("ha_ratio", "ha_cv", "recent1_ratio", "recent1_known", "recent2_ratio", "anomaly1",
-                    "nbr_anomaly1", "anomaly_age", "day_level", "tod_sin", "tod_cos", "horizon")  # fmt: skip
+DYNAMIC_FEATURES = ("log_ha_ratio", "ha_cv", "log_recent1_ratio", "recent1_known", "log_recent2_ratio",
+                    "log_anomaly1", "nbr_log_anomaly1", "anomaly_age", "day_level", "tod_sin", "tod_cos",
+                    "horizon")  # fmt: skip
 ANOMALY_RATIO = 1.5  # an edge runs "anomalously" in a slot when it is this much slower than its history
 MAX_AGE_SLOTS = 6
 
@@ -131,19 +133,20 @@ def dynamic_features(
     ``neighbours`` is :func:`neighbour_mean` of the network."""
     ff = ha.free_flow_s
     target = min(k + h, days.n_slots - 1)
-    ha_ratio = ha.mean_s[:, target] / ff
+    # ratios on a log scale: on a gridlocked day an edge runs 30 × free flow, and the head predicts
+    # a log-multiplier of the historical average anyway
+    ha_ratio = np.log(ha.mean_s[:, target] / ff)
     ha_cv = ha.std_s[:, target] / ha.mean_s[:, target]
     recent = []
     for back in (1, 2):
         slot = k - back
         if slot >= 0:
-            obs = days.mean[d, :, slot] / ff
+            obs = days.mean[d, :, slot]
             known = ~np.isnan(obs)
-            recent.append((np.where(known, obs, ha.mean_s[:, slot] / ff), known.astype(float)))
+            recent.append((np.log(np.where(known, obs, ha.mean_s[:, slot]) / ff), known.astype(float)))
         else:
             recent.append((ha_ratio.copy(), np.zeros_like(ha_ratio)))
-    prev_ha = ha.mean_s[:, max(k - 1, 0)] / ff
-    anomaly = recent[0][0] - prev_ha
+    anomaly = recent[0][0] - np.log(ha.mean_s[:, max(k - 1, 0)] / ff)  # log(observed / history), last slot
     age = np.zeros_like(ff)
     running = np.ones(ff.shape, dtype=bool)
     for back in range(1, MAX_AGE_SLOTS + 1):  # slots in a row, up to k - 1, that ran well above history

@@ -126,7 +126,7 @@ def plot_congestion_map(
     direction = (b - a) / np.maximum(np.linalg.norm(b - a, axis=1, keepdims=True), 1e-9)
     shift = np.stack([direction[:, 1], -direction[:, 0]], axis=1) * 8.0  # right-hand side, 8 m apart
     segments = np.stack([a + shift, b + shift], axis=1)
-    fig, ax = plt.subplots(figsize=(6.4, 5.6))
+    fig, ax = plt.subplots(figsize=(7.2, 6.0))
     unsampled = np.isnan(ratio)
     ax.add_collection(LineCollection(segments[unsampled], colors="lightgrey", linewidths=1.0))
     lines = LineCollection(segments[~unsampled], cmap="RdYlGn_r", linewidths=2.2)
@@ -145,7 +145,7 @@ def plot_congestion_map(
     ax.set_aspect("equal")
     ax.set_axis_off()
     note = "; outlined: incidents (speed share, window)" if incidents else ""
-    ax.set_title(f"{title}\ninterval from {t_begin_s / 60:.0f} min (grey: no traversal{note})", fontsize=9)
+    ax.set_title(f"{title}\ninterval from {t_begin_s / 60:.0f} min (grey: no traversal{note})", fontsize=8)
     fig.tight_layout()
     with atomic_path(out) as tmp:
         fig.savefig(tmp, dpi=120)
