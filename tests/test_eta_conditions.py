@@ -98,3 +98,14 @@ def test_eval_eta_scores_days_made_with_another_scale_file(tmp_path: Path, capsy
     # a folder that holds no days is a one-line error
     assert main(["eval-eta", "--model", str(tmp_path / "model"), "--days", str(tmp_path)]) == 2
     assert "expected a folder of days" in capsys.readouterr().err
+
+
+def test_training_days_may_not_be_test_or_validation_days(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    pytest.importorskip("torch", reason="the learn extra is not installed")
+    from ueta_sumo.cli import main
+
+    argv = ["train-eta", "--scale", str(DATA / "tiny.toml"), "--out", str(tmp_path / "m"), "--days", str(tmp_path)]
+    assert main([*argv, "--train-seeds", "1000-1009,5"]) == 2
+    err = capsys.readouterr().err
+    assert "--train-seeds" in err and "test days" in err and "[5]" in err
+    assert not (tmp_path / "tiny").exists()  # refused before any day was made

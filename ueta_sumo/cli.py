@@ -137,8 +137,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 def cmd_train_eta(args: argparse.Namespace) -> int:
     from ueta_sumo.eta.pipeline import train_eta
+    from ueta_sumo.pipeline import parse_seeds
 
-    train_eta(args.scale, args.out, args.days, quick=args.quick, jobs=args.jobs)
+    train_seeds = parse_seeds(args.train_seeds) if args.train_seeds else None
+    train_eta(args.scale, args.out, args.days, quick=args.quick, jobs=args.jobs, train_seeds=train_seeds)
     print((args.out / "eta_report.md").read_text())
     return 0
 
@@ -273,6 +275,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, required=True, help="model folder (checkpoint, metrics, report)")
     p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are made (default runs/days)")
     p.add_argument("--quick", action="store_true", help="a small, fast configuration (3 days, 2 members)")
+    p.add_argument("--train-seeds", help="training days instead of 1000-1009 (e.g. 1000-1009,1012-1031)")
     p.add_argument("--jobs", type=int, default=2, help="processes and threads (default 2)")
     p.set_defaults(func=cmd_train_eta)
 

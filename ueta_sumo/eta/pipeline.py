@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 
 from ueta_sumo.config import ScaleConfig, load_config
-from ueta_sumo.errors import ScenarioError
+from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.eta.dataset import Days, Snapshots, historical, load_days, snapshots
 from ueta_sumo.eta.metrics import pit_quantiles, reliability
 from ueta_sumo.eta.scoring import (
@@ -55,6 +55,14 @@ class Split:
         if quick:
             return cls((1000, 1001, 1002), (1003,), (0,))
         return cls(tuple(range(1000, 1010)), (1010, 1011), tuple(range(10)))
+
+    def with_train(self, seeds: Sequence[int]) -> Split:
+        """The split with other training days; they may be neither a validation nor a test day."""
+        clash = sorted(set(seeds) & {*self.val, *self.test})
+        if clash:
+            raise ConfigError("--train-seeds", "train_seeds", f"days other than the validation days {list(self.val)} "
+                              f"and the test days {list(self.test)}", clash)  # fmt: skip
+        return Split(tuple(sorted(set(seeds))), self.val, self.test)
 
 
 def _concat(parts: Sequence[Snapshots]) -> Snapshots:
@@ -95,8 +103,18 @@ def prepare_days(
     return network, load(split.train), load(split.val), load(split.test)
 
 
-def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: int = 2) -> pd.DataFrame:
-    """Train the ensemble of ``scale``, evaluate every model on the test days, write everything to ``out``."""
+def train_eta(
+    scale: str,
+    out: Path,
+    days_root: Path,
+    quick: bool = False,
+    jobs: int = 2,
+    train_seeds: Sequence[int] | None = None,
+) -> pd.DataFrame:
+    """Train the ensemble of ``scale``, evaluate every model on the test days, write everything to ``out``.
+
+    ``train_seeds`` replaces the default training days (1000–1009), e.g. to learn from more days.
+    """
     from ueta_sumo.eta import require_learn
 
     require_learn()
@@ -110,6 +128,8 @@ def train_eta(scale: str, out: Path, days_root: Path, quick: bool = False, jobs:
     torch.set_num_threads(max(1, jobs))
     config = load_config(scale)
     split = Split.default(quick)
+    if train_seeds is not None:
+        split = split.with_train(train_seeds)
     eta_config = EnsembleConfig(members=2, epochs=8, patience=3) if quick else EnsembleConfig()
     loaded = prepare_days(config, split, days_root, jobs)
     network, train, val, _ = loaded
