@@ -7,8 +7,10 @@ Both folders are ``ueta evaluate`` runs of the same experiment, scale and seeds,
 ``--eta-model`` and one without (and with the same planning history: ``--train-days 10``
 gives the historical-average planner the model's training days 1000–1009). Each
 (setting, method) pair of episodes on one day is a pair; the tests are those of the
-evaluation report (paired t-test and Wilcoxon on GNN − history), Holm-corrected over
-every row of the table for each metric, on all days and on the days with incidents.
+evaluation report (paired t-test and Wilcoxon on GNN − history), Holm-corrected for each
+metric over the rows of the table: the methods asked for (``--methods``, default Greedy and
+Pareto, the comparison the conditions issue names) in each setting, on all days and — when
+it is a different set — on the days with incidents.
 """
 
 from __future__ import annotations
@@ -38,13 +40,19 @@ def day_labels(days: Path, seeds: list[int]) -> dict[int, bool]:
     return out
 
 
-def compare(history: pd.DataFrame, learned: pd.DataFrame, incident_days: dict[int, bool]) -> pd.DataFrame:
+def compare(
+    history: pd.DataFrame, learned: pd.DataFrame, incident_days: dict[int, bool], methods: list[str]
+) -> pd.DataFrame:
     keys = ["setting", "scale", "method", "seed"]
     both = history.drop_duplicates(keys).merge(learned.drop_duplicates(keys), on=keys, suffixes=("_ha", "_gnn"))
+    both = both[both.method.isin(methods)]
     rows = []
     for (setting, scale, method), group in both.groupby(["setting", "scale", "method"], sort=False):
-        for subset, mask in (("all days", np.ones(len(group), dtype=bool)),
-                             ("incident days", group.seed.map(incident_days).to_numpy(dtype=bool))):  # fmt: skip
+        subsets = [("all days", np.ones(len(group), dtype=bool))]
+        with_incidents = group.seed.map(incident_days).to_numpy(dtype=bool)
+        if not with_incidents.all():  # the same days twice would only inflate the Holm family
+            subsets.append(("incident days", with_incidents))
+        for subset, mask in subsets:
             g = group[mask]
             for metric in METRICS:
                 d = (g[f"{metric}_gnn"] - g[f"{metric}_ha"]).dropna().to_numpy(dtype=float)
@@ -73,12 +81,16 @@ def main() -> None:
     parser.add_argument("--history", type=Path, required=True, help="evaluate folder planned on the history")
     parser.add_argument("--learned", type=Path, required=True, help="evaluate folder planned on the GNN")
     parser.add_argument("--days", type=Path, required=True, help="the folder of the evaluated days")
+    parser.add_argument("--methods", default="greedy,pareto", help="methods compared (one Holm family)")
     parser.add_argument("--out", type=Path, help="markdown file to write (default: print only)")
     args = parser.parse_args()
     history = pd.read_csv(args.history / "episodes.csv")
     learned = pd.read_csv(args.learned / "episodes.csv")
     seeds = sorted(set(history.seed) & set(learned.seed))
-    text = markdown(compare(history, learned, day_labels(args.days, seeds)))
+    labels = day_labels(args.days, seeds)
+    share = sum(labels.values())
+    text = f"Days with incidents: {share} of {len(labels)}.\n\n"
+    text += markdown(compare(history, learned, labels, args.methods.split(",")))
     print(text)
     if args.out is not None:
         args.out.write_text(text)
