@@ -11,7 +11,7 @@ from ueta_sumo.errors import ScenarioError, SimulationError
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.sumo.run import _run_libsumo, simulate_scenario
 from ueta_sumo.sumo.tools import binary
-from ueta_sumo.sumo.traces import EDGE_COLUMNS, TRAVERSAL_COLUMNS, edge_intervals
+from ueta_sumo.sumo.traces import EDGE_COLUMNS, TRAVERSAL_COLUMNS, edge_intervals, read_traversals
 
 pytestmark = pytest.mark.sumo
 
@@ -142,3 +142,25 @@ def test_a_folder_given_by_a_relative_path_simulates(fresh_scenario: Path, monke
     summary = simulate_scenario(Path(fresh_scenario.name))
     assert summary.traversals > 0
     assert not [p for p in fresh_scenario.iterdir() if p.name.startswith(".")]  # SUMO's work folder is gone
+
+
+def test_a_rerouted_vehicle_keeps_its_traversals(tmp_path: Path) -> None:
+    """SUMO writes a vehicle that rerouted as a routeDistribution: its last route, the one driven, has the times."""
+    xml = tmp_path / "vehroutes.xml"
+    xml.write_text("""<routes>
+    <vehicle id="plain" depart="0.00" arrival="40.00">
+        <route edges="a b c d" exitTimes="10.00 20.00 30.00 40.00"/>
+    </vehicle>
+    <vehicle id="rerouted" depart="7.00" arrival="141.00">
+        <routeDistribution>
+            <route replacedOnEdge="" reason="device.rerouting" replacedAtTime="7.00" probability="0" edges="a x y d"/>
+            <route edges="a b c d" exitTimes="32.00 60.00 88.00 141.00"/>
+        </routeDistribution>
+    </vehicle>
+</routes>
+""")
+    t = read_traversals(xml, {"a", "b", "c", "d", "x", "y"})
+    rerouted = t[t.vehicle_id == "rerouted"]
+    assert list(rerouted.edge_id) == ["b", "c"]  # interior edges of the route it drove, not the one it dropped
+    assert list(rerouted.t_enter_s) == [32.0, 60.0] and list(rerouted.t_exit_s) == [60.0, 88.0]
+    assert len(t[t.vehicle_id == "plain"]) == 2

@@ -1,7 +1,9 @@
 """Travel-time traces from SUMO's own outputs, in the Parquet layout of DESIGN.md.
 
 * Traversals come from ``vehroute-output`` with ``exit-times``: a vehicle enters
-  edge ``k`` when it leaves edge ``k-1``. Only *interior* edges of a route are kept
+  edge ``k`` when it leaves edge ``k-1``. A vehicle that rerouted (the rerouting device
+  of varied days) is written as a ``routeDistribution``; its last route, the one it
+  drove, from its first edge, carries the exit times. Only *interior* edges of a route are kept
   (entered from the upstream junction and left through the downstream one); the
   first edge starts mid-edge from standstill and the last ends before the
   junction, so neither is a traversal of the whole edge. A traversal's time
@@ -47,6 +49,9 @@ def read_traversals(vehroute_xml: Path, known_edges: set[str]) -> pd.DataFrame:
             if el.tag != "vehicle":
                 continue
             route = el.find("route")
+            if route is None:  # rerouted: a routeDistribution of the routes it had; the one driven has exit times
+                driven = [r for r in el.findall("routeDistribution/route") if r.get("exitTimes")]
+                route = driven[-1] if driven else None
             times = route.get("exitTimes") if route is not None else None
             if route is not None and times:
                 ids = route.get("edges", "").split()
