@@ -45,12 +45,16 @@ def compare(
 ) -> pd.DataFrame:
     keys = ["setting", "scale", "method", "seed"]
     both = history.drop_duplicates(keys).merge(learned.drop_duplicates(keys), on=keys, suffixes=("_ha", "_gnn"))
+    unknown = sorted(set(methods) - set(both.method))
+    if unknown:
+        raise SystemExit(f"--methods: expected methods of both runs ({', '.join(sorted(set(both.method)))}), "
+                         f"got {unknown}")  # fmt: skip
     both = both[both.method.isin(methods)]
     rows = []
     for (setting, scale, method), group in both.groupby(["setting", "scale", "method"], sort=False):
         subsets = [("all days", np.ones(len(group), dtype=bool))]
         with_incidents = group.seed.map(incident_days).to_numpy(dtype=bool)
-        if not with_incidents.all():  # the same days twice would only inflate the Holm family
+        if with_incidents.any() and not with_incidents.all():  # the same days twice would inflate the family
             subsets.append(("incident days", with_incidents))
         for subset, mask in subsets:
             g = group[mask]

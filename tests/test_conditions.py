@@ -107,6 +107,8 @@ def test_the_same_seed_draws_the_same_day_and_probabilities_do_not_reshuffle(
     no_rain = draw_conditions(varied(tiny_config, incidents_per_hour=30.0, rain_probability=0.0), grid3,
                               np.random.default_rng(11))  # fmt: skip
     assert no_rain.incidents == a.incidents and no_rain.demand_factor == a.demand_factor
+    more = draw_conditions(varied(tiny_config, incidents_per_hour=60.0), grid3, np.random.default_rng(11))
+    assert more.surges == a.surges and more.rain == a.rain  # more incidents, the same surges and weather
 
 
 def test_incidents_are_on_distinct_edges_inside_the_horizon(tiny_config: ScaleConfig, grid3: RoadNetwork) -> None:
@@ -242,9 +244,37 @@ def test_the_congestion_report_shows_each_days_conditions(tmp_path: Path) -> Non
     assert main(["simulate", "--scale", str(scale), "--seeds", "0-3", "--out", str(out), "--network", str(GRID3)]) == 0
     days = pd.read_csv(out / "days.csv")
     assert {"conditions", "demand_factor", "rain", "incidents", "surges"} <= set(days)
-    assert (days.incidents > 0).all()
-    for seed, label in zip(days.seed, days.conditions, strict=True):
-        assert label == read_conditions(out / f"day_{seed:03d}", load_network_of(out / f"day_{seed:03d}"), 300).label
+    assert (days.incidents > 0).any()  # the report has something to show
+    for seed, label, count in zip(days.seed, days.conditions, days.incidents, strict=True):
+        drawn = read_conditions(out / f"day_{seed:03d}", load_network_of(out / f"day_{seed:03d}"), 300)
+        assert label == drawn.label and count == len(drawn.incidents)
     report = (out / "congestion.md").read_text()
     assert "| conditions | days |" in report and "preset `varied`" in report
     assert (out / "plots" / "peak_map.png").stat().st_size > 1000
+
+
+@pytest.mark.sumo
+def test_bad_recorded_conditions_are_one_line_errors(
+    tmp_path: Path, tiny_config: ScaleConfig, grid3: RoadNetwork
+) -> None:
+    config = varied(tiny_config, incidents_per_hour=40.0, surges_per_day=2.0)
+    folder = make_scenario(config, GRID3, 3, tmp_path / "day")
+    manifest = folder / "scenario.toml"
+    good = tomllib.loads(manifest.read_text())
+    assert good["conditions"]["surges"], "the day needs a surge to break"
+    for edit, expected in (
+        (lambda c: c.update(rain="no"), r"field 'conditions.rain': expected true or false"),
+        (lambda c: c.update(demand_factor="x"), r"field 'conditions.demand_factor': expected a number > 0"),
+        (lambda c: c["surges"][0].update(t_start_s="soon"), r"field 'conditions.surges\[0\].t_start_s'"),
+    ):
+        doc = tomllib.loads(manifest.read_text())
+        edit(doc["conditions"])
+        manifest.write_text(tomli_w.dumps(doc))
+        with pytest.raises(ScenarioError, match=expected):
+            read_conditions(folder, grid3, config.horizon_s)
+        manifest.write_text(tomli_w.dumps(good))
+    table = pd.read_csv(folder / INCIDENTS)
+    twice = pd.concat([table.iloc[:1], table.iloc[:1]])  # one edge, two signs at once
+    twice.to_csv(folder / INCIDENTS, index=False)
+    with pytest.raises(ScenarioError, match="one incident at a time per edge"):
+        read_conditions(folder, grid3, config.horizon_s)

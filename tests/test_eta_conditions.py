@@ -109,3 +109,18 @@ def test_training_days_may_not_be_test_or_validation_days(tmp_path: Path, capsys
     err = capsys.readouterr().err
     assert "--train-seeds" in err and "test days" in err and "[5]" in err
     assert not (tmp_path / "tiny").exists()  # refused before any day was made
+
+
+def test_what_is_known_of_a_slot_is_cut_at_its_end() -> None:
+    """A traversal still on its edge when its slot ends counts with the time spent so far: no exit time
+    from after the decision leaks into the features."""
+    from ueta_sumo.eta.dataset import censored_means
+
+    trav = pd.DataFrame({"vehicle_id": ["a", "b", "c"], "edge_id": ["e0", "e0", "e1"],
+                         "t_enter_s": [10.0, 50.0, 70.0], "t_exit_s": [30.0, 90.0, 400.0]})  # fmt: skip
+    known = censored_means(trav, {"e0": 0, "e1": 1}, 60.0, (2, 3))
+    assert known[0, 0] == pytest.approx((20.0 + 10.0) / 2)  # b left at 90, after its slot ended at 60
+    assert known[1, 1] == pytest.approx(120.0 - 70.0)
+    assert np.isnan(known[0, 1]) and np.isnan(known[1, 0])
+    later = trav.assign(t_exit_s=[30.0, 500.0, 900.0])  # whatever happens after the slots end
+    np.testing.assert_array_equal(censored_means(later, {"e0": 0, "e1": 1}, 60.0, (2, 3)), known)

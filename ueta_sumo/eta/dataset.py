@@ -2,8 +2,10 @@
 
 What is known at decision time ``t`` (the start of slot ``k``): the static network,
 the historical average of the training days, and this day's traces of the slots
-that *ended* by ``t`` (``k-2``, ``k-1``; a traversal entered in slot ``k-1`` but still
-on its edge at ``t`` is counted as known — a few seconds of look-ahead, documented).
+that *ended* by ``t`` (``k-2``, ``k-1``, …). A traversal entered in a slot but still on
+its edge when the slot ends counts with the time it has spent so far (a lower bound,
+censored at the slot's end): in a jam a tenth of the traversals last beyond their slot,
+by up to six minutes, and their exit times are not known yet.
 The target is the traversal time of an edge entered in slot ``k + h`` (h = 0 … H
 slots ahead). Training uses per-cell moments (n, mean, var) of those traversals, so
 the Gaussian NLL is exactly that of the individual traversals; evaluation uses the
@@ -56,6 +58,12 @@ class Days:
     edges: tuple[pd.DataFrame, ...]  # the edges.parquet tables, for the historical average
     traversals: tuple[pd.DataFrame, ...]
     conditions: tuple[DayConditions, ...] = ()  # per day (empty: unknown, treated as calm)
+    known: FloatArray | None = None  # (D, E, S) mean censored at each slot's end (None: ``mean``)
+
+    @property
+    def observed(self) -> FloatArray:
+        """What was known of each cell when its slot ended: the censored mean (features use only this)."""
+        return self.mean if self.known is None else self.known
 
     @property
     def n_slots(self) -> int:
@@ -84,8 +92,29 @@ def load_days(folders: Sequence[Path], network: RoadNetwork) -> Days:
         mean[d, e, k] = table.mean_tt_s.to_numpy(dtype=float)
         var[d, e, k] = np.nan_to_num(table.std_tt_s.to_numpy(dtype=float)) ** 2
     mean[count == 0] = np.nan
+    known = np.full(shape, np.nan)
+    for d, trav in enumerate(travs):
+        known[d] = censored_means(trav, index, slot_s, shape[1:])
     names = tuple(f.name for f in folders)
-    return Days(names, count, mean, var, slot_s, tuple(edges), tuple(travs), tuple(conditions))
+    return Days(names, count, mean, var, slot_s, tuple(edges), tuple(travs), tuple(conditions), known)
+
+
+def censored_means(
+    traversals: pd.DataFrame, index: dict[str, int], slot_s: float, shape: tuple[int, int]
+) -> FloatArray:
+    """(E, S) mean traversal time by entry slot, each time cut at the end of its entry slot: what is
+    known when the slot ends (NaN where nothing entered)."""
+    s = (traversals.t_enter_s.to_numpy() // slot_s).astype(np.int64)
+    e = traversals.edge_id.map(index).to_numpy()
+    ok = s < shape[1]
+    s, e = s[ok], e[ok]
+    t_in = traversals.t_enter_s.to_numpy()[ok]
+    t_known = np.minimum(traversals.t_exit_s.to_numpy()[ok], (s + 1) * slot_s) - t_in
+    flat = e * shape[1] + s
+    total = np.bincount(flat, weights=t_known, minlength=shape[0] * shape[1])
+    n = np.bincount(flat, minlength=shape[0] * shape[1])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return (total / n).reshape(shape)
 
 
 def historical(days: Days, network: RoadNetwork) -> TravelTimes:
@@ -121,7 +150,7 @@ def neighbour_mean(network: RoadNetwork) -> sparse.csr_matrix:
 
 def observed_ratio(days: Days, d: int, slot: int, ha: TravelTimes) -> tuple[FloatArray, npt.NDArray[np.bool_]]:
     """(observed / historical mean, known) per edge in ``slot`` of day ``d``; 1 where unobserved."""
-    obs = days.mean[d, :, slot] / ha.mean_s[:, slot]
+    obs = days.observed[d, :, slot] / ha.mean_s[:, slot]
     known = ~np.isnan(obs)
     return np.where(known, obs, 1.0), known
 
@@ -141,7 +170,7 @@ def dynamic_features(
     for back in (1, 2):
         slot = k - back
         if slot >= 0:
-            obs = days.mean[d, :, slot]
+            obs = days.observed[d, :, slot]
             known = ~np.isnan(obs)
             recent.append((np.log(np.where(known, obs, ha.mean_s[:, slot]) / ff), known.astype(float)))
         else:

@@ -80,7 +80,9 @@ def training_snapshots(days: Days, network: RoadNetwork, horizons: Sequence[int]
         others = [e for k, e in enumerate(days.edges) if k != d] or list(days.edges)
         ha = travel_times_from_traces(others, network)
         one = replace(days, names=(days.names[d],), count=days.count[d : d + 1], mean=days.mean[d : d + 1],
-                      var=days.var[d : d + 1], edges=(days.edges[d],), traversals=(days.traversals[d],))  # fmt: skip
+                      var=days.var[d : d + 1], edges=(days.edges[d],), traversals=(days.traversals[d],),
+                      conditions=days.conditions[d : d + 1],
+                      known=None if days.known is None else days.known[d : d + 1])  # fmt: skip
         parts.append(snapshots(one, ha, network, horizons))
     return _concat(parts)
 

@@ -67,7 +67,7 @@ class GnnPlanner:
         mean, std = ha.mean_s.copy(), ha.std_s.copy()
         snaps = snapshots(self.day, ha, self.network, self.horizons, slots=[k])
         mu, sigma = self.ensemble.predict_raw(snaps)
-        seen = self.day.mean[0, :, k - 1] if k >= 1 else np.full(ha.free_flow_s.shape, np.nan)
+        seen = self.day.observed[0, :, k - 1] if k >= 1 else np.full(ha.free_flow_s.shape, np.nan)
         for row, (_, _, h) in enumerate(snaps.keys):
             target = k + h
             reference = np.fmax(ha.mean_s[:, target], seen)  # fmax: an unobserved edge keeps its history

@@ -134,9 +134,10 @@ def plot_congestion_map(
     lines.set_clim(1.0, max(3.0, float(np.nanpercentile(ratio, 95)) if (~unsampled).any() else 3.0))
     ax.add_collection(lines)
     index = network.edge_index()
+    interval = float((edges.t_end_s - edges.t_begin_s).max()) if len(edges) else 0.0
     for incident in incidents:
         e = index[incident.edge_id]
-        active = incident.t_start_s < t_begin_s + 1 and incident.t_end_s > t_begin_s
+        active = incident.t_start_s < t_begin_s + interval and incident.t_end_s > t_begin_s
         ax.plot(*segments[e].T, color="black" if active else "grey", lw=5.0, alpha=0.45, zorder=1)
         ax.annotate(f"{incident.severity:.0%} {incident.t_start_s / 60:.0f}–{incident.t_end_s / 60:.0f} min",
                     segments[e].mean(axis=0), fontsize=6, color="black" if active else "grey")  # fmt: skip

@@ -95,22 +95,25 @@ def _uniform(rng: np.random.Generator, bounds: tuple[float, float]) -> float:
 
 
 def draw_conditions(config: ScaleConfig, network: RoadNetwork, rng: np.random.Generator) -> DayConditions:
-    """One day's conditions. Every draw is made whatever the config, in a fixed order, so that
-    changing one probability does not reshuffle the rest of the day."""
+    """One day's conditions. Demand, rain, incidents and surges each draw from a stream of their own
+    (children of ``rng``), so that changing one setting, say the incident rate, does not reshuffle the
+    others."""
     c, horizon = config.conditions, config.horizon_s
-    z = float(rng.standard_normal())
+    demand_rng, rain_rng, incident_rng, surge_rng = rng.spawn(4)
+    z = float(demand_rng.standard_normal())
     demand = math.exp(c.demand_sigma * z - 0.5 * c.demand_sigma**2) if c.demand_sigma > 0 else 1.0
-    rain = bool(rng.random() < c.rain_probability)
-    speed, orders = _uniform(rng, c.rain_speed_factor), _uniform(rng, c.rain_order_factor)
-    n_incidents = min(int(rng.poisson(c.incidents_per_hour * horizon / 3600.0)), network.n_edges)
-    edges = rng.choice(network.n_edges, size=n_incidents, replace=False)
+    rain = bool(rain_rng.random() < c.rain_probability)
+    speed, orders = _uniform(rain_rng, c.rain_speed_factor), _uniform(rain_rng, c.rain_order_factor)
+    n_incidents = min(int(incident_rng.poisson(c.incidents_per_hour * horizon / 3600.0)), network.n_edges)
+    edges = incident_rng.choice(network.n_edges, size=n_incidents, replace=False)
     incidents = []
     for e in edges:
-        duration = _uniform(rng, c.incident_duration_s)
-        start = float(np.floor(rng.uniform(0.0, max(1.0, horizon - 0.5 * duration))))
-        incidents.append(Incident(network.edge_ids[int(e)], start, float(min(horizon, np.ceil(start + duration))),
-                                  "slowdown", round(_uniform(rng, c.incident_speed_fraction), 3)))  # fmt: skip
-    surges = [_draw_surge(config, network, rng) for _ in range(int(rng.poisson(c.surges_per_day)))]
+        duration = _uniform(incident_rng, c.incident_duration_s)
+        start = float(np.floor(incident_rng.uniform(0.0, max(1.0, horizon - 0.5 * duration))))
+        end = float(min(horizon, np.ceil(start + duration)))
+        severity = round(_uniform(incident_rng, c.incident_speed_fraction), 3)
+        incidents.append(Incident(network.edge_ids[int(e)], start, end, "slowdown", severity))
+    surges = [_draw_surge(config, network, surge_rng) for _ in range(int(surge_rng.poisson(c.surges_per_day)))]
     return DayConditions(
         demand_factor=round(demand, 4),
         rain=rain,
@@ -153,7 +156,8 @@ def incidents_frame(conditions: DayConditions) -> pd.DataFrame:
 
 
 def read_incidents(path: Path, network: RoadNetwork, horizon_s: float) -> tuple[Incident, ...]:
-    """``incidents.csv``, validated: known edges, a window inside the horizon, a known kind and a severity in (0, 1]."""
+    """``incidents.csv``, validated: known edges, a window that starts inside the horizon, a known kind,
+    a severity in (0, 1], and no two incidents on one edge at once (one speed sign would cut the other)."""
     try:
         table = pd.read_csv(path, dtype={"edge_id": str, "kind": str})
     except FileNotFoundError:
@@ -163,7 +167,7 @@ def read_incidents(path: Path, network: RoadNetwork, horizon_s: float) -> tuple[
     missing = [c for c in INCIDENT_COLUMNS if c not in table.columns]
     if missing:
         raise ScenarioError(f"{path}: field {missing[0]!r}: expected the columns {INCIDENT_COLUMNS}")
-    network.check_edges(list(table.edge_id), str(path), "edge_id")
+    network.check_edges(list(table.edge_id.fillna("")), str(path), "edge_id")
     for name in ("t_start_s", "t_end_s", "severity"):
         values = pd.to_numeric(table[name], errors="coerce")
         bad = ~np.isfinite(values.to_numpy(dtype=float))
@@ -183,8 +187,22 @@ def read_incidents(path: Path, network: RoadNetwork, horizon_s: float) -> tuple[
             row = int(np.flatnonzero(~ok.to_numpy())[0]) + 1
             raise ScenarioError(f"{path}: field {name!r}: expected {expected}, got {table[name].iloc[row - 1]!r} "
                                 f"in data row {row}")  # fmt: skip
+    ordered = table.sort_values(["edge_id", "t_start_s"])
+    overlap = (ordered.edge_id == ordered.edge_id.shift()) & (ordered.t_start_s < ordered.t_end_s.shift())
+    if overlap.any():
+        edge = ordered.edge_id[overlap].iloc[0]
+        raise ScenarioError(f"{path}: field 'edge_id': expected one incident at a time per edge, {edge!r} has two "
+                            "that overlap")  # fmt: skip
     rows = zip(table.edge_id, table.t_start_s, table.t_end_s, table.kind, table.severity, strict=True)
     return tuple(Incident(str(e), float(t0), float(t1), str(k), float(v)) for e, t0, t1, k, v in rows)
+
+
+def _positive_number(value: object, path: Path, name: str, zero: bool = False) -> float:
+    ok = isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+    if not ok or value < 0 or (value == 0 and not zero):  # type: ignore[operator]
+        expected = "a number >= 0" if zero else "a number > 0"
+        raise ScenarioError(f"{path}: field {name!r}: expected {expected}, got {value!r}")
+    return float(value)  # type: ignore[arg-type]
 
 
 def read_conditions(folder: Path, network: RoadNetwork, horizon_s: float) -> DayConditions:
@@ -199,12 +217,26 @@ def read_conditions(folder: Path, network: RoadNetwork, horizon_s: float) -> Day
         return DayConditions(incidents=incidents)
     if not isinstance(raw, dict):
         raise ScenarioError(f"{path}: field 'conditions': expected a [conditions] table")
-    try:
-        surges = tuple(Surge(**s) for s in raw.get("surges", []))
-        values = {k: raw[k] for k in ("demand_factor", "rain", "speed_factor", "headway_s", "order_factor") if k in raw}
-        conditions = DayConditions(**values, incidents=incidents, surges=surges)
-    except TypeError as exc:
-        raise ScenarioError(f"{path}: field 'conditions': {exc}") from None
+    values: dict[str, Any] = {}
+    for name in ("demand_factor", "speed_factor", "headway_s", "order_factor"):
+        if name in raw:
+            values[name] = _positive_number(raw[name], path, f"conditions.{name}")
+    if "rain" in raw:
+        if not isinstance(raw["rain"], bool):
+            raise ScenarioError(f"{path}: field 'conditions.rain': expected true or false, got {raw['rain']!r}")
+        values["rain"] = raw["rain"]
+    surges = []
+    listed = raw.get("surges", [])
+    for k, s in enumerate(listed if isinstance(listed, list) else [listed]):
+        where = f"conditions.surges[{k}]"
+        if not isinstance(s, dict) or set(s) != set(Surge.__dataclass_fields__):
+            raise ScenarioError(f"{path}: field {where!r}: expected a table with {sorted(Surge.__dataclass_fields__)}")
+        if not all(isinstance(s[e], str) for e in ("origin_edge", "destination_edge")):
+            raise ScenarioError(f"{path}: field '{where}.origin_edge'/'destination_edge': expected edge ids")
+        times = {n: _positive_number(s[n], path, f"{where}.{n}", zero=True)
+                 for n in ("t_start_s", "t_end_s", "vehicles_per_hour")}  # fmt: skip
+        surges.append(Surge(s["origin_edge"], s["destination_edge"], **times))
+    conditions = DayConditions(**values, incidents=incidents, surges=tuple(surges))
     if raw.get("incidents", len(incidents)) != len(incidents):
         raise ScenarioError(f"{path}: field 'conditions.incidents': expected the {len(incidents)} rows of "
                             f"{INCIDENTS}, got {raw['incidents']}")  # fmt: skip
