@@ -15,7 +15,7 @@ JOBS=${JOBS:-2}
 
 cat <<'PLAN'
 Expected wall time on a 2-core machine: about 4 h 30 min in all —
-  days (small, main, large; evaluated 0-9, planning 1000-1011)   ~75 min (main 88 s a varied day)
+  days (small, main, large; evaluated 0-9, planning 1000-1011)   ~75 min (main: 47 s a varied day)
   experiment groups A-E at every scale (660 episodes)             ~55 min
   group F (Pareto, reopt, OR-Tools) at small and main             ~20 min
   UETA training at main (clone Pareto, 200k PPO steps)            ~30 min
