@@ -318,7 +318,7 @@ def block(runs: Path, docs: Path) -> str:
         "groups A–E at small, main and large (`runs/eval_all`), group F (Pareto, reopt, OR-Tools) at small and main",
         "(`runs/eval_routing`), `ueta train-rl --scale main`, `ueta evaluate --rl-model runs/ueta_main` (every group",
         "at main, the final group at large), `ueta train-eta --scale main` and the benchmarks, then this block",
-        "(`scripts/readme_results.py`). Evaluated days 0–9, planning tables from days 1000–1007, UETA trained on",
+        "(`scripts/readme_results.py`). Evaluated days 0–9, planning tables from days 1000–1009, UETA trained on",
         "2000–2011, reopt's budget curve on 3000–3001; nothing is trained or tuned on 0–9.",
         "",
         "### Outcome return (the primary yardstick), mean over the 10 days",

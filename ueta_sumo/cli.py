@@ -254,8 +254,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--train-days",
         type=int,
-        default=8,
-        help="days behind the planning tables, seeds 1000… (default 8, the ETA model's)",
+        default=10,
+        help="days behind the planning tables, seeds 1000… (default 10, the ETA model's training days)",
     )
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     p.add_argument("--eta-model", type=Path, help="plan on this trained ETA model (a train-eta folder)")
@@ -305,8 +305,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--train-days",
         type=int,
-        default=8,
-        help="days behind the planning tables, seeds 1000… (default 8, the ETA model's)",
+        default=10,
+        help="days behind the planning tables, seeds 1000… (default 10, the ETA model's training days)",
     )
     p.add_argument("--out", type=Path, default=Path("runs/small"), help="output folder (default runs/small)")
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")

@@ -2,7 +2,7 @@
 
     python scripts/benchmarks/crn.py --scale main --days runs/days
 
-On day ``--day`` (default 0) of ``--days/<scale>``, planning on days 1000–1007:
+On day ``--day`` (default 0) of ``--days/<scale>``, planning on days 1000–1009:
 
 1. Greedy and Pareto with the same day key. Of Pareto's traversals in an (edge, bucket)
    cell that Greedy's riders also crossed, the share that saw the same draw as under
@@ -30,7 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import emit
 
 from ueta_sumo.env.dispatch_env import EnvConfig
-from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, play_episode
+from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE, play_episode
 from ueta_sumo.pipeline import day_folder
 from ueta_sumo.sim.simulator import Traversal
 from ueta_sumo.sim.world import load_world
@@ -61,7 +61,7 @@ def main() -> None:
     parser.add_argument("--scale", default="main")
     parser.add_argument("--days", type=Path, default=Path("runs/days"))
     parser.add_argument("--day", type=int, default=0)
-    parser.add_argument("--train-days", type=int, default=8)
+    parser.add_argument("--train-days", type=int, default=PLANNING_DAYS)
     parser.add_argument("--reps", type=int, default=10)
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()

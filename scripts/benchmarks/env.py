@@ -2,7 +2,7 @@
 
     python scripts/benchmarks/env.py --scale main --days runs/days [--rl-model runs/ueta_main]
 
-Uses day 0 of ``--days/<scale>`` as the world and days 1000–1007 as its planning
+Uses day 0 of ``--days/<scale>`` as the world and days 1000–1009 as its planning
 tables (made with SUMO if missing). One step is one decision: a policy act plus the
 environment's step (assignment, candidate refresh, and time advancing when due).
 The last line is JSON with ``steps_per_s`` and, per policy, decision latency (its
@@ -22,7 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import emit, scale_network
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
-from ueta_sumo.experiments.runner import TRAINING_SEED_BASE
+from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.pipeline import day_folder, make_days
 from ueta_sumo.policies.base import Policy, env_config_for
 from ueta_sumo.policies.heuristics import Greedy, Pareto, RandomPolicy, make_policy
@@ -58,7 +58,7 @@ def main() -> None:
 
     config, _ = scale_network(args.scale)
     folder = args.days / config.name
-    training = [TRAINING_SEED_BASE + k for k in range(8)]
+    training = [TRAINING_SEED_BASE + k for k in range(PLANNING_DAYS)]
     make_days(config, default_network_path(config.name), [0, *training], folder, show_progress=False)
     world = load_world(day_folder(folder, 0), [day_folder(folder, s) for s in training])
     result: dict[str, object] = {"scale": args.scale, "episodes": args.episodes}

@@ -4,7 +4,7 @@
 
 Plays Pareto and ``reopt`` at each budget on benchmark days (seeds 3000…, made with
 SUMO if missing: neither evaluated days 0–9 nor training days, so the curve cannot
-tune anything that is evaluated), planning on days 1000–1007, in this process, one
+tune anything that is evaluated), planning on days 1000–1009, in this process, one
 after the other. Per budget: the re-optimisation's wall time per epoch (p50, p99),
 the share of epochs the budget cut short, the planned cost it saved, the outcome return
 and on-time rate against Pareto on the same days, and the wall time per day; and the
@@ -25,7 +25,7 @@ from common import emit, scale_network
 
 from ueta_sumo.dispatch.reopt import ReoptConfig
 from ueta_sumo.env.dispatch_env import EnvConfig
-from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, play_episode
+from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE, play_episode
 from ueta_sumo.pipeline import day_folder, make_days, parse_seeds
 from ueta_sumo.sim.world import load_world
 from ueta_sumo.sumo.network import default_network_path
@@ -42,7 +42,7 @@ def main() -> None:
     args = parser.parse_args()
     config, _ = scale_network(args.scale)
     seeds = parse_seeds(args.seeds)
-    planning = [TRAINING_SEED_BASE + k for k in range(8)]
+    planning = [TRAINING_SEED_BASE + k for k in range(PLANNING_DAYS)]
     folder = args.days / config.name
     make_days(config, default_network_path(config.name), [*seeds, *planning], folder, show_progress=False)
     training = [day_folder(folder, s) for s in planning]

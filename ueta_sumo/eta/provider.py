@@ -14,7 +14,7 @@ once per slot and cached.
 σ is the ensemble's own (``predict_raw``), without the validation-fitted scale: the
 historical-average planner's σ is not recalibrated either, and dispatch-level ETA
 metrics must treat every model alike. Its history is the model's training days, the
-same days the historical-average planner uses by default (seeds 1000–1007).
+same days the historical-average planner uses by default (seeds 1000–1009).
 """
 
 from __future__ import annotations

@@ -16,7 +16,14 @@ from ueta_sumo.config import REPO_ROOT, load_config
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.errors import ScenarioError, UetaError
 from ueta_sumo.experiments.report import write_report
-from ueta_sumo.experiments.runner import TRAINING_SEED_BASE, EpisodeKey, LearnedModels, read_episodes, run_episodes
+from ueta_sumo.experiments.runner import (
+    PLANNING_DAYS,
+    TRAINING_SEED_BASE,
+    EpisodeKey,
+    LearnedModels,
+    read_episodes,
+    run_episodes,
+)
 from ueta_sumo.experiments.spec import Experiment, with_ueta
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.fingerprints import refuse_if_made_otherwise
@@ -105,7 +112,7 @@ def evaluate(
     seeds: Sequence[int],
     out: Path,
     days_root: Path,
-    train_days: int = 8,
+    train_days: int = PLANNING_DAYS,
     jobs: int = 2,
     base: EnvConfig | None = None,
     models: LearnedModels | None = None,

@@ -26,6 +26,7 @@ from ueta_sumo.sim.world import World, load_world
 from ueta_sumo.workers import run_parallel
 
 TRAINING_SEED_BASE = 1000  # training days are seeds 1000, 1001, ... — never an evaluated seed
+PLANNING_DAYS = 10  # the history behind the planning tables: days 1000–1009, the ETA model's training days
 
 
 @dataclass(frozen=True)

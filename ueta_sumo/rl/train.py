@@ -2,7 +2,7 @@
 
 ``ueta train-rl --scale S --out DIR [--quick]``:
 
-1. **Days.** Training days are seeds 2000… (never the planning days 1000–1007 behind
+1. **Days.** Training days are seeds 2000… (never the planning days 1000–1009 behind
    the planner's tables, never the evaluated days 0–9), validation days 2100….
 2. **Warm start.** Pareto (on the same *spread* candidates) plays every training day;
    the actor is cloned from its choices (cross-entropy) and the critic fitted to the
@@ -46,7 +46,7 @@ import torch
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES
-from ueta_sumo.experiments.runner import TRAINING_SEED_BASE
+from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.policies.heuristics import Pareto, Wait
 from ueta_sumo.policies.ueta import UetaPolicy
 from ueta_sumo.rl.model import ModelMeta, UetaModel, normalise_global, save_model
@@ -65,7 +65,7 @@ class RLConfig:
 
     train_days: int = 12
     val_days: int = 2
-    planning_days: int = 8
+    planning_days: int = PLANNING_DAYS
     timesteps: int = 200_000
     n_envs: int = 2
     top_k: int = 16

@@ -1,7 +1,7 @@
 """The training environment: a new day per episode, drawn from the training days.
 
 Each reset draws one of the training days (seeds 2000…, never the planning days
-1000–1007 behind the planner's tables, never the evaluated days 0–9) and runs a
+1000–1009 behind the planner's tables, never the evaluated days 0–9) and runs a
 :class:`~ueta_sumo.env.dispatch_env.DispatchEnv` on it with the evaluation's planner,
 noise and common random numbers. Worlds are loaded once per process and kept.
 
