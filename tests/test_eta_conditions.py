@@ -95,9 +95,13 @@ def test_eval_eta_scores_days_made_with_another_scale_file(tmp_path: Path, capsy
     assert "dry" not in set(metrics.regime)  # every stormy day rains
     assert set(metrics.model) >= {"free_flow", "historical_average", "gnn_ensemble"}
     assert "day_005, day_006" in (report / "eta_report.md").read_text()
-    # a folder that holds no days is a one-line error
+    # a folder that holds no days, or days of another length, is a one-line error
     assert main(["eval-eta", "--model", str(tmp_path / "model"), "--days", str(tmp_path)]) == 2
     assert "expected a folder of days" in capsys.readouterr().err
+    longer = dataclasses.replace(calm, horizon_s=420.0)
+    make_days(longer, default_network_path("tiny"), [7], tmp_path / "longer", jobs=1, show_progress=False)
+    assert main(["eval-eta", "--model", str(tmp_path / "model"), "--days", str(tmp_path / "longer")]) == 2
+    assert "expected days of 5 slots of 60 s" in capsys.readouterr().err
 
 
 def test_training_days_may_not_be_test_or_validation_days(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -89,8 +89,9 @@ def training_snapshots(days: Days, network: RoadNetwork, horizons: Sequence[int]
 
 def prepare_days(
     config: ScaleConfig, split: Split, days_root: Path, jobs: int, folder: Path | None = None
-) -> tuple[RoadNetwork, Days, Days, Days]:
-    """Make (if needed) and load the split's days, in ``folder`` (default ``days_root/<scale>``)."""
+) -> tuple[RoadNetwork, Days, Days, Days | None]:
+    """Make (if needed) and load the split's days, in ``folder`` (default ``days_root/<scale>``); no test
+    days (None) when the split has none."""
     network_path = default_network_path(config.name)
     if not network_path.exists():
         build_network(config.network, network_path, only_if_missing=True)
@@ -102,7 +103,7 @@ def prepare_days(
     def load(seeds: Sequence[int]) -> Days:
         return load_days([day_folder(folder, s) for s in seeds], network)
 
-    return network, load(split.train), load(split.val), load(split.test)
+    return network, load(split.train), load(split.val), load(split.test) if split.test else None
 
 
 def train_eta(
@@ -173,7 +174,7 @@ def evaluate_eta(
     scale: str | None,
     days_root: Path,
     jobs: int = 2,
-    loaded: tuple[RoadNetwork, Days, Days, Days] | None = None,
+    loaded: tuple[RoadNetwork, Days, Days, Days | None] | None = None,
     test_days: Path | None = None,
     out: Path | None = None,
 ) -> pd.DataFrame:
@@ -207,12 +208,19 @@ def evaluate_eta(
         )
     split = Split(*(tuple(meta["split"][k]) for k in ("train", "val", "test")))
     own = Path(str(meta["days_folder"])) if meta.get("days_folder") else days_root / config.name
-    if loaded is None:
-        network, train, val, test = prepare_days(config, split, own.parent, jobs, folder=own)
+    if loaded is None:  # the model's own test days only when they are the ones scored
+        needed = replace(split, test=()) if test_days is not None else split
+        network, train, val, test = prepare_days(config, needed, own.parent, jobs, folder=own)
     else:
         network, train, val, test = loaded
     if test_days is not None:
         test = load_day_folder(test_days, network)
+        if (test.slot_s, test.n_slots) != (train.slot_s, train.n_slots):
+            raise ScenarioError(
+                f"{test_days}: --days: expected days of {train.n_slots} slots of {train.slot_s:g} s like the model's "
+                f"training days, got {test.n_slots} of {test.slot_s:g} s (another horizon or traces.interval_s)"
+            )
+    assert test is not None  # the split always has test days
     out = out or model_dir
     ha = historical(train, network)
     ensemble = Ensemble.load(model_dir, line_graph(network), len(STATIC_FEATURES) + len(DYNAMIC_FEATURES))
