@@ -47,6 +47,8 @@ step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011
 "$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else
   "$UETA" train-eta --scale main --out runs/eta_main --jobs "$JOBS" | tail -n 3; fi
+"$UETA" simulate --scale configs/variants/main_calm.toml --seeds 0-2 --out runs/days_main_calm --jobs "$JOBS" | tail -n 1
+"$UETA" eval-eta --model runs/eta_main --days runs/days_main_calm | sed -n 5,16p   # conditions it never saw
 step "dispatch on varied days: planning on the history against planning on the GNN, and a β sweep"
 "$UETA" evaluate --experiment final --scales main --out runs/cond_ha --train-days 10 --jobs "$JOBS" | tail -n 1
 "$UETA" evaluate --experiment final --scales main --out runs/cond_gnn --train-days 10 --eta-model runs/eta_main \
