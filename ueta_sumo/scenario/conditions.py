@@ -33,9 +33,12 @@ import pandas as pd
 from ueta_sumo.config import ScaleConfig
 from ueta_sumo.errors import ScenarioError
 from ueta_sumo.roadnet import RoadNetwork
+from ueta_sumo.scenario.tables import Column, check_rows, read_table
 
 INCIDENTS = "incidents.csv"
-INCIDENT_COLUMNS = ["edge_id", "t_start_s", "t_end_s", "kind", "severity"]
+INCIDENT_TABLE = (Column("edge_id", "str"), Column("t_start_s", "float"), Column("t_end_s", "float"),
+                  Column("kind", "str"), Column("severity", "float"))  # fmt: skip
+INCIDENT_COLUMNS = [c.name for c in INCIDENT_TABLE]
 INCIDENT_KINDS = ("slowdown",)
 
 
@@ -158,35 +161,16 @@ def incidents_frame(conditions: DayConditions) -> pd.DataFrame:
 def read_incidents(path: Path, network: RoadNetwork, horizon_s: float) -> tuple[Incident, ...]:
     """``incidents.csv``, validated: known edges, a window that starts inside the horizon, a known kind,
     a severity in (0, 1], and no two incidents on one edge at once (one speed sign would cut the other)."""
-    try:
-        table = pd.read_csv(path, dtype={"edge_id": str, "kind": str})
-    except FileNotFoundError:
+    if not path.is_file():
         return ()  # a day made before conditions existed: calm
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise ScenarioError(f"{path}: not a readable CSV: {exc}") from None
-    missing = [c for c in INCIDENT_COLUMNS if c not in table.columns]
-    if missing:
-        raise ScenarioError(f"{path}: field {missing[0]!r}: expected the columns {INCIDENT_COLUMNS}")
-    network.check_edges(list(table.edge_id.fillna("")), str(path), "edge_id")
-    for name in ("t_start_s", "t_end_s", "severity"):
-        values = pd.to_numeric(table[name], errors="coerce")
-        bad = ~np.isfinite(values.to_numpy(dtype=float))
-        if bad.any():
-            row = int(np.flatnonzero(bad)[0]) + 1
-            raise ScenarioError(f"{path}: field {name!r}: expected a number, got {table[name].iloc[row - 1]!r} "
-                                f"in data row {row}")  # fmt: skip
-        table[name] = values
-    checks = (
-        ("t_start_s", (table.t_start_s >= 0) & (table.t_start_s < horizon_s), f"a time in [0, {horizon_s:g}) s"),
-        ("t_end_s", table.t_end_s > table.t_start_s, "a time after t_start_s"),
-        ("kind", table.kind.isin(INCIDENT_KINDS), f"one of {', '.join(INCIDENT_KINDS)}"),
-        ("severity", (table.severity > 0) & (table.severity <= 1), "a share of the speed limit in (0, 1]"),
-    )
-    for name, ok, expected in checks:
-        if not ok.all():
-            row = int(np.flatnonzero(~ok.to_numpy())[0]) + 1
-            raise ScenarioError(f"{path}: field {name!r}: expected {expected}, got {table[name].iloc[row - 1]!r} "
-                                f"in data row {row}")  # fmt: skip
+    table = read_table(path, INCIDENT_TABLE)
+    network.check_edges(tuple(table.edge_id), str(path), "edge_id")
+    in_horizon = (table.t_start_s >= 0) & (table.t_start_s < horizon_s)
+    check_rows(in_horizon, path, "t_start_s", f"a time in [0, {horizon_s:g}) s", table)
+    check_rows(table.t_end_s > table.t_start_s, path, "t_end_s", "a time after t_start_s", table)
+    check_rows(table.kind.isin(INCIDENT_KINDS), path, "kind", f"one of {', '.join(INCIDENT_KINDS)}", table)
+    share = (table.severity > 0) & (table.severity <= 1)
+    check_rows(share, path, "severity", "a share of the speed limit in (0, 1]", table)
     ordered = table.sort_values(["edge_id", "t_start_s"])
     overlap = (ordered.edge_id == ordered.edge_id.shift()) & (ordered.t_start_s < ordered.t_end_s.shift())
     if overlap.any():

@@ -68,39 +68,40 @@ def read_table(path: Path, columns: tuple[Column, ...]) -> pd.DataFrame:
         )
     for col in columns:
         text = frame[col.name].str.strip()
-        _check(text != "", path, col.name, "a value (no empty cells)", frame)
+        check_rows(text != "", path, col.name, "a value (no empty cells)", frame)
         if col.kind == "str":
             frame[col.name] = text
             continue
         numbers = pd.to_numeric(text, errors="coerce")
-        _check(np.isfinite(numbers.to_numpy(dtype=float)), path, col.name, f"a finite {col.kind}", frame)
+        check_rows(np.isfinite(numbers.to_numpy(dtype=float)), path, col.name, f"a finite {col.kind}", frame)
         if col.kind == "int":
-            _check(numbers == np.round(numbers), path, col.name, "an integer", frame)
+            check_rows(numbers == np.round(numbers), path, col.name, "an integer", frame)
             frame[col.name] = numbers.astype(np.int64)
         else:
             frame[col.name] = numbers.astype(np.float64)
     return frame
 
 
-def _check(ok: object, path: Path, column: str, expected: str, frame: pd.DataFrame) -> None:
+def check_rows(ok: object, path: Path, column: str, expected: str, frame: pd.DataFrame) -> None:
+    """Raise the one-line error naming the file, the column and the first row where ``ok`` is false."""
     good = pd.Series(np.asarray(ok, dtype=bool), index=frame.index)
     if not good.all():
         _fail(path, column, expected, frame, ~good)
 
 
 def _unique(frame: pd.DataFrame, column: str, path: Path) -> None:
-    _check(~frame[column].duplicated(), path, column, "unique ids", frame)
+    check_rows(~frame[column].duplicated(), path, column, "unique ids", frame)
 
 
 def read_orders(path: Path, network: RoadNetwork | None = None) -> pd.DataFrame:
     """Read and validate ``orders.csv``; with a network, edges must exist in it."""
     frame = read_table(path, ORDER_COLUMNS)
     _unique(frame, "order_id", path)
-    _check(frame.t_placed_s >= 0, path, "t_placed_s", "a time >= 0 s", frame)
-    _check(frame.t_ready_s >= frame.t_placed_s, path, "t_ready_s", "a time >= t_placed_s", frame)
-    _check(frame.deadline_s > frame.t_ready_s, path, "deadline_s", "a time after t_ready_s", frame)
-    _check(frame.load >= 1, path, "load", "an integer >= 1", frame)
-    _check(frame.pickup_edge != frame.dropoff_edge, path, "dropoff_edge", "an edge other than pickup_edge", frame)
+    check_rows(frame.t_placed_s >= 0, path, "t_placed_s", "a time >= 0 s", frame)
+    check_rows(frame.t_ready_s >= frame.t_placed_s, path, "t_ready_s", "a time >= t_placed_s", frame)
+    check_rows(frame.deadline_s > frame.t_ready_s, path, "deadline_s", "a time after t_ready_s", frame)
+    check_rows(frame.load >= 1, path, "load", "an integer >= 1", frame)
+    check_rows(frame.pickup_edge != frame.dropoff_edge, path, "dropoff_edge", "an edge other than pickup_edge", frame)
     if network is not None:
         network.check_edges(tuple(frame.pickup_edge), str(path), "pickup_edge")
         network.check_edges(tuple(frame.dropoff_edge), str(path), "dropoff_edge")
@@ -111,9 +112,9 @@ def read_riders(path: Path, network: RoadNetwork | None = None) -> pd.DataFrame:
     """Read and validate ``riders.csv``; with a network, start edges must exist in it."""
     frame = read_table(path, RIDER_COLUMNS)
     _unique(frame, "rider_id", path)
-    _check(frame.capacity >= 1, path, "capacity", "an integer >= 1", frame)
-    _check(frame.shift_start_s >= 0, path, "shift_start_s", "a time >= 0 s", frame)
-    _check(frame.shift_end_s > frame.shift_start_s, path, "shift_end_s", "a time after shift_start_s", frame)
+    check_rows(frame.capacity >= 1, path, "capacity", "an integer >= 1", frame)
+    check_rows(frame.shift_start_s >= 0, path, "shift_start_s", "a time >= 0 s", frame)
+    check_rows(frame.shift_end_s > frame.shift_start_s, path, "shift_end_s", "a time after shift_start_s", frame)
     if network is not None:
         network.check_edges(tuple(frame.start_edge), str(path), "start_edge")
     return frame
@@ -138,10 +139,10 @@ def read_day_tables(
     if riders.empty:
         raise ScenarioError(f"{riders_path}: expected at least one rider, got an empty table")
     before_horizon = f"a time before the horizon ({horizon_s:g} s)"
-    _check(orders.t_placed_s < horizon_s, orders_path, "t_placed_s", before_horizon, orders)
-    _check(riders.shift_start_s < horizon_s, riders_path, "shift_start_s", before_horizon, riders)
+    check_rows(orders.t_placed_s < horizon_s, orders_path, "t_placed_s", before_horizon, orders)
+    check_rows(riders.shift_start_s < horizon_s, riders_path, "shift_start_s", before_horizon, riders)
     biggest = int(riders.capacity.max())
-    _check(
+    check_rows(
         orders.load <= biggest,
         orders_path,
         "load",
