@@ -32,12 +32,10 @@ METRICS = ("outcome_return", "on_time_rate", "mean_click_to_door_s", "promise_ke
 
 def day_labels(days: Path, seeds: list[int]) -> dict[int, bool]:
     """Seed → whether the day had at least one incident."""
-    out = {}
-    for seed in seeds:
-        scenario = load_scenario(day_folder(days, seed))
-        network = load_network(scenario.network_path)
-        out[seed] = bool(read_conditions(scenario.folder, network, scenario.config.horizon_s).incidents)
-    return out
+    scenarios = [load_scenario(day_folder(days, seed)) for seed in seeds]
+    network = load_network(scenarios[0].network_path) if scenarios else None  # one scale: one network
+    return {seed: bool(read_conditions(sc.folder, network, sc.config.horizon_s).incidents)
+            for seed, sc in zip(seeds, scenarios, strict=True) if network is not None}  # fmt: skip
 
 
 def compare(

@@ -139,8 +139,11 @@ def trips(days: Days, network: RoadNetwork, min_edges: int = 3) -> pd.DataFrame:
     return pd.concat(parts, ignore_index=True)
 
 
-def trip_predictions(days: Days, preds: Predictions, network: RoadNetwork, model: str, h: int) -> pd.DataFrame:
-    """Per trip: realised time, Σμ, Σσ², Σσ and the start slot, predicted ``h`` slots before it starts."""
+def trip_predictions(
+    days: Days, preds: Predictions, network: RoadNetwork, model: str, h: int, zone: np.ndarray | None = None
+) -> pd.DataFrame:
+    """Per trip: realised time, Σμ, Σσ², Σσ and the start slot, predicted ``h`` slots before it starts;
+    ``zone`` is :func:`incident_zone` of the days (computed here when not given)."""
     t = trips(days, network)
     start = t.groupby("trip").s.transform("min")
     k = start - h
@@ -151,9 +154,9 @@ def trip_predictions(days: Days, preds: Predictions, network: RoadNetwork, model
     mu = preds.mu[model][d, hi.to_numpy(), s, e]
     sig = preds.sigma[model][d, hi.to_numpy(), s, e]
     slot = np.minimum(t.s.to_numpy(), days.n_slots - 1)
+    zone = incident_zone(days, network) if zone is None else zone
     frame = pd.DataFrame({"trip": t.trip.to_numpy(), "y": t.y.to_numpy(), "mu": mu, "s2": sig**2, "s1": sig,
-                          "start": start[ok].to_numpy(), "d": d,
-                          "incident": incident_zone(days, network)[d, e, slot]})  # fmt: skip
+                          "start": start[ok].to_numpy(), "d": d, "incident": zone[d, e, slot]})  # fmt: skip
     return frame.groupby("trip").agg(
         y=("y", "sum"), mu=("mu", "sum"), s2=("s2", "sum"), s1=("s1", "sum"), start=("start", "first"),
         d=("d", "first"), incident=("incident", "max"),
@@ -176,11 +179,12 @@ def trip_rows(
     days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig, rho: dict[str, float]
 ) -> list[dict[str, object]]:
     out = []
+    zone, rain_of_day = incident_zone(days, network), _rain(days)  # once, not per model and horizon
     for h in EVAL_HORIZONS:
         for model in preds.mu:
-            g = trip_predictions(days, preds, network, model, h)
+            g = trip_predictions(days, preds, network, model, h, zone)
             peak = _regime(g.start.to_numpy(), days.slot_s, config)
-            rain = _rain(days)[g.d.to_numpy()]
+            rain = rain_of_day[g.d.to_numpy()]
             for label, r in ((model, rho.get(model, 0.0)), (f"{model} (independent σ)", 0.0)):
                 if label != model and rho.get(model, 0.0) == 0.0:
                     continue
