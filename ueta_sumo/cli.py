@@ -120,14 +120,22 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if eta_model is not None and len(scales) != 1:
         raise UetaError("ueta evaluate: --eta-model is trained for one scale; give exactly one in --scales")
     scenarios = tuple(args.scenario or ())
-    base = None
+    from dataclasses import replace
+
+    from ueta_sumo.env.dispatch_env import EnvConfig
+
+    base = EnvConfig()
     if args.beta is not None:  # the planner's risk weight in c = μ + βσ; the yardsticks do not change
-        from dataclasses import replace
-
-        from ueta_sumo.env.dispatch_env import EnvConfig
-
-        base = EnvConfig()
         base = replace(base, kernel=replace(base.kernel, beta=args.beta))
+    if args.gui and args.world != "sumo":
+        raise UetaError("ueta evaluate: --gui watches the live world; add --world sumo")
+    if args.world == "sumo":
+        from ueta_sumo.experiments.spec import for_live_world
+
+        experiments = for_live_world(experiments)
+        base = replace(base, world="sumo", gui=args.gui)
+        if args.gui:
+            args.jobs = 1  # one sumo-gui window at a time
     evaluate(experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, base=base, models=models,
              scenarios=scenarios)  # fmt: skip
     print((args.out / "tables.md").read_text())
@@ -261,6 +269,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--eta-model", type=Path, help="plan on this trained ETA model (a train-eta folder)")
     p.add_argument("--beta", type=float, help="risk weight β of the planned cost μ + βσ (default 0.5)")
     p.add_argument("--rl-model", type=Path, help="add the UETA method with this model (a train-rl folder)")
+    p.add_argument(
+        "--world",
+        choices=("replay", "sumo"),
+        default="replay",
+        help="replay: riders on the day's SUMO traces (default); sumo: riders drive live in SUMO, next to "
+        "SUMO's own taxi dispatchers",
+    )
+    p.add_argument("--gui", action="store_true", help="with --world sumo: watch the day in sumo-gui (a display)")
     p.add_argument(
         "--scenario",
         type=Path,

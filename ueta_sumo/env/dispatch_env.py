@@ -51,10 +51,12 @@ from ueta_sumo.env.observation import (
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.sim.kpis import OPEN
+from ueta_sumo.sim.live import WORLDS, make_simulator
 from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.realised import RealisedTimes, noise_delta
 from ueta_sumo.sim.simulator import AdvanceEvents, DispatchSimulator, SimParams
 from ueta_sumo.sim.world import World, load_world
+from ueta_sumo.sumo.live import REVEALS
 
 Obs = dict[str, npt.NDArray[np.float32]]
 REWARD_MODES = ("algorithm1", "outcome")
@@ -77,6 +79,9 @@ class EnvConfig:
     reopt: ReoptConfig | None = None  # re-optimise the plans at every epoch (the ``reopt`` method)
     ortools: OrtoolsConfig | None = None  # plan every epoch with OR-Tools (the ``ortools`` method)
     noise: str = "none"
+    world: str = "replay"  # where riders drive: "replay" (drawn from the day's traces) or "sumo" (live in SUMO)
+    reveal: str = "placed"  # when an order becomes known: at placement, or ("ready", live world) at its ready time
+    gui: bool = False  # the live world in sumo-gui (needs a display)
     horizon_s: float = 0.0  # 0: the world's horizon; less: a shorter episode (runtime setting)
     observe: bool = True  # False: step() returns zeros (a caller that reads Decision.observation when it needs it)
     debug: bool = False  # check the order-state invariant after every step
@@ -98,6 +103,13 @@ class EnvConfig:
             raise ConfigError("<env>", "candidate_rule", f"one of {', '.join(CANDIDATE_RULES)}", self.candidate_rule)
         if self.riders_per_order < 1:
             raise ConfigError("<env>", "riders_per_order", "an integer >= 1", self.riders_per_order)
+        if self.world not in WORLDS:
+            raise ConfigError("--world", "world", f"one of {', '.join(WORLDS)}", self.world)
+        if self.reveal not in REVEALS or (self.world == "replay" and self.reveal != "placed"):
+            raise ConfigError("<env>", "reveal", "'placed', or 'ready' in the live world (--world sumo)", self.reveal)
+        if self.world == "sumo" and self.noise != "none":
+            raise ConfigError("--world", "noise", "no noise in the live world (SUMO makes the travel times)",
+                              self.noise)  # fmt: skip
         if self.reward_mode not in REWARD_MODES:
             raise ConfigError("<env>", "reward_mode", f"one of {', '.join(REWARD_MODES)}", self.reward_mode)
 
@@ -176,9 +188,12 @@ class DispatchEnv(gym.Env[Obs, int]):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Obs, dict[str, Any]]:
         super().reset(seed=seed)
+        self.close()  # a live episode before this one ends its SUMO run
         realised = RealisedTimes(self._world.truth, noise_delta(self.config.noise))
         episode_key = int(self.np_random.integers(0, 2**63 - 1))
-        self.sim = DispatchSimulator(self._world, realised, self.config.sim, episode_key)
+        self.sim = make_simulator(self._world, realised, self.config.sim, episode_key, kind=self.config.world,
+                                  reveal=self.config.reveal, dispatch_period_s=self.config.dispatch_period_s,
+                                  gui=self.config.gui)  # fmt: skip
         self._cache = CandidateCache(self._world.planning, self._kernel)
         self._rejected = 0
         self._outcome = 0.0
@@ -223,6 +238,12 @@ class DispatchEnv(gym.Env[Obs, int]):
         info = {**self._info(), "reward_algorithm1": reward, "reward_outcome": outcome}
         returned = outcome if self.config.reward_mode == "outcome" else reward
         return self._obs() if self.config.observe else self._blank, returned, done, False, info
+
+    def close(self) -> None:
+        """End the episode's SUMO run, if it has one (the live world)."""
+        close = getattr(self.sim, "close", None)
+        if close is not None:
+            close()
 
     def action_masks(self) -> npt.NDArray[np.bool_]:
         """Valid actions: the first ``n`` candidate slots and ``wait`` (always); sb3-contrib's contract."""

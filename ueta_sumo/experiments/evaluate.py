@@ -71,8 +71,13 @@ def run_fingerprint(
     base: EnvConfig, training_seeds: Sequence[int], eta_model: Path | None, days_root: Path
 ) -> dict[str, object]:
     """What an episode's result depends on besides its key: resumed episodes must share it."""
+    env = json.loads(json.dumps(asdict(base), default=str))
+    env.pop("gui")  # watching a day does not change it
+    if env["world"] == "replay":  # the fields of the live world, left off: replay results made before it resume
+        env.pop("world")
+        env.pop("reveal")
     return {
-        "env_config": json.loads(json.dumps(asdict(base), default=str)),
+        "env_config": env,
         "training_seeds": list(training_seeds),
         "days_root": str(days_root.resolve()),
         "planner": "historical average" if eta_model is None else str(eta_model.resolve()),

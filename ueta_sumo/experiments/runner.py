@@ -12,21 +12,27 @@ import json
 import math
 import time
 from collections.abc import Sequence
+from typing import Any
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
-from ueta_sumo.errors import ScenarioError
+from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.experiments.spec import Setting
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.policies.base import env_config_for
 from ueta_sumo.policies.heuristics import make_policy
 from ueta_sumo.sim.kpis import episode_kpis
+from ueta_sumo.sim.live import LiveSimulator
+from ueta_sumo.sim.realised import RealisedTimes
 from ueta_sumo.sim.world import World, load_world
 from ueta_sumo.workers import run_parallel
 
 TRAINING_SEED_BASE = 1000  # training days are seeds 1000, 1001, ... — never an evaluated seed
 PLANNING_DAYS = 10  # the history behind the planning tables: days 1000–1009, the ETA model's training days
+# SUMO's own dispatchers (live world only), by method name
+SUMO_METHODS = {f"sumo-{name}": name for name in ("greedy", "greedyClosest", "greedyShared", "routeExtension")}
+READY_SUFFIX = "@ready"  # e.g. "pareto@ready": the policy told of each order at its ready time, as SUMO's are
 
 
 @dataclass(frozen=True)
@@ -62,17 +68,31 @@ def run_episode(
 
 def play_episode(
     world: World, config: EnvConfig, method: str, seed: int, rl_model: Path | None = None
-) -> tuple[DispatchEnv, dict[str, float]]:
-    """:func:`run_episode`, also returning the finished environment (its simulator's records and traversals).
+) -> tuple[DispatchEnv | None, dict[str, float]]:
+    """:func:`run_episode`, also returning the finished environment (its simulator's records and traversals;
+    None for SUMO's own dispatchers, which run without one).
 
     ``seed`` keys the day's common random numbers, so every method evaluated with it
     shares its draws. A policy with its own candidate generation (the Ablation's kernel
     β, UETA's candidate rule) gets an environment that uses it; the yardsticks do not change.
     """
+    if method in SUMO_METHODS:
+        return None, play_sumo_dispatcher(world, config, SUMO_METHODS[method], seed)
+    if method.endswith(READY_SUFFIX):  # the policy in the live world, told of each order at its ready time
+        if config.world != "sumo":
+            raise ConfigError("--methods", "method", f"{method!r} only in the live world (--world sumo)", method)
+        method, config = method.removesuffix(READY_SUFFIX), replace(config, reveal="ready")
     policy = make_policy(method, seed, rl_model)
     # policies read what they need from the Decision; no observation is encoded they would not use
     config = replace(env_config_for(policy, config), observe=False)
     env = DispatchEnv(world, config)
+    try:
+        return env, _play(env, policy, config, seed)
+    finally:
+        env.close()  # a live episode ends its SUMO run (libsumo allows one per process)
+
+
+def _play(env: DispatchEnv, policy: Any, config: EnvConfig, seed: int) -> dict[str, float]:
     env.reset(seed=seed)
     algorithm1, outcome, steps = 0.0, 0.0, 0
     decision_ms: list[float] = []
@@ -96,7 +116,30 @@ def play_episode(
     fallbacks = float(getattr(policy, "fallbacks", 0))
     cut = [e.timed_out for e in env.reopt_stats]
     extra = {"reopt_cut_share": float(sum(cut)) / len(cut)} if cut else {}  # epochs the budget cut short
-    return env, {"reward": algorithm1, "steps": float(steps), "fallbacks": fallbacks, **kpis, **extra}
+    return {"reward": algorithm1, "steps": float(steps), "fallbacks": fallbacks, **kpis, **extra}
+
+
+def play_sumo_dispatcher(world: World, config: EnvConfig, algorithm: str, seed: int) -> dict[str, float]:
+    """One live episode dispatched by SUMO's own ``algorithm``, scored by the same KPI code.
+
+    Nobody plans here: SUMO assigns and routes, and every order is known to it from its
+    ready time (see :mod:`ueta_sumo.sumo.live`). There is no Algorithm 1 reward (it is a
+    function of planned insertions) and no quote or leg forecast.
+    """
+    if config.world != "sumo":
+        raise ConfigError("--methods", "method", f"SUMO's {algorithm!r} only in the live world (--world sumo)",
+                          algorithm)  # fmt: skip
+    realised = RealisedTimes(world.truth, 0.0)  # unused: SUMO makes every travel time
+    sim = LiveSimulator(world, realised, config.sim, seed, dispatcher=algorithm,
+                        dispatch_period_s=config.dispatch_period_s, gui=config.gui)  # fmt: skip
+    try:
+        period = config.dispatch_period_s
+        while not sim.done():
+            sim.advance(min(sim.now + period, sim.end_s))
+    finally:
+        sim.close()
+    kpis = episode_kpis(sim, (), (), config.outcome)
+    return {"reward": math.nan, "steps": 0.0, "fallbacks": 0.0, **kpis}
 
 
 def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig:

@@ -76,6 +76,37 @@ def with_ueta(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:
     return tuple(out)
 
 
+SUMO_DISPATCHERS = ("sumo-greedy", "sumo-greedyClosest", "sumo-greedyShared", "sumo-routeExtension")
+LIVE_GROUPS = ("final", "runtime", "ablation", "random")
+
+
+def for_live_world(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:
+    """The groups as run in the live world (riders in SUMO).
+
+    Methods that move an assigned order to another rider (``reopt``, ``ortools``) are left
+    out: SUMO's taxi dispatch cannot take a reservation back from a taxi. The final group
+    gains SUMO's four dispatchers and ``pareto@ready`` (Pareto told of each order at its
+    ready time, as SUMO's dispatchers are), each tested against Pareto, and Pareto@ready
+    against SUMO's. The noise group is refused: SUMO makes the travel times.
+    """
+    from ueta_sumo.sim.live import REPLAY_ONLY_METHODS
+
+    out = []
+    for exp in experiments:
+        if exp.name not in LIVE_GROUPS:
+            raise ConfigError("--experiment", "experiment", f"in the live world one of {', '.join(LIVE_GROUPS)}",
+                              exp.name)  # fmt: skip
+        methods = tuple(m for m in exp.methods if m not in REPLAY_ONLY_METHODS)
+        comparisons = tuple(c for c in exp.comparisons if not set(c) & set(REPLAY_ONLY_METHODS))
+        if exp.name == "final":
+            methods = (*methods, "pareto@ready", *SUMO_DISPATCHERS)
+            comparisons = (*comparisons, ("pareto@ready", "pareto"),
+                           *((m, "pareto") for m in SUMO_DISPATCHERS),
+                           *(("pareto@ready", m) for m in SUMO_DISPATCHERS))  # fmt: skip
+        out.append(Experiment(exp.name, exp.settings, methods, comparisons))
+    return tuple(out)
+
+
 def select(names: str) -> tuple[Experiment, ...]:
     """``"all"`` or a comma-separated list of experiment names."""
     if names == "all":

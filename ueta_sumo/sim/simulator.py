@@ -148,7 +148,7 @@ class DispatchSimulator:
         self._plan_params = KernelParams(service_s=params.service_s)
         self.paths = world.paths_at(0.0)  # the dispatcher's tables now; refreshed as time advances
         self._order_index = {o.order_id: k for k, o in enumerate(world.orders)}
-        self._placed = np.array([o.t_placed_s for o in world.orders])
+        self._placed = self._reveal_times()  # when each order becomes known to the dispatcher
         self._order_by_time = np.argsort(self._placed, kind="stable")
         self.now = 0.0
         self.records = [OrderRecord() for _ in world.orders]
@@ -165,6 +165,10 @@ class DispatchSimulator:
             for r in world.riders
         ]
         self._reveal()
+
+    def _reveal_times(self) -> np.ndarray:
+        """When each order becomes known (and its wait for an assignment starts): its placement."""
+        return np.array([o.t_placed_s for o in self.world.orders])
 
     # --- views for the kernel and the policies ------------------------------------------------
 
@@ -311,14 +315,21 @@ class DispatchSimulator:
         delivered: list[int] = []
         for r, rs in enumerate(self.riders):
             self._move(r, rs, t_to_s, delivered)
+        return self._advance_clock(t_to_s, delivered)
+
+    def _advance_clock(self, t_to_s: float, delivered: list[int]) -> AdvanceEvents:
+        """The riders have moved to ``t_to_s``: reveal new orders, reject those that waited too long."""
         self.now = t_to_s
         self.paths = self.world.paths_at(self.now)
         self._reveal()
         expired = [k for k in self._pending if self.now - self._placed[k] > self.params.max_wait_s]
         for k in expired:
-            self.records[k].status = OrderStatus.REJECTED
-            self._pending.remove(k)
+            self._reject(k)
         return AdvanceEvents(delivered=tuple(delivered), rejected=tuple(expired))
+
+    def _reject(self, order: int) -> None:
+        self.records[order].status = OrderStatus.REJECTED
+        self._pending.remove(order)
 
     def _reveal(self) -> None:
         while self._next_reveal < len(self._placed):
@@ -404,7 +415,7 @@ class DispatchSimulator:
             else:
                 assert [s for _, s in seen] == [StopKind.DROPOFF], f"order {k} picked up but planned {seen}"
             if status == OrderStatus.FUTURE:
-                assert order.t_placed_s > self.now, f"order {k} placed at {order.t_placed_s} still FUTURE"
+                assert self._placed[k] > self.now, f"order {k} known from {self._placed[k]} still FUTURE"
 
     def rider_orders(self) -> Sequence[int]:
         """Orders delivered per rider (for workload fairness)."""

@@ -43,6 +43,7 @@ class World:
     truth: TravelTimes
     horizon_s: float
     planner: Planner | None = None  # a time-dependent belief (a learned ETA model); None: ``planning``
+    folder: Path | None = None  # the scenario folder (the live world runs its SUMO day from it)
 
     def paths_at(self, t_s: float) -> SlotPaths:
         """The tables the dispatcher believes at time ``t_s``."""
@@ -120,4 +121,5 @@ def load_world(day: Path, training_days: Sequence[Path]) -> World:
         planning=SlotPaths.build(EdgeGraph.from_network(network), planning_tt),
         truth=truth,
         horizon_s=scenario.config.horizon_s,
+        folder=day,
     )

@@ -1,0 +1,152 @@
+"""The live world: riders drive in SUMO (taxi device), on the 3x3 grid for five simulated minutes plus the drain."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from ueta_sumo.cli import main
+from ueta_sumo.env.dispatch_env import EnvConfig
+from ueta_sumo.errors import ConfigError, SimulationError
+from ueta_sumo.experiments.runner import EpisodeKey, LearnedModels, play_episode, run_and_store
+from ueta_sumo.experiments.spec import FINAL, for_live_world, select
+from ueta_sumo.sim.simulator import OrderStatus
+
+pytestmark = pytest.mark.sumo
+
+LIVE = EnvConfig(world="sumo", debug=True)  # debug: the order-state invariant is checked after every step
+TERMINAL = (OrderStatus.DELIVERED, OrderStatus.REJECTED)
+
+
+def test_riders_collect_after_the_ready_time_and_deliver_in_sumo(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    env, kpis = play_episode(tiny_world, LIVE, "greedy", 0)
+    assert env is not None and env.sim is not None
+    service = LIVE.sim.service_s
+    delivered = [(o, r) for o, r in zip(tiny_world.orders, env.sim.records, strict=True)
+                 if r.status == OrderStatus.DELIVERED]  # fmt: skip
+    assert delivered and kpis["delivered"] == len(delivered)
+    for order, record in delivered:
+        # SUMO held the pickup stop until the order was ready plus the service time, then drove to the door
+        assert record.t_delivered_s > order.t_ready_s + service, (order, record)
+        assert record.t_assigned_s <= record.t_picked_up_s < record.t_delivered_s
+    env.sim.check_invariants()
+    # each order ends in exactly one state, and the KPIs count every placed order once
+    placed = [r for r in env.sim.records if r.status != OrderStatus.FUTURE]
+    assert len(placed) == len(tiny_world.orders) == kpis["orders"]
+    assert kpis["delivered"] + kpis["rejected"] + kpis["undelivered"] == kpis["orders"]
+
+
+def test_the_live_world_differs_from_the_replay_but_is_scored_the_same_way(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    _, live = play_episode(tiny_world, LIVE, "pareto", 0)
+    _, replay = play_episode(tiny_world, EnvConfig(debug=True), "pareto", 0)
+    assert set(live) == set(replay)  # the same KPI code, the same columns
+    assert live["orders"] == replay["orders"]
+    # SUMO's drive (its routes, lights, no U-turns on the grid) is not the replay's drawn one
+    assert live["mean_click_to_door_s"] != replay["mean_click_to_door_s"]
+
+
+def test_a_policy_told_at_the_ready_time_assigns_nothing_before_it(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    env, _ = play_episode(tiny_world, LIVE, "pareto@ready", 0)
+    assert env is not None and env.sim is not None
+    assigned = [(o, r) for o, r in zip(tiny_world.orders, env.sim.records, strict=True)
+                if not math.isnan(r.t_assigned_s)]  # fmt: skip
+    assert assigned
+    assert all(r.t_assigned_s >= o.t_ready_s for o, r in assigned)
+
+
+@pytest.mark.parametrize("method", ["sumo-greedy", "sumo-greedyShared"])
+def test_sumos_own_dispatcher_runs_end_to_end(tiny_world, method: str) -> None:  # type: ignore[no-untyped-def]
+    env, kpis = play_episode(tiny_world, LIVE, method, 0)
+    assert env is None
+    assert kpis["delivered"] >= 1 and kpis["rejected"] == 0  # SUMO keeps every request
+    assert kpis["delivered"] + kpis["undelivered"] == kpis["orders"] == len(tiny_world.orders)
+    assert math.isnan(kpis["quote_mae_s"]) and kpis["eta_legs"] == 0  # nobody quotes: no ETA is made up
+    assert 0.0 < kpis["utilisation"] <= 1.0
+
+
+def test_the_same_live_day_twice_gives_the_same_result(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    first = play_episode(tiny_world, LIVE, "greedy", 0)[1]
+    again = play_episode(tiny_world, LIVE, "greedy", 0)[1]
+    timing = {k for k in first if k.endswith(("_ms_p50", "_ms_p99"))}
+    assert {k: v for k, v in first.items() if k not in timing} == pytest.approx(
+        {k: v for k, v in again.items() if k not in timing}, nan_ok=True
+    )
+
+
+def test_a_sumo_failure_mid_run_is_one_line_and_leaves_no_result(  # type: ignore[no-untyped-def]
+    tiny_world, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import libsumo
+
+    calls = {"n": 0}
+    real_step = libsumo.simulationStep
+
+    def failing_step(*args):  # type: ignore[no-untyped-def]
+        calls["n"] += 1
+        if calls["n"] == 120:  # SUMO dies two simulated minutes in (a fake: SUMO cannot be made to fail small)
+            raise libsumo.TraCIException("connection lost")
+        return real_step(*args)
+
+    monkeypatch.setattr(libsumo, "simulationStep", failing_step)
+    key = EpisodeKey(FINAL, "tiny", "greedy", 0)
+    assert tiny_world.folder is not None
+    with pytest.raises(SimulationError) as error:
+        run_and_store(tiny_world.folder, (), key, LIVE, tmp_path, LearnedModels())
+    message = str(error.value)
+    assert "\n" not in message and "t=119 s" in message and "connection lost" in message
+    assert not list(tmp_path.iterdir())  # no episode file: the run is redone, not taken as finished
+    monkeypatch.setattr(libsumo, "simulationStep", real_step)
+    assert not libsumo.simulation.isLoaded()  # the failed run was closed; the next one can start
+    assert play_episode(tiny_world, LIVE, "greedy", 0)[1]["delivered"] >= 1
+
+
+def test_a_second_simulation_in_one_process_is_refused(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    from ueta_sumo.sim.live import LiveSimulator
+    from ueta_sumo.sim.realised import RealisedTimes
+    from ueta_sumo.sim.simulator import SimParams
+
+    first = LiveSimulator(tiny_world, RealisedTimes(tiny_world.truth), SimParams(), 0)
+    try:
+        with pytest.raises(SimulationError, match="one simulation per process"):
+            LiveSimulator(tiny_world, RealisedTimes(tiny_world.truth), SimParams(), 0)
+    finally:
+        first.close()
+
+
+def test_methods_sumo_cannot_express_are_left_out_and_noise_is_refused(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    final = for_live_world(select("final"))[0]
+    assert "reopt" not in final.methods and "ortools" not in final.methods
+    assert {"sumo-greedy", "sumo-greedyClosest", "sumo-greedyShared", "sumo-routeExtension", "pareto@ready"} <= set(
+        final.methods
+    )
+    assert all("reopt" not in pair for pair in final.comparisons)
+    with pytest.raises(ConfigError, match="in the live world one of"):
+        for_live_world(select("noise"))
+    with pytest.raises(ConfigError, match="no noise in the live world"):
+        replace(LIVE, noise="low")
+    with pytest.raises(SimulationError, match="never takes an assigned reservation back"):
+        play_episode(tiny_world, LIVE, "reopt", 0)
+
+
+def test_evaluate_in_the_live_world_from_the_command_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from tests.test_cli import GRID3, TINY
+
+    assert main(["scenario", "--scale", TINY, "--seed", "3", "--out", str(tmp_path / "ref3"), "--network", GRID3]) == 0
+    argv = ["evaluate", "--world", "sumo", "--experiment", "final", "--train-days", "1", "--jobs", "1",
+            "--days", str(tmp_path / "days"), "--out", str(tmp_path / "eval"), "--scenario", str(tmp_path / "ref3")]  # fmt: skip
+    assert main(argv) == 0
+    episodes = pd.read_csv(tmp_path / "eval" / "episodes.csv")
+    methods = set(episodes.method)
+    assert {"greedy", "pareto", "random", "ablation", "pareto@ready", "sumo-greedyShared"} <= methods
+    assert "reopt" not in methods
+    stats = pd.read_csv(tmp_path / "eval" / "stats.csv")
+    assert {("sumo-greedyShared", "pareto"), ("pareto@ready", "sumo-greedyShared")} <= set(
+        zip(stats.method, stats.baseline, strict=True)
+    )
+    capsys.readouterr()
+    assert main(["evaluate", "--gui", "--out", str(tmp_path / "x")]) == 2
+    assert "add --world sumo" in capsys.readouterr().err
