@@ -116,6 +116,8 @@ def _play(env: DispatchEnv, policy: Any, config: EnvConfig, seed: int) -> dict[s
     fallbacks = float(getattr(policy, "fallbacks", 0))
     cut = [e.timed_out for e in env.reopt_stats]
     extra = {"reopt_cut_share": float(sum(cut)) / len(cut)} if cut else {}  # epochs the budget cut short
+    if isinstance(env.sim, LiveSimulator):
+        extra["riders_left_sumo"] = float(len(env.sim.run.left))
     return {"reward": algorithm1, "steps": float(steps), "fallbacks": fallbacks, **kpis, **extra}
 
 
@@ -139,7 +141,7 @@ def play_sumo_dispatcher(world: World, config: EnvConfig, algorithm: str, seed: 
     finally:
         sim.close()
     kpis = episode_kpis(sim, (), (), config.outcome)
-    return {"reward": math.nan, "steps": 0.0, "fallbacks": 0.0, **kpis}
+    return {"reward": math.nan, "steps": 0.0, "fallbacks": 0.0, **kpis, "riders_left_sumo": float(len(sim.run.left))}
 
 
 def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig:

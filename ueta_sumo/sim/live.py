@@ -143,6 +143,8 @@ class LiveSimulator(DispatchSimulator):
                 rs.busy_s += self.run.now - before
             elif had_stops[r]:  # the last stop was served in this advance
                 rs.busy_s += max(0.0, min(self.run.now, self._stop_done_s[r]) - before)
+            if self.world.riders[r].rider_id in self.run.left:  # gone from SUMO: no new work for it
+                rs.shift_end_s = min(rs.shift_end_s, self.run.now)
             rs.edge = self._edge_index.get(view.edge, rs.edge)
             rs.t_free_s = max(t_to_s, self._stop_done_s[r])
             if not rs.stops:

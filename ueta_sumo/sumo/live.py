@@ -160,11 +160,14 @@ class LiveRun:
     _reservation: dict[str, str] = field(default_factory=dict)  # order id -> SUMO reservation id
     _on_board: dict[str, str] = field(default_factory=dict)  # order id -> rider id
     _gone: set[str] = field(default_factory=set)  # orders the dispatcher gave up: their persons removed
+    _rider_ids: set[str] = field(default_factory=set)
+    left: dict[str, float] = field(default_factory=dict)  # riders that left SUMO before the end, and when
 
     def __post_init__(self) -> None:
         if self.dispatcher not in DISPATCHERS:
             raise ConfigError("<live>", "dispatcher", f"one of {', '.join(DISPATCHERS)}", self.dispatcher)
         self._ready = {o.order_id: o.t_ready_s for o in self.orders}
+        self._rider_ids = {r.rider_id for r in self.riders}
 
     @property
     def now(self) -> float:
@@ -217,16 +220,20 @@ class LiveRun:
             while self._now < t_s - 1e-9:
                 api.simulationStep()
                 self._now = float(api.simulation.getTime())
+                for vid in api.simulation.getArrivedIDList():
+                    if vid in self._rider_ids:  # a taxi that left SUMO (its route ended after a teleport)
+                        self.left[vid] = self._now
                 for pid in api.simulation.getArrivedPersonIDList():
                     rider = self._on_board.pop(pid, None)
                     if rider is not None:
                         events.append(LiveEvent(self._now, "delivery", pid, rider))
                 for res in api.person.getTaxiReservations(PICKED_UP):
-                    pid = res.persons[0]
-                    if pid not in self._on_board:
-                        rider = api.person.getVehicle(pid)
-                        self._on_board[pid] = rider
-                        events.append(LiveEvent(self._now, "pickup", pid, rider))
+                    # a reservation whose person was removed (an order given up) lists no usable id
+                    for pid in res.persons:
+                        if isinstance(pid, str) and pid in self._ready and pid not in self._on_board.keys() | self._gone:
+                            rider = api.person.getVehicle(pid)
+                            self._on_board[pid] = rider
+                            events.append(LiveEvent(self._now, "pickup", pid, rider))
         except SimulationError:
             raise
         except Exception as exc:
@@ -257,6 +264,8 @@ class LiveRun:
         time, as in the replay (``max(arrival, ready) + service``).
         """
         api = self._require()
+        if rider_id in self.left:
+            raise SimulationError(f"dispatch: rider {rider_id!r} left SUMO at t={self.left[rider_id]:g} s")
         if self.dispatcher != "traci":
             raise SimulationError(f"dispatch: the live day is run by SUMO's {self.dispatcher!r} dispatcher")
         ids = []
