@@ -31,8 +31,9 @@ def gap_table(replay: pd.DataFrame, live: pd.DataFrame) -> pd.DataFrame:
         for metric in METRICS:
             d = (group[f"{metric}_live"] - group[f"{metric}_replay"]).dropna().to_numpy()
             test = paired_test(d)
-            row |= {f"{metric}_replay": group[f"{metric}_replay"].mean(), f"{metric}_live": group[f"{metric}_live"].mean(),
-                    f"{metric}_p": test["wilcoxon_p"]}  # fmt: skip
+            row[f"{metric}_replay"] = group[f"{metric}_replay"].mean()
+            row[f"{metric}_live"] = group[f"{metric}_live"].mean()
+            row[f"{metric}_p"] = test["wilcoxon_p"]
         rows.append(row)
     table = pd.DataFrame(rows)
     for metric in METRICS:

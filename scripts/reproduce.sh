@@ -56,11 +56,17 @@ step "dispatch on varied days: planning on the history against planning on the G
 "$PY" scripts/compare_planners.py --history runs/cond_ha --learned runs/cond_gnn --days runs/days/main \
   --out runs/cond_planners.md | tail -n 3
 "$PY" scripts/beta_sweep.py --scale main --eta-model runs/eta_main --out runs/beta_main --jobs "$JOBS" | tail -n 12
+step "the live world: riders in SUMO, next to SUMO's own dispatchers (small), and the gap to the replay"
+"$UETA" evaluate --world sumo --experiment final,runtime --scales small --out runs/live_small --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final,runtime --scales small --out runs/replay_small --jobs "$JOBS" | tail -n 1
+"$PY" scripts/compare_worlds.py --replay runs/replay_small --live runs/live_small \
+  --out docs/results/worlds_small.md | tail -n 12
 step "benchmarks"
 for scale in small main large; do bench "kernel_$scale" scripts/benchmarks/kernel.py --scale "$scale"; done
 bench paths_main scripts/benchmarks/paths.py --scale main --days runs/days/main
 bench env_main scripts/benchmarks/env.py --scale main --days runs/days --rl-model runs/ueta_main
 bench crn_main scripts/benchmarks/crn.py --scale main --days runs/days
+bench live_main scripts/benchmarks/live.py --scale main --days runs/days
 for scale in small main; do bench "reopt_$scale" scripts/benchmarks/reopt.py --scale "$scale" --days runs/days; done
 bench reopt_large scripts/benchmarks/reopt.py --scale large --days runs/days --no-ortools
 step "README results block and docs/results/"

@@ -137,7 +137,8 @@ def test_evaluate_in_the_live_world_from_the_command_line(tmp_path: Path, capsys
 
     assert main(["scenario", "--scale", TINY, "--seed", "3", "--out", str(tmp_path / "ref3"), "--network", GRID3]) == 0
     argv = ["evaluate", "--world", "sumo", "--experiment", "final", "--train-days", "1", "--jobs", "1",
-            "--days", str(tmp_path / "days"), "--out", str(tmp_path / "eval"), "--scenario", str(tmp_path / "ref3")]  # fmt: skip
+            "--days", str(tmp_path / "days"), "--out", str(tmp_path / "eval"),
+            "--scenario", str(tmp_path / "ref3")]  # fmt: skip
     assert main(argv) == 0
     episodes = pd.read_csv(tmp_path / "eval" / "episodes.csv")
     methods = set(episodes.method)

@@ -12,9 +12,9 @@ import json
 import math
 import time
 from collections.abc import Sequence
-from typing import Any
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.errors import ConfigError, ScenarioError

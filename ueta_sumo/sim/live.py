@@ -70,11 +70,23 @@ class LiveSimulator(DispatchSimulator):
         self._stop_done_s = [0.0] * len(world.riders)  # when the rider finishes the stop it serves
         self.run = LiveRun(
             folder=world.folder,
-            riders=[LiveRider(r.rider_id, edge_ids[r.start_edge], r.capacity, r.shift_start_s,
-                              r.shift_end_s + params.overtime_s) for r in world.riders],  # fmt: skip
-            orders=[LiveOrder(o.order_id, edge_ids[o.pickup], edge_ids[o.dropoff], float(t), o.t_ready_s,
-                              max(0.0, float(world.network.length_m[o.pickup]) - 1.0))
-                    for o, t in zip(world.orders, self._placed, strict=True)],  # fmt: skip
+            riders=[
+                LiveRider(
+                    r.rider_id, edge_ids[r.start_edge], r.capacity, r.shift_start_s, r.shift_end_s + params.overtime_s
+                )
+                for r in world.riders
+            ],
+            orders=[
+                LiveOrder(
+                    o.order_id,
+                    edge_ids[o.pickup],
+                    edge_ids[o.dropoff],
+                    float(t),
+                    o.t_ready_s,
+                    max(0.0, float(world.network.length_m[o.pickup]) - 1.0),
+                )
+                for o, t in zip(world.orders, self._placed, strict=True)
+            ],
             end_s=self.end_s,
             service_s=params.service_s,
             dispatcher=dispatcher,
@@ -168,7 +180,7 @@ class LiveSimulator(DispatchSimulator):
             self._apply_passive(event, k, r, delivered)
             return
         if record.rider != r or record.status not in (OrderStatus.ASSIGNED, OrderStatus.PICKED_UP):
-            raise AssertionError(f"SUMO reports {event} but order {k} is {record.status.name} with rider {record.rider}")
+            raise AssertionError(f"SUMO reports {event}; order {k} is {record.status.name} with rider {record.rider}")
         rs.stops = [s for s in rs.stops if (s.order_id, s.kind) != (event.order_id, kind)]
         self._score_legs(rs, (event.order_id, kind), event.t_s)
         if kind == StopKind.PICKUP:
@@ -224,4 +236,3 @@ def make_simulator(
         return DispatchSimulator(world, realised, params, episode_key)
     return LiveSimulator(world, realised, params, episode_key, dispatcher=dispatcher, reveal=reveal,
                          dispatch_period_s=dispatch_period_s, gui=gui)  # fmt: skip
-

@@ -101,7 +101,7 @@ def fleet_routes(riders: Sequence[LiveRider], service_s: float) -> str:
         ]
     for r in sorted(riders, key=lambda r: r.shift_start_s):
         lines += [
-            f"    <vehicle id={quoteattr(r.rider_id)} type=\"rider_c{r.capacity}\" depart=\"{r.shift_start_s:.2f}\" "
+            f'    <vehicle id={quoteattr(r.rider_id)} type="rider_c{r.capacity}" depart="{r.shift_start_s:.2f}" '
             f'line="taxi" departPos="free">',
             f"        <route edges={quoteattr(r.start_edge)}/>",
             f'        <param key="device.taxi.end" value="{r.end_s:.2f}"/>',
@@ -133,7 +133,7 @@ def order_persons(orders: Sequence[LiveOrder]) -> str:
 
 def _api(gui: bool) -> Any:
     if gui:
-        import traci  # the same API as libsumo, through a socket to sumo-gui
+        import traci  # type: ignore[import-untyped]  # the same API as libsumo, through a socket to sumo-gui
 
         return traci
     import libsumo
@@ -177,9 +177,8 @@ class LiveRun:
         from ueta_sumo.sumo.run import conditions_file  # run imports this module's neighbours, not this one
 
         api = _api(self.gui)
-        if not self.gui:
-            if api.simulation.isLoaded():
-                raise SimulationError("libsumo allows one simulation per process and one is already running")
+        if not self.gui and api.simulation.isLoaded():
+            raise SimulationError("libsumo allows one simulation per process and one is already running")
         scenario = load_scenario(self.folder)
         from ueta_sumo.roadnet import load_network
 
@@ -230,7 +229,8 @@ class LiveRun:
                 for res in api.person.getTaxiReservations(PICKED_UP):
                     # a reservation whose person was removed (an order given up) lists no usable id
                     for pid in res.persons:
-                        if isinstance(pid, str) and pid in self._ready and pid not in self._on_board.keys() | self._gone:
+                        known = isinstance(pid, str) and pid in self._ready
+                        if known and pid not in self._on_board and pid not in self._gone:
                             rider = api.person.getVehicle(pid)
                             self._on_board[pid] = rider
                             events.append(LiveEvent(self._now, "pickup", pid, rider))
@@ -291,9 +291,7 @@ class LiveRun:
         except SimulationError:
             raise
         except Exception as exc:
-            raise SimulationError(
-                f"SUMO refused the plan of rider {rider_id!r} at t={self._now:g} s ({exc})"
-            ) from None
+            raise SimulationError(f"SUMO refused the plan of rider {rider_id!r} at t={self._now:g} s ({exc})") from None
 
     def give_up(self, order_id: str) -> None:
         """The dispatcher rejected an order: its person leaves SUMO."""
