@@ -36,6 +36,9 @@ step "experiment groups A-E, small, main, large (reopt included)"
   --jobs "$JOBS" | tail -n 1
 step "group F: Pareto, reopt and the OR-Tools baseline, small and main (ortools at large: ~1 h more)"
 "$UETA" evaluate --experiment routing --scales small,main --out runs/eval_routing --jobs "$JOBS" | tail -n 1
+step "issue 13: Table I at main with the hindsight reference (gap column)"
+"$UETA" evaluate --experiment final,routing --scales main --with-bound --out runs/table1_main --jobs "$JOBS" \
+  | tail -n 1
 step "UETA: train at main"
 "$UETA" train-rl --scale main --out runs/ueta_main --jobs "$JOBS" | tail -n 1
 step "UETA: every group at main"

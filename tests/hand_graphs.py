@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ueta_sumo.dispatch.domain import Order, Route
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.traffic.travel_times import TravelTimes, enforce_fifo
 
@@ -41,3 +42,18 @@ def random_table(net: RoadNetwork, rng: np.random.Generator, n_slots: int = 10, 
     ff = net.free_flow_s
     mean = enforce_fifo(ff[:, None] * rng.uniform(1.0, 3.0, (net.n_edges, n_slots)), slot_s)
     return TravelTimes(mean, mean * rng.uniform(0.0, 0.3, mean.shape), np.ones(mean.shape, np.int64), slot_s, ff)
+
+
+def hand_sized_instance(
+    net: RoadNetwork, seed: int, ready_max_s: float, deadline_after_s: tuple[float, float], capacity: int
+) -> tuple[list[Order], list[Route]]:
+    """Three random orders (placed at 0, ready within ``ready_max_s``) and two idle riders on ``net``:
+    small enough for brute force over every plan."""
+    rng = np.random.default_rng(seed)
+    orders = []
+    for k in range(3):
+        pickup, dropoff = (int(e) for e in rng.choice(net.n_edges, 2, replace=False))
+        ready = float(rng.uniform(0, ready_max_s))
+        orders.append(Order(f"o{k}", pickup, dropoff, 0.0, ready, ready + float(rng.uniform(*deadline_after_s))))
+    riders = [Route(int(rng.integers(net.n_edges)), 0.0, 0, capacity, 1e5) for _ in range(2)]
+    return orders, riders

@@ -7,9 +7,9 @@ import itertools
 import math
 from collections.abc import Iterator
 
-import numpy as np
 import pytest
 
+from tests.hand_graphs import hand_sized_instance
 from ueta_sumo.dispatch.domain import Order, Route, StopKind
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.route_sim import precedence_ok, simulate_route
@@ -62,12 +62,7 @@ def test_the_model_finds_the_optimum_of_a_hand_sized_instance(grid3: RoadNetwork
     from ueta_sumo.dispatch.ortools_plan import OrtoolsConfig, solve_epoch
 
     paths = SlotPaths.build(EdgeGraph.from_network(grid3), TravelTimes.free_flow(grid3))  # static: exact here
-    rng = np.random.default_rng(seed)
-    orders = []
-    for k in range(3):
-        pickup, dropoff = (int(e) for e in rng.choice(grid3.n_edges, 2, replace=False))
-        orders.append(Order(f"o{k}", pickup, dropoff, 0.0, float(rng.uniform(0, 120)), float(rng.uniform(200, 500))))
-    riders = [Route(int(rng.integers(grid3.n_edges)), 0.0, 0, 2, 1e5) for _ in range(2)]
+    orders, riders = hand_sized_instance(grid3, seed, ready_max_s=120, deadline_after_s=(100, 400), capacity=2)
     plan = solve_epoch(riders, orders, {o.order_id: o for o in orders}, paths, 0.0, PARAMS,
                        OrtoolsConfig(time_limit_ms=2000))  # fmt: skip
     assert plan is not None

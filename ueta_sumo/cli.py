@@ -13,9 +13,13 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from ueta_sumo.config import SCALES, ScaleConfig, load_config
 from ueta_sumo.errors import UetaError
+
+if TYPE_CHECKING:
+    from ueta_sumo.dispatch.hindsight import HindsightConfig
 
 
 def _network_for(config: ScaleConfig, given: Path | None) -> Path:
@@ -129,6 +133,13 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         base = replace(base, kernel=replace(base.kernel, beta=args.beta))
     if args.gui and args.world != "sumo":
         raise UetaError("ueta evaluate: --gui watches the live world; add --world sumo")
+    if args.with_bound:
+        if args.world == "sumo":
+            raise UetaError("ueta evaluate: --with-bound is a reference of the replay world; leave out --world sumo")
+        from ueta_sumo.experiments.spec import with_bound
+
+        experiments = with_bound(experiments)
+        base = replace(base, hindsight=_hindsight_config(args))
     if args.world == "sumo":
         from ueta_sumo.experiments.spec import for_live_world
 
@@ -140,6 +151,27 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
              scenarios=scenarios)  # fmt: skip
     print((args.out / "tables.md").read_text())
     print(f"results in {args.out}: episodes.csv, summary.csv, stats.csv, tables.md, plots/, manifest.json")
+    return 0
+
+
+def _hindsight_config(args: argparse.Namespace) -> HindsightConfig:
+    from ueta_sumo.dispatch.hindsight import HindsightConfig
+
+    return HindsightConfig(time_limit_s=args.time_limit)
+
+
+def cmd_bound(args: argparse.Namespace) -> int:
+    """The hindsight reference on the evaluated days: ``ueta evaluate`` of the ``bound`` group."""
+    from ueta_sumo.env.dispatch_env import EnvConfig
+    from ueta_sumo.experiments.evaluate import evaluate
+    from ueta_sumo.experiments.spec import BOUND, parse_scales
+    from ueta_sumo.pipeline import parse_seeds
+
+    scales, seeds = parse_scales(args.scale), parse_seeds(args.seeds, limit=_seed_limit(args))
+    base = EnvConfig(hindsight=_hindsight_config(args))
+    evaluate((BOUND,), scales, seeds, args.out, args.days, args.train_days, args.jobs, base=base)
+    print((args.out / "tables.md").read_text())
+    print(f"results in {args.out}: episodes.csv, summary.csv, tables.md, manifest.json")
     return 0
 
 
@@ -223,6 +255,11 @@ def add_many_days(p: argparse.ArgumentParser) -> None:
     p.add_argument("--many-days", action="store_true", help="allow more than 10,000 days in --seeds")
 
 
+def add_time_limit(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--time-limit", type=float, default=60.0,
+                   help="the hindsight reference's OR-Tools budget per day, seconds (default 60)")  # fmt: skip
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="ueta", description="ETA-aware dispatch on SUMO-simulated traffic.")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -284,7 +321,22 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="DIR",
         help="evaluate these scenario folders (e.g. scenarios/main) instead of --scales/--seeds",
     )
+    p.add_argument("--with-bound", action="store_true",
+                   help="add the hindsight reference to the final and routing groups: a gap column in Table I "
+                   "(needs the 'ortools' extra)")  # fmt: skip
+    add_time_limit(p)
     p.set_defaults(func=cmd_evaluate)
+
+    p = sub.add_parser("bound", help="the hindsight reference: each day routed at once with perfect information")
+    p.add_argument("--scale", "--scales", dest="scale", default="small", help="comma-separated scales (default small)")
+    p.add_argument("--seeds", default="0-9", help="evaluated days (default 0-9)")
+    add_many_days(p)
+    p.add_argument("--out", type=Path, required=True, help="results folder")
+    p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are made (default runs/days)")
+    p.add_argument("--train-days", type=int, default=10, help="days behind the planning tables (default 10)")
+    p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
+    add_time_limit(p)
+    p.set_defaults(func=cmd_bound)
 
     p = sub.add_parser("train-eta", help="train the GNN ETA ensemble and score it against the baselines")
     p.add_argument("--scale", required=True, help=scale_help)

@@ -93,24 +93,52 @@ def cheapest_insertions(
     return out
 
 
-def solve_epoch(
-    routes: Sequence[Route],
-    pending: Sequence[Order],
-    orders: dict[str, Order],
-    paths: SlotPaths,
-    now_s: float,
-    params: KernelParams,
-    config: OrtoolsConfig,
-) -> list[Route] | None:
-    """New routes for every rider (pending orders the solver takes included), or None if it found none."""
-    require_ortools()
-    from ortools.constraint_solver import pywrapcp, routing_enums_pb2
+@dataclass(frozen=True)
+class RoutingObjective:
+    """The routing objective's integer weights: per second of travel, of each drop-off's time, of
+    lateness past a deadline and of a route past its rider's shift; per pending order left unplanned;
+    per second an order waits past its ready time for its pickup."""
 
+    travel: int
+    delivery: int
+    late: int
+    shift: int
+    drop: int
+    pickup_wait: int = 0  # per second from an order's ready time to its pickup
+
+    @classmethod
+    def of_epoch(cls, params: KernelParams, config: OrtoolsConfig) -> RoutingObjective:
+        """The rolling-horizon baseline's: the kernel's Ψ for lateness, in seconds of travel."""
+        return cls(1, DELIVERY_WEIGHT, round(params.late_weight), SHIFT_PENALTY_PER_S, round(2 * config.drop_penalty_s))
+
+
+@dataclass(frozen=True)
+class PdpProblem:
+    """A pickup-and-delivery problem on given riders' routes: the nodes, their pairs and the travel times."""
+
+    routes: tuple[Route, ...]  # the riders as they are (start, clock, load, capacity, shift)
+    nodes: tuple[_Node, ...]  # one start per rider, then the dummy end, then the stops
+    pairs: tuple[tuple[int, int, bool], ...]  # (pickup node, drop-off node, may be left unplanned)
+    fixed: tuple[tuple[int, int], ...]  # (drop-off node, rider) of the orders on board
+    now_s: float
+    service_s: float
+
+    @property
+    def end(self) -> int:
+        return len(self.routes)
+
+    def locations(self) -> np.ndarray:
+        return np.array([max(node.location, 0) for node in self.nodes], dtype=np.int64)
+
+
+def pdp_problem(
+    routes: Sequence[Route], pending: Sequence[Order], orders: dict[str, Order], now_s: float, service_s: float
+) -> PdpProblem:
+    """The problem of ``routes`` (their planned orders stay planned) and the ``pending`` orders (optional)."""
     nodes: list[_Node] = [_Node(route.location, None) for route in routes]  # vehicle starts
-    end = len(nodes)
     nodes.append(_Node(-1, None))
-    pairs: list[tuple[int, int, bool]] = []  # (pickup node, drop-off node, optional)
-    fixed: list[tuple[int, int]] = []  # (drop-off node, rider) for orders on board
+    pairs: list[tuple[int, int, bool]] = []
+    fixed: list[tuple[int, int]] = []
     for r, order, stop in _planned_orders(routes, orders):
         if order is None:
             fixed.append((len(nodes), r))
@@ -121,29 +149,57 @@ def solve_epoch(
     for order in pending:
         pairs.append((len(nodes), len(nodes) + 1, True))
         nodes += [_Node(order.pickup, order.pickup_stop()), _Node(order.dropoff, order.dropoff_stop())]
+    return PdpProblem(tuple(routes), tuple(nodes), tuple(pairs), tuple(fixed), now_s, service_s)
 
-    n = len(nodes)
-    loc = np.array([max(node.location, 0) for node in nodes], dtype=np.int64)
-    eta, _ = paths.eta(loc[:, None], loc[None, :], np.full((n, n), now_s))
-    service = np.array([params.service_s if node.stop is not None else 0.0 for node in nodes])
-    transit = np.rint(eta + service[:, None]).astype(np.int64)
+
+def transit_matrix(problem: PdpProblem, eta_s: np.ndarray) -> np.ndarray:
+    """Integer seconds from node to node: the travel time ``eta_s`` plus the service at the node left."""
+    n, end = len(problem.nodes), problem.end
+    service = np.array([problem.service_s if node.stop is not None else 0.0 for node in problem.nodes])
+    transit: np.ndarray = np.rint(eta_s + service[:, None]).astype(np.int64)
     transit[:, end] = np.rint(service).astype(np.int64)  # open routes: ending costs nothing but the service
     transit[end, :] = 0
-    np.fill_diagonal(transit, 0)
     transit[:end, :end] = 0  # starts never follow each other
     transit[np.arange(n), np.arange(n)] = 0
+    return transit
 
+
+def solve_pdp(
+    problem: PdpProblem,
+    transit: np.ndarray,
+    objective: RoutingObjective,
+    time_limit_ms: float,
+    initial: Sequence[Route],
+) -> list[Route] | None:
+    """New routes for every rider from OR-Tools' routing solver, or None if it found none.
+
+    ``initial`` (one route per rider, with planned and pending orders) is where the search
+    starts: left to find a first solution itself under a short time limit, the solver often
+    found none, or left the pending orders out.
+    """
+    require_ortools()
+    from ortools.constraint_solver import pywrapcp, routing_enums_pb2
+
+    routes, nodes, now_s, end = problem.routes, problem.nodes, problem.now_s, problem.end
+    n = len(nodes)
     manager = pywrapcp.RoutingIndexManager(n, len(routes), list(range(len(routes))), [end] * len(routes))
     model = pywrapcp.RoutingModel(manager)
     arc = model.RegisterTransitMatrix(transit.tolist())
-    model.SetArcCostEvaluatorOfAllVehicles(arc)
+    if objective.travel == 1:
+        model.SetArcCostEvaluatorOfAllVehicles(arc)
+    else:
+        weighted = model.RegisterTransitMatrix((transit * objective.travel).tolist())
+        model.SetArcCostEvaluatorOfAllVehicles(weighted)
     horizon = int(max(r.shift_end_s for r in routes) - now_s + 4 * 3600)
     model.AddDimension(arc, horizon, horizon, False, "time")
     time_dim = model.GetDimensionOrDie("time")
-    # a copy of the clock, so that a drop-off can carry two soft costs: its delivery time (on "time")
-    # and its lateness (on "late"); the solver has one soft upper bound per variable
-    model.AddDimension(arc, horizon, horizon, False, "late")
-    late_dim = model.GetDimensionOrDie("late")
+    late_dim = time_dim
+    if objective.delivery > 0 and objective.late > 0:
+        # a copy of the clock, so that a drop-off can carry two soft costs: its delivery time (on "time")
+        # and its lateness (on "late"); the solver has one soft upper bound per variable. The copy is
+        # one constraint per stop, which slows the local search several times over
+        model.AddDimension(arc, horizon, horizon, False, "late")
+        late_dim = model.GetDimensionOrDie("late")
     demand = [node.stop.load if node.stop is not None else 0 for node in nodes]
     load = model.RegisterUnaryTransitVector(demand)
     model.AddDimensionWithVehicleCapacity(load, 0, [r.capacity for r in routes], False, "load")
@@ -154,51 +210,50 @@ def solve_epoch(
         time_dim.CumulVar(start).SetValue(round(max(route.t_start_s - now_s, 0.0)))
         # the last arrival within the shift (the end is one service later); soft, at a high price,
         # so that a plan the day already pushed past the shift stays a solution
-        shift = max(0, int(route.shift_end_s - now_s + params.service_s))
-        time_dim.SetCumulVarSoftUpperBound(finish, shift, SHIFT_PENALTY_PER_S)
+        shift = max(0, int(route.shift_end_s - now_s + problem.service_s))
+        time_dim.SetCumulVarSoftUpperBound(finish, shift, objective.shift)
         load_dim.CumulVar(start).SetValue(route.onboard)
     for k, node in enumerate(nodes):
         if node.stop is None:
             continue
         index = manager.NodeToIndex(k)
-        solver.Add(late_dim.CumulVar(index) == time_dim.CumulVar(index))
+        if late_dim is not time_dim:
+            solver.Add(late_dim.CumulVar(index) == time_dim.CumulVar(index))
         if node.stop.kind == StopKind.PICKUP:
-            time_dim.CumulVar(index).SetMin(int(max(0.0, np.ceil(node.stop.ready_s - now_s))))
+            ready = int(max(0.0, np.ceil(node.stop.ready_s - now_s)))
+            time_dim.CumulVar(index).SetMin(ready)
+            if objective.pickup_wait > 0:
+                time_dim.SetCumulVarSoftUpperBound(index, ready, objective.pickup_wait)
             continue
-        time_dim.SetCumulVarSoftUpperBound(index, 0, DELIVERY_WEIGHT)  # every second until delivery
-        if params.late_weight > 0:
-            late_dim.SetCumulVarSoftUpperBound(
-                index, max(0, int(node.stop.deadline_s - now_s)), round(params.late_weight)
-            )
-    for pick, drop, optional in pairs:
+        if objective.delivery > 0:
+            time_dim.SetCumulVarSoftUpperBound(index, 0, objective.delivery)  # every second until delivery
+        if objective.late > 0:
+            late_dim.SetCumulVarSoftUpperBound(index, max(0, int(node.stop.deadline_s - now_s)), objective.late)
+    per_node = max(1, objective.drop // 2)
+    for pick, drop, optional in problem.pairs:
         p, d = manager.NodeToIndex(pick), manager.NodeToIndex(drop)
         model.AddPickupAndDelivery(p, d)
         solver.Add(model.VehicleVar(p) == model.VehicleVar(d))
         solver.Add(time_dim.CumulVar(p) <= time_dim.CumulVar(d))
         if optional:
-            model.AddDisjunction([p], int(config.drop_penalty_s))
-            model.AddDisjunction([d], int(config.drop_penalty_s))
+            model.AddDisjunction([p], per_node)
+            model.AddDisjunction([d], per_node)
             solver.Add(model.ActiveVar(p) == model.ActiveVar(d))
-    for drop, rider in fixed:  # mandatory: its vehicle is its rider's
+    for drop, rider in problem.fixed:  # mandatory: its vehicle is its rider's
         solver.Add(model.VehicleVar(manager.NodeToIndex(drop)) == rider)
 
     search = pywrapcp.DefaultRoutingSearchParameters()
     search.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PARALLEL_CHEAPEST_INSERTION
     search.local_search_metaheuristic = routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
-    search.time_limit.FromMilliseconds(max(1, int(config.time_limit_ms)))
-    # start from the plans as they are, with each pending order at its cheapest insertion (the
-    # kernel's): from there the solver improves; left to find a first solution itself under
-    # the time limit, it often found none, or left the pending orders out
+    search.time_limit.FromMilliseconds(max(1, int(time_limit_ms)))
     node_of_stop = {(node.stop.order_id, node.stop.kind): k for k, node in enumerate(nodes) if node.stop is not None}
-    initial_routes = [
-        [manager.NodeToIndex(node_of_stop[(s.order_id, s.kind)]) for s in route.stops]
-        for route in cheapest_insertions(routes, pending, paths, params)
-    ]
+    initial_routes = [[manager.NodeToIndex(node_of_stop[(s.order_id, s.kind)]) for s in route.stops]
+                      for route in initial]  # fmt: skip
     model.CloseModelWithParameters(search)
-    initial = model.ReadAssignmentFromRoutes(initial_routes, True)
+    start_from = model.ReadAssignmentFromRoutes(initial_routes, True)
     solution = (
-        model.SolveFromAssignmentWithParameters(initial, search)
-        if initial is not None
+        model.SolveFromAssignmentWithParameters(start_from, search)
+        if start_from is not None
         else model.SolveWithParameters(search)
     )
     if solution is None:
@@ -212,6 +267,30 @@ def solve_epoch(
             assert stop is not None
             stops.append(stop)
             index = solution.Value(model.NextVar(index))
-        out.append(Route(route.location, route.t_start_s, route.onboard, route.capacity, route.shift_end_s,
-                         tuple(stops)))  # fmt: skip
+        out.append(replace(route, stops=tuple(stops)))
     return out
+
+
+def solve_epoch(
+    routes: Sequence[Route],
+    pending: Sequence[Order],
+    orders: dict[str, Order],
+    paths: SlotPaths,
+    now_s: float,
+    params: KernelParams,
+    config: OrtoolsConfig,
+) -> list[Route] | None:
+    """New routes for every rider (pending orders the solver takes included), or None if it found none.
+
+    The travel times are the tables' at ``now_s`` for every arc (a static matrix, the usual
+    rolling-horizon approximation); the search starts from the plans as they are, with each
+    pending order at its cheapest insertion (the kernel's).
+    """
+    require_ortools()
+    problem = pdp_problem(routes, pending, orders, now_s, params.service_s)
+    loc = problem.locations()
+    n = len(loc)
+    eta, _ = paths.eta(loc[:, None], loc[None, :], np.full((n, n), now_s))
+    transit = transit_matrix(problem, eta)
+    initial = cheapest_insertions(routes, pending, paths, params)
+    return solve_pdp(problem, transit, RoutingObjective.of_epoch(params, config), config.time_limit_ms, initial)

@@ -33,6 +33,7 @@ import numpy.typing as npt
 
 from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.domain import Route, StopKind
+from ueta_sumo.dispatch.hindsight import HindsightConfig
 from ueta_sumo.dispatch.ortools_plan import OrtoolsConfig, solve_epoch
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.reopt import ReoptConfig, reoptimise
@@ -55,7 +56,7 @@ from ueta_sumo.sim.live import WORLDS, make_simulator
 from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.realised import RealisedTimes, noise_delta
 from ueta_sumo.sim.simulator import AdvanceEvents, DispatchSimulator, SimParams
-from ueta_sumo.sim.world import World, load_world
+from ueta_sumo.sim.world import World, load_world, shortened
 from ueta_sumo.sumo.live import REVEALS
 
 Obs = dict[str, npt.NDArray[np.float32]]
@@ -78,6 +79,7 @@ class EnvConfig:
     reward_mode: str = "algorithm1"  # which reward step() returns; both are in info
     reopt: ReoptConfig | None = None  # re-optimise the plans at every epoch (the ``reopt`` method)
     ortools: OrtoolsConfig | None = None  # plan every epoch with OR-Tools (the ``ortools`` method)
+    hindsight: HindsightConfig = field(default_factory=HindsightConfig)  # the ``hindsight`` reference's budget
     noise: str = "none"
     world: str = "replay"  # where riders drive: "replay" (drawn from the day's traces) or "sumo" (live in SUMO)
     reveal: str = "placed"  # when an order becomes known: at placement, or ("ready", live world) at its ready time
@@ -162,9 +164,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             }
         )
         self._kernel = replace(self.config.kernel, service_s=self.config.sim.service_s, top_k=0)
-        horizon = min(self.config.horizon_s or world.horizon_s, world.horizon_s)
-        if horizon < world.horizon_s:  # a shorter day: only the orders placed in it, then the usual drain
-            world = replace(world, horizon_s=horizon, orders=tuple(o for o in world.orders if o.t_placed_s < horizon))
+        world = shortened(world, self.config.horizon_s)  # a shorter day: its orders, then the usual drain
         self._world = world
         self._placed = np.array([o.t_placed_s for o in world.orders])
         self._deadline = np.array([o.deadline_s for o in world.orders])

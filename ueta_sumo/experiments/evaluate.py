@@ -13,10 +13,12 @@ from pathlib import Path
 import pandas as pd
 
 from ueta_sumo.config import REPO_ROOT, load_config
+from ueta_sumo.dispatch.hindsight import HindsightConfig
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.errors import ScenarioError, UetaError
 from ueta_sumo.experiments.report import write_report
 from ueta_sumo.experiments.runner import (
+    HINDSIGHT,
     PLANNING_DAYS,
     TRAINING_SEED_BASE,
     EpisodeKey,
@@ -73,6 +75,8 @@ def run_fingerprint(
     """What an episode's result depends on besides its key: resumed episodes must share it."""
     env = json.loads(json.dumps(asdict(base), default=str))
     env.pop("gui")  # watching a day does not change it
+    if env["hindsight"] == json.loads(json.dumps(asdict(HindsightConfig()))):
+        env.pop("hindsight")  # the default budget, left off: results made before the reference resume
     if env["world"] == "replay":  # the fields of the live world, left off: replay results made before it resume
         env.pop("world")
         env.pop("reveal")
@@ -146,7 +150,7 @@ def evaluate(
         UetaModel.load(rl_model)  # a clear error now, not in a worker later
         variant = file_sha256(rl_model / "policy.pt")[:12]
         experiments = with_ueta(experiments)
-    if any("ortools" in e.methods for e in experiments):
+    if any({"ortools", HINDSIGHT} & set(e.methods) for e in experiments):
         from ueta_sumo.dispatch.ortools_plan import require_ortools
 
         require_ortools()  # a clear error now, not in a worker later

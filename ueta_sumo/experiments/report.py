@@ -156,6 +156,13 @@ TABLE_COLUMNS = (
     ("decision_ms_p50", "Decision ms p50", 2),
 )  # fmt: skip
 TESTS_SHOWN = ("outcome_return", "reward", "on_time_rate")
+HINDSIGHT = "hindsight"
+HINDSIGHT_NOTE = (
+    "*hindsight*: the whole day routed at once by OR-Tools with every order and the day's own travel-time "
+    "tables known from the start (the traversal draws around them are not), under a time limit. It is a "
+    "reference found by a heuristic, not a proven bound: a method may beat it. Gap = hindsight − method, "
+    "same days."
+)
 
 
 def tables_markdown(summary: pd.DataFrame, stats_frame: pd.DataFrame) -> str:
@@ -167,6 +174,7 @@ def tables_markdown(summary: pd.DataFrame, stats_frame: pd.DataFrame) -> str:
         "ablation": "Table D. Ablation without risk terms (same yardstick)",
         "random": "Table E. Random baseline",
         "routing": "Table F. Re-optimisation and the OR-Tools rolling-horizon baseline",
+        "bound": "The hindsight reference (perfect information)",
     }
     lines: list[str] = [
         "The **outcome return** is the primary yardstick: per delivered order +1 − 0.02/min of click-to-door, "
@@ -183,22 +191,34 @@ def tables_markdown(summary: pd.DataFrame, stats_frame: pd.DataFrame) -> str:
         if part.empty:
             continue
         lines += [f"## {title} (mean ± std, n seeds each)", ""]
+        others = (part.method != HINDSIGHT).any()
+        bound = {(r["setting"], r["scale"]): r for r in part[part.method == HINDSIGHT].to_dict("records") if others}
         head = ["Setting", "Scale", "Method", *[c[1] for c in TABLE_COLUMNS]]
+        head += ["Gap to hindsight: outcome", "Gap to hindsight: on-time"] if bound else []
         lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         for r in part.to_dict("records"):
             cells = [r["setting"], r["scale"], r["method"],
                      *[_pm(r[f"{m}_mean"], r[f"{m}_std"], d) for m, _, d in TABLE_COLUMNS]]  # fmt: skip
+            if bound:
+                ref = bound.get((r["setting"], r["scale"]))
+                cells += ["n/a", "n/a"] if ref is None else [
+                    f"{ref['outcome_return_mean'] - r['outcome_return_mean']:+.1f}",
+                    f"{ref['on_time_rate_mean'] - r['on_time_rate_mean']:+.3f}"]  # fmt: skip
             lines.append("| " + " | ".join(str(c) for c in cells) + " |")
+        if (part.method == HINDSIGHT).any():
+            lines += ["", HINDSIGHT_NOTE]
         n = int(part.n.min())
         lines += ["", f"n = {n} seeds per row.", ""]
         if n < WILCOXON_MIN_SEEDS:
             lines += [f"With {n} seeds the two-sided Wilcoxon test cannot reach p < 0.05 (its smallest p is "
                       f"{2 / 2**n:.4g}); use at least {WILCOXON_MIN_SEEDS} seeds.", ""]  # fmt: skip
+        if stats_frame.empty:  # a group without comparisons (the hindsight reference alone)
+            continue
         tests = stats_frame[(stats_frame.experiment == exp) & stats_frame.metric.isin(TESTS_SHOWN)]
         if not tests.empty:
             lines += _tests_table("Paired tests (same days, same random numbers; p Holm-corrected over the run):",
                                   tests)  # fmt: skip
-    effect = stats_frame[stats_frame.experiment == "noise_effect"]
+    effect = stats_frame[stats_frame.experiment == "noise_effect"] if not stats_frame.empty else stats_frame
     if not effect.empty:
         lines += ["## Noise effect: each noise level against no noise, same method and seeds", ""]
         lines += _tests_table("", effect[effect.metric.isin(TESTS_SHOWN)])

@@ -22,9 +22,10 @@ from ueta_sumo.experiments.spec import Setting
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.policies.base import env_config_for
 from ueta_sumo.policies.heuristics import make_policy
+from ueta_sumo.sim.hindsight import play_hindsight
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.live import LiveSimulator
-from ueta_sumo.sim.realised import RealisedTimes
+from ueta_sumo.sim.realised import RealisedTimes, noise_delta
 from ueta_sumo.sim.world import World, load_world
 from ueta_sumo.workers import run_parallel
 
@@ -32,6 +33,7 @@ TRAINING_SEED_BASE = 1000  # training days are seeds 1000, 1001, ... — never a
 PLANNING_DAYS = 10  # the history behind the planning tables: days 1000–1009, the ETA model's training days
 # SUMO's own dispatchers (live world only), by method name
 SUMO_METHODS = {f"sumo-{name}": name for name in ("greedy", "greedyClosest", "greedyShared", "routeExtension")}
+HINDSIGHT = "hindsight"  # the reference with perfect information (``ueta bound``; replay world only)
 READY_SUFFIX = "@ready"  # e.g. "pareto@ready": the policy told of each order at its ready time, as SUMO's are
 
 
@@ -70,7 +72,7 @@ def play_episode(
     world: World, config: EnvConfig, method: str, seed: int, rl_model: Path | None = None
 ) -> tuple[DispatchEnv | None, dict[str, float]]:
     """:func:`run_episode`, also returning the finished environment (its simulator's records and traversals;
-    None for SUMO's own dispatchers, which run without one).
+    None for SUMO's own dispatchers and the hindsight reference, which run without one).
 
     ``seed`` keys the day's common random numbers, so every method evaluated with it
     shares its draws. A policy with its own candidate generation (the Ablation's kernel
@@ -78,6 +80,11 @@ def play_episode(
     """
     if method in SUMO_METHODS:
         return None, play_sumo_dispatcher(world, config, SUMO_METHODS[method], seed)
+    if method == HINDSIGHT:
+        if config.world != "replay":
+            raise ConfigError("--methods", "method", "the hindsight reference in the replay world only", method)
+        return None, play_hindsight(world, config.sim, seed, noise_delta(config.noise), config.hindsight,
+                                    config.outcome, config.horizon_s, config.dispatch_period_s)  # fmt: skip
     if method.endswith(READY_SUFFIX):  # the policy in the live world, told of each order at its ready time
         if config.world != "sumo":
             raise ConfigError("--methods", "method", f"{method!r} only in the live world (--world sumo)", method)

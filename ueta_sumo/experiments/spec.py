@@ -15,6 +15,10 @@ final setting's Greedy run serves A, D and E), which are computed once.
 * ``random`` (E): Random against Greedy.
 * ``routing`` (F): Pareto, ``reopt`` (re-optimisation every epoch) and ``ortools``
   (OR-Tools' routing solver every epoch), normal and tight fleet.
+* ``bound`` (``ueta bound``, not in ``all``): the ``hindsight`` reference in the final and
+  tight settings — the day routed at once with every order and the day's travel times
+  known (:mod:`ueta_sumo.dispatch.hindsight`). With ``--with-bound`` it joins the final
+  and routing groups, and their tables gain each method's gap to it.
 
 ``reopt`` also joins A, B and C, tested against Pareto.
 """
@@ -61,6 +65,19 @@ EXPERIMENTS: tuple[Experiment, ...] = (
     Experiment("routing", (FINAL, TIGHT), ("pareto", "reopt", "ortools"),
                (("reopt", "pareto"), ("ortools", "pareto"), ("reopt", "ortools"))),
 )  # fmt: skip
+
+
+BOUND = Experiment("bound", (FINAL, TIGHT), ("hindsight",), ())  # ``ueta bound``: not in "all"
+
+
+def with_bound(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:
+    """The final and routing groups with the hindsight reference beside the methods (Table I's gap column)."""
+    return tuple(
+        Experiment(e.name, e.settings, (*e.methods, "hindsight"), e.comparisons)
+        if e.name in ("final", "routing") and "hindsight" not in e.methods
+        else e
+        for e in experiments
+    )
 
 
 def with_ueta(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:

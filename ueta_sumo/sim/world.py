@@ -14,7 +14,7 @@ So the dispatcher never sees the future of the day it is judged on, as in realit
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import pandas as pd
@@ -48,6 +48,14 @@ class World:
     def paths_at(self, t_s: float) -> SlotPaths:
         """The tables the dispatcher believes at time ``t_s``."""
         return self.planning if self.planner is None else self.planner.paths_at(t_s)
+
+
+def shortened(world: World, horizon_s: float) -> World:
+    """``world`` cut to ``horizon_s`` (0: its own): only the orders placed before it (the runtime setting)."""
+    horizon = min(horizon_s or world.horizon_s, world.horizon_s)
+    if horizon >= world.horizon_s:
+        return world
+    return replace(world, horizon_s=horizon, orders=tuple(o for o in world.orders if o.t_placed_s < horizon))
 
 
 def orders_from_table(frame: pd.DataFrame, network: RoadNetwork) -> tuple[Order, ...]:

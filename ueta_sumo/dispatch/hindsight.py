@@ -1,0 +1,159 @@
+"""The hindsight reference (``ueta bound``): the whole day routed at once, with perfect information.
+
+Every order of the day is known from the start (it still cannot be collected before its
+ready time), and the day's own travel-time tables — its τ_e(t) from SUMO, the truth the
+replay draws from — replace the history the dispatchers plan on. One pickup-and-delivery
+problem over all the day's orders and riders is solved with OR-Tools' routing solver
+(:mod:`ueta_sumo.dispatch.ortools_plan`) under a long time limit, starting from the
+kernel's cheapest insertion of the orders in ready-time order.
+
+The objective is the outcome yardstick's, as far as a routing model can say it: every
+second of click-to-door and of lateness at the yardstick's price, an order left out at the
+price of its delivery lost and its rejection. The yardstick refunds a late order whole;
+that step is not expressible as a soft bound, so the refund is charged as if it accrued
+over the first minute late (a steeper price for short lateness). Riders' travel is a
+tie-break at a tenth of the price of a second of click-to-door.
+
+The solver needs a static matrix: each arc is timed at when its node is expected to be
+left (first from the orders' ready times, then from the previous solution's planned
+visits, ``HindsightConfig.refine`` times); of the solutions, the one whose planned
+outcome on the day's tables is best is kept.
+
+It is a reference found by a heuristic, not a proven bound: the solver may miss better
+plans, and the traversal draws around the tables are not known in advance. The tables
+say so.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ueta_sumo.dispatch.domain import Order, Route, StopKind
+from ueta_sumo.dispatch.ortools_plan import (
+    PdpProblem,
+    RoutingObjective,
+    cheapest_insertions,
+    pdp_problem,
+    require_ortools,
+    solve_pdp,
+    transit_matrix,
+)
+from ueta_sumo.dispatch.params import KernelParams
+from ueta_sumo.dispatch.route_sim import simulate_route
+from ueta_sumo.errors import ConfigError
+from ueta_sumo.sim.outcome import MINUTE_S, OutcomeConfig
+from ueta_sumo.traffic.paths import SlotPaths
+
+POINT = 30_000  # integer cost units per point of the outcome return (a second of click-to-door is 10 at 0.02/min)
+
+
+@dataclass(frozen=True)
+class HindsightConfig:
+    """The solver's budget for one day, split evenly over the first solve and its refinements."""
+
+    time_limit_s: float = 60.0
+    refine: int = 1  # solves after the first, each with arcs timed at the previous solution's visits
+
+    def __post_init__(self) -> None:
+        if not self.time_limit_s > 0:
+            raise ConfigError("<hindsight>", "time_limit_s", "a number > 0", self.time_limit_s)
+        if self.refine < 0:
+            raise ConfigError("<hindsight>", "refine", "an integer >= 0", self.refine)
+
+
+def outcome_objective(outcome: OutcomeConfig) -> RoutingObjective:
+    """The outcome yardstick's prices in routing-cost units (see the module's docstring)."""
+    late = round(POINT * (outcome.lateness_per_min + outcome.late_order) / MINUTE_S)
+    return RoutingObjective(
+        travel=1,
+        delivery=0,
+        late=late,
+        shift=10 * max(1, late),  # past the shift (with its overtime) is not an option
+        drop=round(POINT * (outcome.delivery + outcome.rejection)),
+        pickup_wait=max(1, round(POINT * outcome.click_to_door_per_min / MINUTE_S)),
+    )
+
+
+def planned_outcome(routes: Sequence[Route], orders: Sequence[Order], paths: SlotPaths, params: KernelParams,
+                    outcome: OutcomeConfig) -> float:  # fmt: skip
+    """The outcome return the plans would earn if every leg took its mean time on ``paths``."""
+    placed = {o.order_id: o.t_placed_s for o in orders}
+    total, served = 0.0, 0
+    for route in routes:
+        plan = simulate_route(route, paths, params)
+        for stop, arrive in zip(route.stops, plan.arrival_s, strict=True):
+            if stop.kind == StopKind.DROPOFF:
+                total += outcome.delivered(arrive - placed[stop.order_id], max(0.0, arrive - stop.deadline_s))
+                served += 1
+    return total - outcome.rejection * (len(orders) - served)
+
+
+def _node_times(problem: PdpProblem, paths: SlotPaths, routes: Sequence[Route] | None) -> np.ndarray:
+    """When each node is expected to be left: from ready times, or from the planned visits of ``routes``."""
+    service = problem.service_s
+    t = np.array([route.t_start_s for route in problem.routes] + [0.0] * (len(problem.nodes) - problem.end))
+    if routes is None:
+        pickup_left: dict[str, float] = {}
+        for k, node in enumerate(problem.nodes):
+            stop = node.stop
+            if stop is None:
+                continue
+            if stop.kind == StopKind.PICKUP:
+                t[k] = pickup_left[stop.order_id] = stop.ready_s + service
+            else:
+                pickup = problem.nodes[k - 1]  # a pair's drop-off follows its pickup
+                t[k] = pickup_left[stop.order_id] + paths.eta_one(pickup.location, node.location, t[k - 1])[0] + service
+        return t
+    node_of = {(n.stop.order_id, n.stop.kind): k for k, n in enumerate(problem.nodes) if n.stop is not None}
+    for route in routes:
+        plan = simulate_route(route, paths, KernelParams(service_s=service))
+        for stop, left in zip(route.stops, plan.depart_s, strict=True):
+            t[node_of[(stop.order_id, stop.kind)]] = left
+    return t
+
+
+@dataclass(frozen=True)
+class HindsightPlan:
+    routes: list[Route]
+    planned_outcome: float  # on the day's tables, every leg at its mean
+    solves: int
+    wall_s: float
+
+
+def solve_day(
+    routes: Sequence[Route],
+    orders: Sequence[Order],
+    paths: SlotPaths,
+    service_s: float,
+    config: HindsightConfig,
+    outcome: OutcomeConfig,
+) -> HindsightPlan:
+    """The day's plans for riders starting as ``routes`` (no stops yet), every order known, on ``paths``."""
+    require_ortools()
+    started = time.perf_counter()
+    by_ready = sorted(orders, key=lambda o: (o.t_ready_s, o.order_id))
+    params = KernelParams(beta=0.0, service_s=service_s)  # the tables are the truth: no risk to price
+    problem = pdp_problem(routes, by_ready, {}, 0.0, service_s)
+    loc = problem.locations()
+    objective = outcome_objective(outcome)
+    budget_ms = 1e3 * config.time_limit_s / (1 + config.refine)
+    current = cheapest_insertions(routes, by_ready, paths, params)
+    best, best_value = current, planned_outcome(current, orders, paths, params, outcome)
+    timed_by: list[Route] | None = None
+    solves = 0
+    for _ in range(1 + config.refine):
+        t_left = _node_times(problem, paths, timed_by)
+        eta, _ = paths.eta(loc[:, None], loc[None, :], np.broadcast_to(t_left[:, None], (len(loc), len(loc))))
+        found = solve_pdp(problem, transit_matrix(problem, eta), objective, budget_ms, current)
+        solves += 1
+        if found is None:
+            break
+        value = planned_outcome(found, orders, paths, params, outcome)
+        if value > best_value:
+            best, best_value = found, value
+        current = timed_by = found
+    return HindsightPlan(list(best), best_value, solves, time.perf_counter() - started)
