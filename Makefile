@@ -16,7 +16,7 @@ $(VENV)/.installed: pyproject.toml | $(BIN)/python
 	touch $@
 
 $(VENV)/.installed-dev: pyproject.toml | $(BIN)/python
-	$(BIN)/pip install --quiet -e ".[dev,learn,rl,ortools]"
+	$(BIN)/pip install --quiet -e ".[dev,learn,rl,ortools,ray]"
 	touch $@ $(VENV)/.installed
 
 install: $(VENV)/.installed

@@ -19,6 +19,7 @@ from ueta_sumo.config import SCALES, ScaleConfig, load_config
 from ueta_sumo.errors import UetaError
 
 if TYPE_CHECKING:
+    from ueta_sumo.cluster import Backend
     from ueta_sumo.dispatch.hindsight import HindsightConfig
 
 
@@ -76,7 +77,13 @@ def _simulate_one(folder: Path, force: bool) -> int:
 
 
 def simulate_days(
-    scale: str, seeds_text: str, out: Path, jobs: int, network: Path | None, seed_limit: int | None
+    scale: str,
+    seeds_text: str,
+    out: Path,
+    jobs: int,
+    network: Path | None,
+    seed_limit: int | None,
+    backend: Backend | None = None,
 ) -> int:
     from ueta_sumo.pipeline import make_days, parse_seeds, world_report
     from ueta_sumo.roadnet import load_network
@@ -84,10 +91,31 @@ def simulate_days(
     config = load_config(scale)
     network_path = _network_for(config, network)
     seeds = parse_seeds(seeds_text, limit=seed_limit)
-    summaries = make_days(config, network_path, seeds, out, jobs=jobs)
+    summaries = make_days(config, network_path, seeds, out, jobs=jobs, backend=backend or _local())
     world_report(out, summaries, load_network(network_path), config)
     print((out / "congestion.md").read_text())
     return 0
+
+
+def _local() -> Backend:
+    from ueta_sumo.cluster import LOCAL
+
+    return LOCAL
+
+
+def _backend(args: argparse.Namespace) -> Backend:
+    from ueta_sumo.cluster import Backend, require_ray
+
+    backend = Backend(args.backend, args.ray_address)
+    if backend.is_ray:
+        require_ray()  # a clear error now, before any day is made
+    return backend
+
+
+def add_backend(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--backend", choices=("local", "ray"), default="local",
+                   help="local processes (default), or Ray: a cluster, or a local Ray (the 'ray' extra)")  # fmt: skip
+    p.add_argument("--ray-address", help="with --backend ray: the cluster to join (default: start a local Ray)")
 
 
 def _seed_limit(args: argparse.Namespace) -> int | None:
@@ -100,10 +128,12 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.folder is not None:
         if args.scale or args.seeds:
             raise UetaError("ueta simulate: give either a scenario FOLDER or --scale/--seeds/--out, not both")
+        if args.backend != "local":
+            raise UetaError("ueta simulate FOLDER runs here; --backend ray is for --scale/--seeds/--out")
         return _simulate_one(args.folder, args.force)
     if not (args.scale and args.seeds and args.out):
         raise UetaError("ueta simulate: expected a scenario FOLDER, or all of --scale, --seeds and --out")
-    return simulate_days(args.scale, args.seeds, args.out, args.jobs, args.network, _seed_limit(args))
+    return simulate_days(args.scale, args.seeds, args.out, args.jobs, args.network, _seed_limit(args), _backend(args))
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
@@ -148,7 +178,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         if args.gui:
             args.jobs = 1  # one sumo-gui window at a time
     evaluate(experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, base=base, models=models,
-             scenarios=scenarios)  # fmt: skip
+             scenarios=scenarios, backend=_backend(args))  # fmt: skip
     print((args.out / "tables.md").read_text())
     print(f"results in {args.out}: episodes.csv, summary.csv, stats.csv, tables.md, plots/, manifest.json")
     return 0
@@ -169,7 +199,8 @@ def cmd_bound(args: argparse.Namespace) -> int:
 
     scales, seeds = parse_scales(args.scale), parse_seeds(args.seeds, limit=_seed_limit(args))
     base = EnvConfig(hindsight=_hindsight_config(args))
-    evaluate((BOUND,), scales, seeds, args.out, args.days, args.train_days, args.jobs, base=base)
+    evaluate((BOUND,), scales, seeds, args.out, args.days, args.train_days, args.jobs, base=base,
+             backend=_backend(args))  # fmt: skip
     print((args.out / "tables.md").read_text())
     print(f"results in {args.out}: episodes.csv, summary.csv, tables.md, manifest.json")
     return 0
@@ -287,6 +318,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel (default 2)")
     p.add_argument("--network", type=Path, help="network to use (default networks/<scale>.net.xml)")
     p.add_argument("--force", action="store_true", help="re-simulate a folder that has traces")
+    add_backend(p)
     p.set_defaults(func=cmd_simulate)
 
     p = sub.add_parser("evaluate", help="run experiment groups A-E and write tables, tests and plots")
@@ -325,6 +357,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="add the hindsight reference to the final and routing groups: a gap column in Table I "
                    "(needs the 'ortools' extra)")  # fmt: skip
     add_time_limit(p)
+    add_backend(p)
     p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("bound", help="the hindsight reference: each day routed at once with perfect information")
@@ -336,6 +369,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--train-days", type=int, default=10, help="days behind the planning tables (default 10)")
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     add_time_limit(p)
+    add_backend(p)
     p.set_defaults(func=cmd_bound)
 
     p = sub.add_parser("train-eta", help="train the GNN ETA ensemble and score it against the baselines")

@@ -7,12 +7,13 @@ stopped; ``days.csv`` and ``congestion.md`` are rewritten atomically at the end.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import asdict
 from pathlib import Path
 
 import pandas as pd
 
+from ueta_sumo.cluster import LOCAL, Backend
 from ueta_sumo.config import ScaleConfig, config_to_dict
 from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.fileio import folder_lock, write_csv_atomic, write_text_atomic
@@ -95,6 +96,38 @@ def make_day(config: ScaleConfig, network_path: Path, seed: int, folder: Path) -
         return simulate_scenario(folder)
 
 
+def make_day_on_ray(config: ScaleConfig, network: bytes, relative: str, seed: int) -> tuple[DaySummary, bytes]:
+    """:func:`make_day` on a Ray worker, with no shared file system: the network comes as bytes, the
+    simulated day goes back as a bundle. The day is made at the same path relative to its network
+    (``relative``, the manifest's) as the driver's, so its manifest holds there unchanged."""
+    import shutil
+    import tempfile
+
+    from ueta_sumo.cluster import pack_folder
+
+    parts = Path(relative).parts
+    ups = next((k for k, p in enumerate(parts) if p != ".."), len(parts))
+    root = Path(tempfile.mkdtemp(prefix="ueta_day_"))
+    try:
+        folder = root.joinpath(*(["up"] * max(0, ups - 1)), day_folder(Path(), seed).name)
+        network_path = (folder / relative).resolve()
+        network_path.parent.mkdir(parents=True, exist_ok=True)
+        network_path.write_bytes(network)
+        summary = make_day(config, network_path, seed, folder)
+        return summary, pack_folder(folder, ".")
+    finally:
+        shutil.rmtree(root, ignore_errors=True)
+
+
+def install_day(bundle: bytes, folder: Path) -> None:
+    """A day made elsewhere, written into ``folder`` atomically (under its lock)."""
+    from ueta_sumo.cluster import unpack
+    from ueta_sumo.fileio import atomic_dir
+
+    with folder_lock(folder, wait=True), atomic_dir(folder) as tmp:
+        unpack(bundle, tmp)
+
+
 def simulate_locked(folder: Path) -> DaySummary:
     """Simulate one scenario folder (if it has no traces yet) under its lock. Runs in a worker."""
     with folder_lock(folder, wait=True):
@@ -110,9 +143,18 @@ def simulate_folders(folders: Sequence[Path], jobs: int = 2) -> list[DaySummary]
 
 
 def make_days(
-    config: ScaleConfig, network_path: Path, seeds: Sequence[int], out: Path, jobs: int = 2, show_progress: bool = True
+    config: ScaleConfig,
+    network_path: Path,
+    seeds: Sequence[int],
+    out: Path,
+    jobs: int = 2,
+    show_progress: bool = True,
+    backend: Backend = LOCAL,
 ) -> list[DaySummary]:
-    """Make and simulate one day per seed under ``out``; returns the summaries in seed order."""
+    """Make and simulate one day per seed under ``out``; returns the summaries in seed order.
+
+    With a Ray ``backend`` each day is made on a worker and comes back as a bundle (no shared
+    file system), written here as it arrives."""
     from tqdm import tqdm
 
     results: dict[int, DaySummary] = {}
@@ -126,13 +168,31 @@ def make_days(
         return [results[s] for s in sorted(results)]
     # one fresh process per day: libsumo holds one simulation per process
     tasks = [(config, network_path, s, day_folder(out, s)) for s in todo]
+    finished = _days_on_ray(config, network_path, todo, out, jobs, backend) if backend.is_ray else (
+        run_parallel(make_day, tasks, jobs, fresh_process=True))  # fmt: skip
     with tqdm(total=len(seeds), initial=len(results), desc=f"{config.name} days", unit="day",
               disable=not show_progress) as bar:  # fmt: skip
-        for summary in run_parallel(make_day, tasks, jobs, fresh_process=True):
+        for summary in finished:
             results[summary.seed] = summary
             bar.set_postfix(seed=summary.seed, wall_s=summary.wall_s)
             bar.update()
     return [results[s] for s in sorted(results)]
+
+
+def _days_on_ray(
+    config: ScaleConfig, network_path: Path, seeds: Sequence[int], out: Path, jobs: int, backend: Backend
+) -> Iterator[DaySummary]:
+    from ueta_sumo.cluster import connect, run_on_ray
+    from ueta_sumo.scenario.manifest import relative_network
+
+    ray = connect(backend, jobs)
+    network = ray.put(network_path.read_bytes())
+    out.mkdir(parents=True, exist_ok=True)
+    tasks = [(config, network, relative_network(network_path, day_folder(out, s)), s) for s in seeds]
+    labels = [f"{config.name} day {s}" for s in seeds]
+    for index, (summary, bundle) in run_on_ray(make_day_on_ray, tasks, labels, backend, jobs, fresh_process=True):
+        install_day(bundle, day_folder(out, seeds[index]))
+        yield summary
 
 
 def day_row(

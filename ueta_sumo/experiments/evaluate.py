@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from ueta_sumo.cluster import LOCAL, Backend
 from ueta_sumo.config import REPO_ROOT, load_config
 from ueta_sumo.dispatch.hindsight import HindsightConfig
 from ueta_sumo.env.dispatch_env import EnvConfig
@@ -126,6 +127,7 @@ def evaluate(
     base: EnvConfig | None = None,
     models: LearnedModels | None = None,
     scenarios: Sequence[Path] = (),
+    backend: Backend = LOCAL,
 ) -> pd.DataFrame:
     """Make the days, run every episode not yet done, and write the results into ``out``.
 
@@ -135,7 +137,8 @@ def evaluate(
     planning tables of each scale come from ``train_days`` other days (seeds 1000,
     1001, ...) under ``days_root``. With ``models.rl_model``
     every experiment group gains the ``ueta`` method (its episodes are stored under the
-    model's hash, so another model's results are never taken for these).
+    model's hash, so another model's results are never taken for these). ``backend`` runs
+    the days and episodes on Ray (:mod:`ueta_sumo.cluster`); the output is the same.
     """
     base = base or EnvConfig()
     models = models or LearnedModels()
@@ -177,7 +180,8 @@ def evaluate(
         seeds = sorted({seed for _, seed in days})
         for scale in scales:
             first = load_scenario(next(folder for (sc, _), folder in days.items() if sc == scale))
-            make_days(first.config, first.network_path, training_seeds, days_root / scale, jobs=jobs)
+            make_days(first.config, first.network_path, training_seeds, days_root / scale, jobs=jobs,
+                      backend=backend)  # fmt: skip
             training[scale] = [day_folder(days_root / scale, s) for s in training_seeds]
     for scale in [] if scenarios else scales:
         config = load_config(scale)
@@ -185,7 +189,7 @@ def evaluate(
         if not network.exists():
             build_network(config.network, network, only_if_missing=True)
         folder = days_root / scale
-        make_days(config, network, [*seeds, *training_seeds], folder, jobs=jobs)
+        make_days(config, network, [*seeds, *training_seeds], folder, jobs=jobs, backend=backend)
         days.update({(scale, s): day_folder(folder, s) for s in seeds})
         training[scale] = [day_folder(folder, s) for s in training_seeds]
     keys = [
@@ -193,7 +197,7 @@ def evaluate(
         for scale in scales
         for k in episode_keys(experiments, [scale], sorted(s for sc, s in days if sc == scale))
     ]
-    run_episodes(keys, days, training, base, out / "episodes", jobs=jobs, models=models)
+    run_episodes(keys, days, training, base, out / "episodes", jobs=jobs, models=models, backend=backend)
     summary = write_report(out, read_episodes(out / "episodes", keys), experiments)
     manifest = {
         "started_utc": started,

@@ -11,11 +11,12 @@ import functools
 import json
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
+from ueta_sumo.cluster import LOCAL, Backend
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.experiments.spec import Setting
@@ -182,19 +183,80 @@ def _cached_world(day: Path, training: tuple[Path, ...], eta_model: Path | None)
     return build_world(day, training, eta_model)
 
 
-def run_and_store(
-    day: Path, training: tuple[Path, ...], key: EpisodeKey, base: EnvConfig, out: Path, models: LearnedModels
-) -> EpisodeKey:
-    """One episode (in a worker process); its result file is written atomically when it finishes."""
+def episode_row(
+    day: Path, training: tuple[Path, ...], key: EpisodeKey, base: EnvConfig, models: LearnedModels
+) -> dict[str, Any]:
+    """One episode's result row (in a worker process)."""
     world = _cached_world(day, training, models.eta_model)
     world = setting_world(world, key.setting)
     started = time.perf_counter()
     result = run_episode(world, setting_config(base, key.setting, world), key.method, key.seed, models.rl_model)
     wall = time.perf_counter() - started  # a timing column: machine-dependent, like decision_ms
-    row = {"setting": key.setting.name, "scale": key.scale, "method": key.method, "seed": key.seed, **result,
-           "wall_s": wall}  # fmt: skip
+    return {"setting": key.setting.name, "scale": key.scale, "method": key.method, "seed": key.seed, **result,
+            "wall_s": wall}  # fmt: skip
+
+
+def store_row(out: Path, key: EpisodeKey, row: dict[str, Any]) -> None:
     write_text_atomic(out / key.file_name, json.dumps(row, sort_keys=True) + "\n")
+
+
+def run_and_store(
+    day: Path, training: tuple[Path, ...], key: EpisodeKey, base: EnvConfig, out: Path, models: LearnedModels
+) -> EpisodeKey:
+    """One episode (in a local worker process); its result file is written atomically when it finishes."""
+    store_row(out, key, episode_row(day, training, key, base, models))
     return key
+
+
+def episode_on_ray(
+    day: bytes, day_inside: str, training: bytes, training_inside: tuple[str, ...], key: EpisodeKey,
+    base: EnvConfig, policy: bytes | None,
+) -> dict[str, Any]:  # fmt: skip
+    """One episode on a Ray worker, from bundles (no shared file system): its row goes back to the driver."""
+    from ueta_sumo.cluster import unpacked
+
+    days, trained = unpacked(day), unpacked(training)
+    models = LearnedModels(rl_model=None if policy is None else unpacked(policy) / "rl")
+    return episode_row(days / day_inside, tuple(trained / t for t in training_inside), key, base, models)
+
+
+def _run_episodes_on_ray(
+    todo: Sequence[EpisodeKey],
+    days: dict[tuple[str, int], Path],
+    training: dict[str, list[Path]],
+    base: EnvConfig,
+    out: Path,
+    models: LearnedModels,
+    jobs: int,
+    backend: Backend,
+) -> Iterator[EpisodeKey]:
+    """The episodes on Ray: each world's files put once into the object store, rows written here."""
+    from ueta_sumo.cluster import connect, pack_days, pack_folder, run_on_ray
+
+    if models.eta_model is not None:
+        raise ConfigError("--backend", "backend", "local with --eta-model (its planner reads the days' folders)",
+                          backend.name)  # fmt: skip
+    ray = connect(backend, jobs)
+    day_refs: dict[tuple[str, int], tuple[Any, str]] = {}
+    train_refs: dict[str, tuple[Any, tuple[str, ...]]] = {}
+    for k in todo:
+        if (k.scale, k.seed) not in day_refs:
+            bundle, inside = pack_days([days[(k.scale, k.seed)]])
+            day_refs[(k.scale, k.seed)] = (ray.put(bundle), inside[0])
+        if k.scale not in train_refs:
+            bundle, inside = pack_days(training[k.scale])
+            train_refs[k.scale] = (ray.put(bundle), inside)
+    policy = None if models.rl_model is None else ray.put(pack_folder(models.rl_model, "rl"))
+    tasks = [(*day_refs[(k.scale, k.seed)], *train_refs[k.scale], k, base, policy) for k in todo]
+    labels = [f"episode {k.setting.name}/{k.scale}/{k.method}/{k.seed}" for k in todo]
+    written: set[str] = set()
+    for index, row in run_on_ray(episode_on_ray, tasks, labels, backend, jobs):
+        key = todo[index]
+        if key.file_name in written:  # a result that arrives twice is written once
+            continue
+        store_row(out, key, row)
+        written.add(key.file_name)
+        yield key
 
 
 def run_episodes(
@@ -206,17 +268,24 @@ def run_episodes(
     jobs: int = 2,
     show_progress: bool = True,
     models: LearnedModels | None = None,
+    backend: Backend = LOCAL,
 ) -> None:
-    """Run the episodes that have no result file in ``out`` yet, ``jobs`` at a time, world by world."""
+    """Run the episodes that have no result file in ``out`` yet, ``jobs`` at a time, world by world
+    (on Ray with ``backend``: the driver writes each result as it comes back)."""
     from tqdm import tqdm
 
     models = models or LearnedModels()
     out.mkdir(parents=True, exist_ok=True)
     todo = sorted((k for k in keys if _read_episode(out / k.file_name) is None), key=lambda k: (k.scale, k.seed))
     tasks = [(days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, models) for k in todo]
+    finished = (
+        _run_episodes_on_ray(todo, days, training, base, out, models, jobs, backend)
+        if backend.is_ray
+        else run_parallel(run_and_store, tasks, jobs)
+    )
     with tqdm(total=len(keys), initial=len(keys) - len(todo), desc="episodes", unit="ep",
               disable=not show_progress) as bar:  # fmt: skip
-        for done in run_parallel(run_and_store, tasks, jobs):
+        for done in finished:
             bar.set_postfix(last=f"{done.setting.name}/{done.scale}/{done.method}/{done.seed}")
             bar.update()
 

@@ -1,0 +1,196 @@
+"""Sweeps on Ray (``--backend ray``): the local workers' tasks on a cluster without a shared file system.
+
+What a task needs travels with it as bytes: a day folder with its network, the planning
+days' traces, a trained policy. Each is packed once (:func:`pack_days`), put into Ray's
+object store, and unpacked once per worker into its temporary directory. What a task
+makes comes back to the driver — an episode's row, a simulated day's folder — and the
+driver writes the output exactly as a local run does: atomically, one file per result,
+so a rerun resumes without redoing finished work.
+
+Failures: Ray retries a task whose worker died (``RETRIES`` times). A task that still
+fails does not stop the others; when they are done, the run raises one error naming
+every failed task (its day or episode), after every finished result has been written.
+A result that arrives twice is written once. ``ray`` is an optional dependency (the
+``ray`` extra); ``--backend local`` (the default) never imports it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import io
+import tarfile
+import tempfile
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, TypeVar
+
+from ueta_sumo.errors import ConfigError, SimulationError, UetaError
+
+BACKENDS = ("local", "ray")
+RETRIES = 2  # a task whose worker died is run again this many times
+T = TypeVar("T")
+
+
+@dataclass(frozen=True)
+class Backend:
+    """Where tasks run: ``local`` processes, or Ray (at ``address``; None starts a Ray on this machine)."""
+
+    name: str = "local"
+    address: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.name not in BACKENDS:
+            raise ConfigError("--backend", "backend", f"one of {', '.join(BACKENDS)}", self.name)
+        if self.address is not None and self.name != "ray":
+            raise ConfigError("--ray-address", "ray_address", "only with --backend ray", self.address)
+
+    @property
+    def is_ray(self) -> bool:
+        return self.name == "ray"
+
+
+LOCAL = Backend()
+
+
+def require_ray() -> None:
+    """Raise a one-line UetaError naming the extra when Ray is not installed."""
+    try:
+        importlib.import_module("ray")
+    except ImportError:
+        raise UetaError("--backend ray needs the 'ray' extra: pip install -e '.[ray]'") from None
+
+
+def connect(backend: Backend, jobs: int) -> Any:
+    """The ``ray`` module, connected: to ``backend.address``, or to a new local Ray with ``jobs`` CPUs."""
+    require_ray()
+    import ray
+
+    if not ray.is_initialized():
+        ray.init(
+            address=backend.address,
+            num_cpus=None if backend.address else max(1, jobs),
+            include_dashboard=False,
+            log_to_driver=False,
+            configure_logging=False,
+        )
+    return ray
+
+
+# --- bundles: folders as bytes --------------------------------------------------------------
+
+
+def pack(files: dict[str, Path]) -> bytes:
+    """A tar archive (in memory) of ``files``, by their name inside it."""
+    buffer = io.BytesIO()
+    with tarfile.open(fileobj=buffer, mode="w") as tar:
+        for name in sorted(files):
+            tar.add(files[name], arcname=name, recursive=False)
+    return buffer.getvalue()
+
+
+def unpack(bundle: bytes, into: Path) -> None:
+    """Unpack :func:`pack`'s archive into ``into`` (names are checked: nothing lands outside it)."""
+    with tarfile.open(fileobj=io.BytesIO(bundle), mode="r") as tar:
+        tar.extractall(into, filter="data")
+
+
+def _day_layout(folder: Path) -> tuple[str, dict[str, Path]]:
+    """Where a day folder and its network go inside a bundle, so that the manifest's relative path holds."""
+    from ueta_sumo.scenario.manifest import load_scenario
+
+    scenario = load_scenario(folder)
+    parts = Path(scenario.manifest.network).parts
+    ups = next((k for k, p in enumerate(parts) if p != ".."), len(parts))
+    inside = "/".join(["up"] * max(0, ups - 1) + [folder.name])  # the day, as deep as its path climbs
+    files = {f"{inside}/{p.relative_to(folder)}": p for p in sorted(folder.rglob("*")) if p.is_file()}
+    if ups:
+        files["/".join(parts[ups:])] = scenario.network_path
+    return inside, files
+
+
+def pack_days(folders: Sequence[Path]) -> tuple[bytes, tuple[str, ...]]:
+    """The day folders and their network as one bundle, with each day's path inside it."""
+    files: dict[str, Path] = {}
+    inside = []
+    for folder in folders:
+        where, more = _day_layout(folder)
+        if where in inside:
+            raise UetaError(f"{folder}: two days of one bundle share the name {folder.name!r}")
+        inside.append(where)
+        files.update(more)
+    return pack(files), tuple(inside)
+
+
+def pack_folder(folder: Path, name: str) -> bytes:
+    """Every file of ``folder`` under ``name/`` (a trained model)."""
+    return pack({f"{name}/{p.relative_to(folder)}": p for p in sorted(folder.rglob("*")) if p.is_file()})
+
+
+def unpacked(bundle: bytes) -> Path:
+    """Where ``bundle`` lies unpacked in this worker's temporary directory (unpacked on first use)."""
+    digest = hashlib.sha256(bundle).hexdigest()[:20]
+    root = Path(tempfile.gettempdir()) / "ueta_ray" / digest
+    if not (root / ".complete").exists():
+        from ueta_sumo.fileio import atomic_dir
+
+        with atomic_dir(root) as tmp:
+            unpack(bundle, tmp)
+            (tmp / ".complete").write_text("", encoding="utf-8")
+    return root
+
+
+# --- running ------------------------------------------------------------------------------
+
+
+def _failure(label: str, exc: BaseException, retries: int) -> str:
+    """One line for a failed task: the user error it raised, or what happened to its worker."""
+    cause = getattr(exc, "cause", None)
+    if isinstance(cause, UetaError):
+        return f"{label}: {cause}"
+    if type(exc).__name__ in ("WorkerCrashedError", "NodeDiedError", "OutOfMemoryError"):
+        return f"{label}: its worker died {retries + 1} time{'s' if retries else ''} ({type(exc).__name__})"
+    first = str(cause if cause is not None else exc).strip().splitlines()
+    return f"{label}: {type(cause or exc).__name__}: {first[-1] if first else ''}"
+
+
+def run_on_ray(
+    fn: Callable[..., T],
+    tasks: Sequence[tuple[Any, ...]],
+    labels: Sequence[str],
+    backend: Backend,
+    jobs: int,
+    fresh_process: bool = False,
+    retries: int = RETRIES,
+) -> Iterator[tuple[int, T]]:
+    """``fn(*args)`` for every task on Ray, yielded as ``(task index, result)`` as they finish.
+
+    Arguments that are Ray object references are resolved by Ray (put a bundle once, pass
+    its reference to many tasks). ``fresh_process`` runs each task in a new worker process
+    (libsumo holds one simulation per process). Failed tasks are raised together at the end.
+    """
+    ray = connect(backend, jobs)
+    remote = ray.remote(max_retries=retries, max_calls=1 if fresh_process else 0)(fn)
+    running = {remote.remote(*args): k for k, args in enumerate(tasks)}
+    failed: list[str] = []
+    try:
+        while running:
+            ready, _ = ray.wait(list(running), num_returns=1)
+            k = running.pop(ready[0])
+            try:
+                result = ray.get(ready[0])
+            except Exception as exc:  # a task's error, or its worker died RETRIES + 1 times
+                failed.append(_failure(labels[k], exc, retries))
+                continue
+            yield k, result
+    finally:
+        for ref in running:  # Ctrl-C or a caller that stopped early: nothing keeps running for us
+            ray.cancel(ref, force=True)
+    if failed:
+        more = f" (and {len(failed) - 3} more)" if len(failed) > 3 else ""
+        raise SimulationError(
+            f"{len(failed)} of {len(tasks)} Ray tasks failed; the others are written, rerun to resume: "
+            + "; ".join(failed[:3])
+            + more
+        )
