@@ -4,8 +4,13 @@ Every order of the day is known from the start (it still cannot be collected bef
 ready time), and the day's own travel-time tables — its τ_e(t) from SUMO, the truth the
 replay draws from — replace the history the dispatchers plan on. One pickup-and-delivery
 problem over all the day's orders and riders is solved with OR-Tools' routing solver
-(:mod:`ueta_sumo.dispatch.ortools_plan`) under a long time limit, starting from the
-kernel's cheapest insertion of the orders in ready-time order.
+(:mod:`ueta_sumo.dispatch.ortools_plan`) under a long time limit. It starts from the best
+(by the planned outcome) of: the kernel's cheapest insertion of the orders in ready-time
+order; a yardstick-aware insertion (each order at the best of its few cheapest insertions
+by the outcome return, or left out when that is worth less than its rejection); and that
+plan improved by ``reopt``'s relocate search for a quarter of the budget. At main, OR-Tools
+alone, from the cheapest insertion, did not improve it within a minute (about 40
+local-search moves a second on 1,500 nodes).
 
 The objective is the outcome yardstick's, as far as a routing model can say it: every
 second of click-to-door and of lateness at the yardstick's price, an order left out at the
@@ -28,11 +33,12 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from ueta_sumo.dispatch.domain import Order, Route, StopKind
+from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.ortools_plan import (
     PdpProblem,
     RoutingObjective,
@@ -43,6 +49,7 @@ from ueta_sumo.dispatch.ortools_plan import (
     transit_matrix,
 )
 from ueta_sumo.dispatch.params import KernelParams
+from ueta_sumo.dispatch.reopt import ReoptConfig, reoptimise
 from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.sim.outcome import MINUTE_S, OutcomeConfig
@@ -78,18 +85,44 @@ def outcome_objective(outcome: OutcomeConfig) -> RoutingObjective:
     )
 
 
+def route_value(route: Route, paths: SlotPaths, params: KernelParams, outcome: OutcomeConfig) -> float:
+    """The outcome return of the route's deliveries if every leg took its mean time on ``paths``."""
+    plan = simulate_route(route, paths, params)
+    return sum(
+        outcome.delivered(arrive - stop.t_placed_s, max(0.0, arrive - stop.deadline_s))
+        for stop, arrive in zip(route.stops, plan.arrival_s, strict=True)
+        if stop.kind == StopKind.DROPOFF
+    )
+
+
 def planned_outcome(routes: Sequence[Route], orders: Sequence[Order], paths: SlotPaths, params: KernelParams,
                     outcome: OutcomeConfig) -> float:  # fmt: skip
     """The outcome return the plans would earn if every leg took its mean time on ``paths``."""
-    placed = {o.order_id: o.t_placed_s for o in orders}
-    total, served = 0.0, 0
-    for route in routes:
-        plan = simulate_route(route, paths, params)
-        for stop, arrive in zip(route.stops, plan.arrival_s, strict=True):
-            if stop.kind == StopKind.DROPOFF:
-                total += outcome.delivered(arrive - placed[stop.order_id], max(0.0, arrive - stop.deadline_s))
-                served += 1
+    served = sum(1 for route in routes for stop in route.stops if stop.kind == StopKind.DROPOFF)
+    total = sum(route_value(route, paths, params, outcome) for route in routes)
     return total - outcome.rejection * (len(orders) - served)
+
+
+def value_insertions(routes: Sequence[Route], orders: Sequence[Order], paths: SlotPaths, params: KernelParams,
+                     outcome: OutcomeConfig, tries: int = 4) -> list[Route]:  # fmt: skip
+    """Insert the orders one by one, each at the best of its ``tries`` cheapest insertions by the yardstick,
+    or not at all when even that is worth less than its rejection (it would make too many orders late)."""
+    out = list(routes)
+    values = [route_value(r, paths, params, outcome) for r in out]
+    few = replace(params, top_k=tries)
+    for order in orders:
+        found = fast_candidates(out, [order], paths, few)
+        best: tuple[float, int, Route] | None = None
+        for row in range(len(found)):
+            r = int(found.rider[row])
+            new = out[r].insert(order, int(found.i[row]), int(found.j[row]))
+            gain = route_value(new, paths, params, outcome) - values[r]
+            if best is None or gain > best[0]:
+                best = (gain, r, new)
+        if best is not None and best[0] > -outcome.rejection:
+            gain, r, out[r] = best
+            values[r] += gain
+    return out
 
 
 def _node_times(problem: PdpProblem, paths: SlotPaths, routes: Sequence[Route] | None) -> np.ndarray:
@@ -140,9 +173,16 @@ def solve_day(
     problem = pdp_problem(routes, by_ready, {}, 0.0, service_s)
     loc = problem.locations()
     objective = outcome_objective(outcome)
-    budget_ms = 1e3 * config.time_limit_s / (1 + config.refine)
-    current = cheapest_insertions(routes, by_ready, paths, params)
-    best, best_value = current, planned_outcome(current, orders, paths, params, outcome)
+    # the start: yardstick-aware insertion, then the relocate search of ``reopt`` on the day's tables
+    # (a quarter of the budget); OR-Tools improves from there with the rest
+    starts = [cheapest_insertions(routes, by_ready, paths, params), value_insertions(routes, by_ready, paths, params,
+                                                                                       outcome)]  # fmt: skip
+    relocate = ReoptConfig(budget_ms=250.0 * config.time_limit_s, max_passes=1000)
+    starts.append(list(reoptimise(starts[-1], {o.order_id: o for o in orders}, paths, params, relocate).routes))
+    values = [planned_outcome(s, orders, paths, params, outcome) for s in starts]
+    best_value = max(values)
+    best = current = starts[values.index(best_value)]
+    budget_ms = 750.0 * config.time_limit_s / (1 + config.refine)
     timed_by: list[Route] | None = None
     solves = 0
     for _ in range(1 + config.refine):
