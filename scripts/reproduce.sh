@@ -39,6 +39,8 @@ step "group F: Pareto, reopt and the OR-Tools baseline, small and main (ortools 
 step "issue 13: Table I at main with the hindsight reference (gap column)"
 "$UETA" evaluate --experiment final,routing --scales main --with-bound --out runs/table1_main --jobs "$JOBS" \
   | tail -n 1
+"$UETA" evaluate --experiment final,routing --scales small --with-bound --time-limit 10 --out runs/table1_small \
+  --jobs "$JOBS" | tail -n 1
 step "UETA: train at main"
 "$UETA" train-rl --scale main --out runs/ueta_main --jobs "$JOBS" | tail -n 1
 step "UETA: every group at main"
@@ -70,6 +72,8 @@ bench paths_main scripts/benchmarks/paths.py --scale main --days runs/days/main
 bench env_main scripts/benchmarks/env.py --scale main --days runs/days --rl-model runs/ueta_main
 bench crn_main scripts/benchmarks/crn.py --scale main --days runs/days
 bench live_main scripts/benchmarks/live.py --scale main --days runs/days
+bench ray_main scripts/benchmarks/ray_scaling.py --scale main --days runs/days --seeds 0-4 \
+  --methods greedy,pareto,ablation,random
 for scale in small main; do bench "reopt_$scale" scripts/benchmarks/reopt.py --scale "$scale" --days runs/days; done
 bench reopt_large scripts/benchmarks/reopt.py --scale large --days runs/days --no-ortools
 step "README results block and docs/results/"

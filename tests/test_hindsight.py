@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from tests.hand_graphs import hand_sized_instance
-from ueta_sumo.dispatch.domain import Route, StopKind
+from ueta_sumo.dispatch.domain import Order, Route, StopKind
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
@@ -153,3 +153,21 @@ def test_with_bound_adds_the_reference_to_table_one_with_a_gap_column() -> None:
     text = tables_markdown(summary, pd.DataFrame())
     assert "Gap to hindsight: outcome" in text and "not a proven bound" in text
     assert "| final | tiny | pareto |" in text and "+4.0 | +0.100 |" in text
+
+
+def test_the_yardstick_aware_start_leaves_out_an_order_only_when_serving_it_costs_more(grid3: RoadNetwork) -> None:
+    from ueta_sumo.dispatch.hindsight import planned_outcome, value_insertions
+    from ueta_sumo.dispatch.ortools_plan import cheapest_insertions
+
+    paths = SlotPaths.build(EdgeGraph.from_network(grid3), TravelTimes.free_flow(grid3))
+    params = KernelParams(beta=0.0, service_s=SERVICE_S)
+    orders, riders = hand_sized_instance(grid3, 0, ready_max_s=300, deadline_after_s=(900, 1200), capacity=2)
+    loose = value_insertions(riders, orders, paths, params, OutcomeConfig())
+    assert sum(len(r.stops) for r in loose) == 2 * len(orders)  # on time, each is worth serving
+    hopeless = Order("late", orders[0].pickup, orders[0].dropoff, 0.0, 0.0, 1.0)  # due a second after it is ready
+    harsh = OutcomeConfig(lateness_per_min=100.0)  # any lateness costs more than a rejection
+    kept = cheapest_insertions(riders, [hopeless], paths, params)
+    assert any(s.order_id == "late" for r in kept for s in r.stops)  # the kernel's insertion takes it
+    assert not any(r.stops for r in value_insertions(riders, [hopeless], paths, params, harsh))
+    assert planned_outcome(value_insertions(riders, [hopeless], paths, params, harsh), [hopeless], paths, params,
+                           harsh) > planned_outcome(kept, [hopeless], paths, params, harsh)  # fmt: skip
