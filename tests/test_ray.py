@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import json
 from collections.abc import Iterator
 from pathlib import Path
@@ -80,11 +81,13 @@ def test_a_day_made_on_ray_is_the_day_made_here(local_ray: None, tmp_path: Path,
 
 
 def test_a_bundle_carries_the_day_and_its_network(simulated_day: Path) -> None:
-    bundle, inside = pack_days([simulated_day])
-    root = unpacked(bundle)
-    copy = load_scenario(root / inside[0])  # finds its network at the same relative path, sha256 checked
+    bundle = pack_days([simulated_day])
+    root = unpacked(bundle.data)
+    copy = load_scenario(root / bundle.days[0])  # finds its network at the same relative path, sha256 checked
     assert copy.manifest == load_scenario(simulated_day).manifest
-    assert unpacked(bundle) == root  # unpacked once per worker
+    assert copy.network_path == (root / bundle.network).resolve()
+    assert Path(bundle.days[0]).name == simulated_day.name
+    assert unpacked(bundle.data) == root  # unpacked once per worker
 
 
 def test_a_worker_that_dies_is_named_and_the_others_finish(local_ray: None) -> None:
@@ -127,3 +130,29 @@ def test_the_command_line_names_what_ray_cannot_do(simulated_day: Path, capsys: 
     assert "--backend ray is for --scale/--seeds/--out" in one_line_error(capsys)
     assert main(["evaluate", "--out", "unused", "--ray-address", "auto"]) == 2
     assert "only with --backend ray" in one_line_error(capsys)
+    if importlib.util.find_spec("ray") and importlib.util.find_spec("sb3_contrib"):
+        assert main(["train-rl", "--scale", "small", "--out", "unused", "--backend", "ray"]) == 2
+        assert "add --seeds" in one_line_error(capsys)
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_training_seeds_on_ray_come_back_as_model_folders(local_ray: None, tmp_path: Path) -> None:
+    pytest.importorskip("sb3_contrib")
+    from ueta_sumo.rl.model import UetaModel
+    from ueta_sumo.rl.seeds import seed_folder, train_seeds
+
+    from .conftest import TINY_TOML
+
+    small = {"planning_days": 1, "train_days": 1, "val_days": 1, "timesteps": 256, "n_steps": 128,
+             "batch_size": 64, "bc_epochs": 1, "eval_every": 256, "n_envs": 1}  # fmt: skip
+    out, days = tmp_path / "ueta", tmp_path / "days"
+    summaries = train_seeds(str(TINY_TOML), out, days, [0, 1], quick=True, jobs=2, overrides=small, backend=RAY)
+    assert sorted(summaries) == [0, 1]
+    for seed in (0, 1):
+        folder = seed_folder(out, seed)
+        assert json.loads((folder / "rl_config.json").read_text())["seed"] == seed
+        UetaModel.load(folder)  # a whole model folder, written here from the worker's bundle
+    stamp = (seed_folder(out, 0) / "training.json").stat().st_mtime_ns
+    train_seeds(str(TINY_TOML), out, days, [0], quick=True, jobs=2, overrides=small, backend=RAY)
+    assert (seed_folder(out, 0) / "training.json").stat().st_mtime_ns == stamp  # a finished seed is kept

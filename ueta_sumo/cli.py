@@ -241,9 +241,22 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
     overrides = {} if args.timesteps is None else {"timesteps": args.timesteps}
     if args.eta_lambda is not None:
         overrides["eta_lambda"] = args.eta_lambda
-    summary = train_rl(args.scale, args.out, args.days, quick=args.quick, jobs=args.jobs, overrides=overrides)
-    print(json.dumps(summary, indent=2))
-    print(f"model in {args.out}: policy.pt, policy.json, learning_curve.png, tb/ (TensorBoard)")
+    backend = _backend(args)
+    if args.seeds is None:
+        if backend.is_ray:
+            raise UetaError("ueta train-rl: --backend ray trains several seeds side by side; add --seeds")
+        summary = train_rl(args.scale, args.out, args.days, quick=args.quick, jobs=args.jobs, overrides=overrides)
+        print(json.dumps(summary, indent=2))
+        print(f"model in {args.out}: policy.pt, policy.json, learning_curve.png, tb/ (TensorBoard)")
+        return 0
+    from ueta_sumo.pipeline import parse_seeds
+    from ueta_sumo.rl.seeds import train_seeds
+
+    seeds = parse_seeds(args.seeds)
+    summaries = train_seeds(args.scale, args.out, args.days, seeds, quick=args.quick, jobs=args.jobs,
+                            overrides=overrides, backend=backend)  # fmt: skip
+    print(json.dumps(summaries, indent=2))
+    print(f"models in {args.out}/seed_<k>/: policy.pt, policy.json, learning_curve.png, tb/ (TensorBoard)")
     return 0
 
 
@@ -398,6 +411,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--timesteps", type=int, help="PPO steps after cloning (default 200000)")
     p.add_argument("--eta-lambda", type=float, help="weight of the joint ETA head's loss (default 0.1; 0: ablation)")
     p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel when days are made (default 2)")
+    p.add_argument("--seeds", help="train one model per seed into OUT/seed_<k>/ (e.g. 0-2; with --backend ray "
+                   "side by side)")  # fmt: skip
+    add_backend(p)
     p.set_defaults(func=cmd_train_rl)
 
     p = sub.add_parser("run", help="the main job for one scale, end to end")

@@ -96,31 +96,43 @@ def unpack(bundle: bytes, into: Path) -> None:
         tar.extractall(into, filter="data")
 
 
-def _day_layout(folder: Path) -> tuple[str, dict[str, Path]]:
-    """Where a day folder and its network go inside a bundle, so that the manifest's relative path holds."""
+def _day_layout(folder: Path) -> tuple[str, str, dict[str, Path]]:
+    """Where a day folder and its network go inside a bundle, so that the manifest's relative path holds:
+    both under the folder they share on disk, by their own names (``runs/days/main/day_000`` and
+    ``networks/main.net.xml``)."""
     from ueta_sumo.scenario.manifest import load_scenario
 
     scenario = load_scenario(folder)
     parts = Path(scenario.manifest.network).parts
     ups = next((k for k, p in enumerate(parts) if p != ".."), len(parts))
-    inside = "/".join(["up"] * max(0, ups - 1) + [folder.name])  # the day, as deep as its path climbs
+    inside = "/".join(folder.resolve().parts[-max(1, ups) :])  # the day, as deep as its path to the network climbs
     files = {f"{inside}/{p.relative_to(folder)}": p for p in sorted(folder.rglob("*")) if p.is_file()}
-    if ups:
-        files["/".join(parts[ups:])] = scenario.network_path
-    return inside, files
+    network = "/".join(parts[ups:]) if ups else f"{inside}/{scenario.manifest.network}"
+    files[network] = scenario.network_path
+    return inside, network, files
 
 
-def pack_days(folders: Sequence[Path]) -> tuple[bytes, tuple[str, ...]]:
-    """The day folders and their network as one bundle, with each day's path inside it."""
+@dataclass(frozen=True)
+class DaysBundle:
+    """Day folders and their network as bytes, with where each lies once unpacked."""
+
+    data: bytes
+    days: tuple[str, ...]
+    network: str
+
+
+def pack_days(folders: Sequence[Path]) -> DaysBundle:
+    """The day folders and their network as one bundle."""
     files: dict[str, Path] = {}
-    inside = []
+    inside: list[str] = []
+    network = ""
     for folder in folders:
-        where, more = _day_layout(folder)
+        where, network, more = _day_layout(folder)
         if where in inside:
-            raise UetaError(f"{folder}: two days of one bundle share the name {folder.name!r}")
+            raise UetaError(f"{folder}: two days of one bundle share the path {where!r}")
         inside.append(where)
         files.update(more)
-    return pack(files), tuple(inside)
+    return DaysBundle(pack(files), tuple(inside), network)
 
 
 def pack_folder(folder: Path, name: str) -> bytes:

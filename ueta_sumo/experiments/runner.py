@@ -241,11 +241,11 @@ def _run_episodes_on_ray(
     train_refs: dict[str, tuple[Any, tuple[str, ...]]] = {}
     for k in todo:
         if (k.scale, k.seed) not in day_refs:
-            bundle, inside = pack_days([days[(k.scale, k.seed)]])
-            day_refs[(k.scale, k.seed)] = (ray.put(bundle), inside[0])
+            bundle = pack_days([days[(k.scale, k.seed)]])
+            day_refs[(k.scale, k.seed)] = (ray.put(bundle.data), bundle.days[0])
         if k.scale not in train_refs:
-            bundle, inside = pack_days(training[k.scale])
-            train_refs[k.scale] = (ray.put(bundle), inside)
+            bundle = pack_days(training[k.scale])
+            train_refs[k.scale] = (ray.put(bundle.data), bundle.days)
     policy = None if models.rl_model is None else ray.put(pack_folder(models.rl_model, "rl"))
     tasks = [(*day_refs[(k.scale, k.seed)], *train_refs[k.scale], k, base, policy) for k in todo]
     labels = [f"episode {k.setting.name}/{k.scale}/{k.method}/{k.seed}" for k in todo]

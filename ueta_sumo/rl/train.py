@@ -215,9 +215,23 @@ def _make_env(days: list[Path], planning: list[Path], config: EnvConfig, seed: i
     return env
 
 
+def rl_config(quick: bool, overrides: dict[str, Any] | None) -> RLConfig:
+    return replace(RLConfig.quick() if quick else RLConfig(), **(overrides or {}))
+
+
+def day_seeds(cfg: RLConfig) -> list[int]:
+    """Every day a training run reads: the planning days, its training days and its validation days."""
+    return [*(TRAINING_SEED_BASE + k for k in range(cfg.planning_days)),
+            *(RL_TRAIN_SEED_BASE + k for k in range(cfg.train_days)),
+            *(RL_VAL_SEED_BASE + k for k in range(cfg.val_days))]  # fmt: skip
+
+
 def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: int = 2,
-             overrides: dict[str, Any] | None = None) -> dict[str, Any]:  # fmt: skip
-    """The whole training run (see the module docstring); returns the summary written to ``training.json``."""
+             overrides: dict[str, Any] | None = None, network: Path | None = None) -> dict[str, Any]:  # fmt: skip
+    """The whole training run (see the module docstring); returns the summary written to ``training.json``.
+
+    ``network``: the scale's network if not the repository's ``networks/<scale>.net.xml`` (a Ray
+    worker's unpacked copy)."""
     from ueta_sumo.rl import require_rl
 
     require_rl()
@@ -232,22 +246,21 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     from ueta_sumo.sumo.network import build_network, default_network_path
 
     torch.set_num_threads(1)
-    cfg = RLConfig.quick() if quick else RLConfig()
-    cfg = replace(cfg, **(overrides or {}))
+    cfg = rl_config(quick, overrides)
     env_config = cfg.env_config()
     settings = json.loads(json.dumps({"scale": scale, **asdict(cfg)}))
     previous = out / "rl_config.json"
     if previous.is_file() and any((out / "checkpoints").glob("ppo_*_steps.zip")):
         refuse_if_made_otherwise(previous, settings, "the checkpoints", out)  # they resume only their own run
     scale_config = load_config(scale)
-    network = default_network_path(scale_config.name)
+    network = network or default_network_path(scale_config.name)
     if not network.exists():
         build_network(scale_config.network, network, only_if_missing=True)
     folder = days_root / scale_config.name
     planning_seeds = [TRAINING_SEED_BASE + k for k in range(cfg.planning_days)]
     train_seeds = [RL_TRAIN_SEED_BASE + k for k in range(cfg.train_days)]
     val_seeds = [RL_VAL_SEED_BASE + k for k in range(cfg.val_days)]
-    make_days(scale_config, network, [*planning_seeds, *train_seeds, *val_seeds], folder, jobs=jobs)
+    make_days(scale_config, network, day_seeds(cfg), folder, jobs=jobs)
     planning = [day_folder(folder, s) for s in planning_seeds]
     train_days = [day_folder(folder, s) for s in train_seeds]
     train_worlds = [load_world(d, planning) for d in train_days]

@@ -1,0 +1,106 @@
+"""Several training seeds of UETA (``ueta train-rl --seeds``): one after the other here, or side by side on Ray.
+
+Seed ``k`` is a whole :func:`~ueta_sumo.rl.train.train_rl` run with ``RLConfig.seed = k``,
+written to ``<out>/seed_<k>/``. A seed whose folder holds a finished run
+(``training.json``) is kept, not trained again.
+
+On Ray (no shared file system), the driver makes the days first (on Ray too), puts them
+into the object store as one bundle, and each seed trains on a worker from its unpacked
+copy; the finished model folder comes back as a bundle and is written here atomically.
+A seed interrupted on Ray starts again from its beginning (its checkpoints stay on the
+worker); one trained here resumes from its checkpoints.
+"""
+
+from __future__ import annotations
+
+import json
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from ueta_sumo.cluster import LOCAL, Backend
+
+DONE = "training.json"
+
+
+def seed_folder(out: Path, seed: int) -> Path:
+    return out / f"seed_{seed}"
+
+
+def train_on_ray(scale: str, days: bytes, days_root: str, network: str, quick: bool,
+                 overrides: dict[str, Any]) -> tuple[dict[str, Any], bytes]:  # fmt: skip
+    """One seed on a Ray worker, from the unpacked days: its summary and its model folder as a bundle."""
+    import shutil
+
+    from ueta_sumo.cluster import pack_folder, unpacked
+    from ueta_sumo.rl.train import train_rl
+
+    root = unpacked(days)
+    out = Path(tempfile.mkdtemp(prefix="ueta_rl_"))
+    try:
+        summary = train_rl(scale, out, root / days_root, quick=quick, jobs=1, overrides=overrides,
+                           network=root / network)  # fmt: skip
+        return summary, pack_folder(out, ".")
+    finally:
+        shutil.rmtree(out, ignore_errors=True)
+
+
+def train_seeds(
+    scale: str,
+    out: Path,
+    days_root: Path,
+    seeds: Sequence[int],
+    quick: bool = False,
+    jobs: int = 2,
+    overrides: dict[str, Any] | None = None,
+    backend: Backend = LOCAL,
+) -> dict[int, dict[str, Any]]:
+    """Train one model per seed into ``out/seed_<k>``; their summaries by seed (finished ones read back)."""
+    from ueta_sumo.rl.train import train_rl
+
+    summaries: dict[int, dict[str, Any]] = {}
+    todo = []
+    for seed in seeds:
+        done = seed_folder(out, seed) / DONE
+        if done.is_file():
+            summaries[seed] = json.loads(done.read_text(encoding="utf-8"))
+        else:
+            todo.append(seed)
+    if not backend.is_ray:
+        for seed in todo:
+            summaries[seed] = train_rl(scale, seed_folder(out, seed), days_root, quick=quick, jobs=jobs,
+                                       overrides={**(overrides or {}), "seed": seed})  # fmt: skip
+        return dict(sorted(summaries.items()))
+    summaries.update(_train_on_ray(scale, out, days_root, todo, quick, jobs, overrides or {}, backend))
+    return dict(sorted(summaries.items()))
+
+
+def _train_on_ray(scale: str, out: Path, days_root: Path, seeds: Sequence[int], quick: bool, jobs: int,
+                  overrides: dict[str, Any], backend: Backend) -> dict[int, dict[str, Any]]:  # fmt: skip
+    from ueta_sumo.cluster import connect, pack_days, run_on_ray, unpack
+    from ueta_sumo.config import load_config
+    from ueta_sumo.fileio import atomic_dir
+    from ueta_sumo.pipeline import day_folder, make_days
+    from ueta_sumo.rl.train import day_seeds, rl_config
+    from ueta_sumo.sumo.network import build_network, default_network_path
+
+    config = load_config(scale)
+    network = default_network_path(config.name)
+    if not network.exists():
+        build_network(config.network, network, only_if_missing=True)
+    needed = day_seeds(rl_config(quick, overrides))
+    make_days(config, network, needed, days_root / config.name, jobs=jobs, backend=backend)
+    bundle = pack_days([day_folder(days_root / config.name, s) for s in needed])
+    inside_root = str(Path(bundle.days[0]).parent.parent)  # <days root>/<scale>/day_<seed>
+    ray = connect(backend, jobs)
+    days = ray.put(bundle.data)
+    tasks = [(scale, days, inside_root, bundle.network, quick, {**overrides, "seed": s}) for s in seeds]
+    summaries: dict[int, dict[str, Any]] = {}
+    for index, (summary, model) in run_on_ray(train_on_ray, tasks, [f"training seed {s}" for s in seeds], backend,
+                                              jobs):  # fmt: skip
+        seed = seeds[index]
+        with atomic_dir(seed_folder(out, seed)) as tmp:
+            unpack(model, tmp)
+        summaries[seed] = summary
+    return summaries
