@@ -158,8 +158,9 @@ TABLE_COLUMNS = (
 TESTS_SHOWN = ("outcome_return", "reward", "on_time_rate")
 HINDSIGHT = "hindsight"
 HINDSIGHT_NOTE = (
-    "*hindsight*: the whole day routed at once by OR-Tools with every order and the day's own travel-time "
-    "tables known from the start (the traversal draws around them are not), under a time limit. It is a "
+    "*hindsight*: the whole day routed at once (a yardstick-aware insertion, the relocate search, then OR-Tools) "
+    "with every order and the day's own travel-time tables known from the start (the traversal draws around "
+    "them are not), under a time limit. It is a "
     "reference found by a heuristic, not a proven bound: a method may beat it. Gap = hindsight − method, "
     "same days."
 )
