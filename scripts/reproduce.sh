@@ -14,15 +14,17 @@ PY=${PY:-.venv/bin/python}
 JOBS=${JOBS:-2}
 
 cat <<'PLAN'
-Expected wall time on a 2-core machine: about 4 h 30 min in all —
+Expected wall time on a 2-core machine: about 5 h 30 min in all —
   days (small, main, large; evaluated 0-9, planning 1000-1011)   ~75 min (main: 47 s a varied day)
   experiment groups A-E at every scale (660 episodes)             ~55 min
   group F (Pareto, reopt, OR-Tools) at small and main             ~20 min
+  Table I with the hindsight reference, main and small            ~25 min (60 s a main day)
+  live world at small, replay vs live                             ~10 min
   UETA training at main (clone Pareto, 200k PPO steps)            ~30 min
   UETA in every group at main, and the final group at large       ~45 min
   GNN ETA ensemble at main (train on varied days, score)          ~15 min
   dispatch on varied days: history vs GNN planner, β sweep       ~25 min
-  benchmarks (kernel, paths, environment, CRN, reopt's budget)   ~25 min
+  benchmarks (kernel, paths, environment, CRN, reopt, Ray, live)  ~35 min
 PLAN
 
 step() { printf '\n== %s  (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
