@@ -38,12 +38,17 @@ def test_riders_collect_after_the_ready_time_and_deliver_in_sumo(tiny_world) -> 
     placed = [r for r in env.sim.records if r.status != OrderStatus.FUTURE]
     assert len(placed) == len(tiny_world.orders) == kpis["orders"]
     assert kpis["delivered"] + kpis["rejected"] + kpis["undelivered"] == kpis["orders"]
+    # the riders' effect on traffic: the background's traversals, without the riders' own
+    background = env.sim.run.background
+    assert background is not None and len(background) > 0
+    assert not set(background.vehicle_id) & {r.rider_id for r in tiny_world.riders}
+    assert math.isfinite(kpis["traffic_tt_change"]) and abs(kpis["traffic_tt_change"]) < 1.0
 
 
 def test_the_live_world_differs_from_the_replay_but_is_scored_the_same_way(tiny_world) -> None:  # type: ignore[no-untyped-def]
     _, live = play_episode(tiny_world, LIVE, "pareto", 0)
     _, replay = play_episode(tiny_world, EnvConfig(debug=True), "pareto", 0)
-    assert set(live) - {"riders_left_sumo"} == set(replay)  # the same KPI code, the same columns (one live extra)
+    assert set(live) - {"riders_left_sumo", "traffic_tt_change"} == set(replay)  # the same KPI code (live extras)
     assert live["orders"] == replay["orders"]
     # SUMO's drive (its routes, lights, no U-turns on the grid) is not the replay's drawn one
     assert live["mean_click_to_door_s"] != replay["mean_click_to_door_s"]

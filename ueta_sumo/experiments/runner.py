@@ -125,7 +125,9 @@ def _play(env: DispatchEnv, policy: Any, config: EnvConfig, seed: int) -> dict[s
     cut = [e.timed_out for e in env.reopt_stats]
     extra = {"reopt_cut_share": float(sum(cut)) / len(cut)} if cut else {}  # epochs the budget cut short
     if isinstance(env.sim, LiveSimulator):
+        env.sim.close()  # SUMO writes the background's traversals when it ends
         extra["riders_left_sumo"] = float(len(env.sim.run.left))
+        extra["traffic_tt_change"] = env.sim.traffic_change()
     return {"reward": algorithm1, "steps": float(steps), "fallbacks": fallbacks, **kpis, **extra}
 
 
@@ -149,7 +151,8 @@ def play_sumo_dispatcher(world: World, config: EnvConfig, algorithm: str, seed: 
     finally:
         sim.close()
     kpis = episode_kpis(sim, (), (), config.outcome)
-    return {"reward": math.nan, "steps": 0.0, "fallbacks": 0.0, **kpis, "riders_left_sumo": float(len(sim.run.left))}
+    return {"reward": math.nan, "steps": 0.0, "fallbacks": 0.0, **kpis, "riders_left_sumo": float(len(sim.run.left)),
+            "traffic_tt_change": sim.traffic_change()}  # fmt: skip
 
 
 def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig:

@@ -214,6 +214,30 @@ class LiveSimulator(DispatchSimulator):
     def close(self) -> None:
         self.run.close()
 
+    def traffic_change(self) -> float:
+        """The riders' effect on traffic: the background's mean edge traversal time in this run against the
+        day's own run without riders, as a relative change (+0.02: 2% slower).
+
+        Both sides are the day's trace definition (interior edges, per trace interval); cells
+        are compared where both have traversals, weighted by the fewer, before the horizon.
+        SUMO's randomness differs between the two runs once riders are in, so part of the
+        change is noise. NaN when the run or the day's traces give nothing to compare.
+        """
+        import pandas as pd
+
+        live, folder = self.run.background, self.world.folder
+        if live is None or folder is None or live.empty:
+            return math.nan
+        day = pd.read_parquet(folder / "traces" / "edges.parquet", columns=["edge_id", "t_begin_s", "mean_tt_s", "n"])
+        slot_s = float(day.t_begin_s[day.t_begin_s > 0].min())
+        done = live[live.t_exit_s <= self.world.horizon_s]
+        ours = (done.assign(t_begin_s=(done.t_enter_s // slot_s) * slot_s, tt=done.t_exit_s - done.t_enter_s)
+                .groupby(["edge_id", "t_begin_s"]).tt.agg(live_tt_s="mean", live_n="count").reset_index())  # fmt: skip
+        both = day[day.n > 0].merge(ours, on=["edge_id", "t_begin_s"])
+        weight = both[["n", "live_n"]].min(axis=1)
+        base = float((weight * both.mean_tt_s).sum())
+        return float((weight * (both.live_tt_s - both.mean_tt_s)).sum()) / base if base > 0 else math.nan
+
 
 def make_simulator(
     world: World,

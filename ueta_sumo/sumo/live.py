@@ -34,13 +34,16 @@ import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 from xml.sax.saxutils import quoteattr
 
 from ueta_sumo.errors import ConfigError, SimulationError
 from ueta_sumo.scenario.manifest import BACKGROUND, load_scenario
 from ueta_sumo.sumo.sumocfg import as_arguments, day_options
 from ueta_sumo.sumo.tools import binary
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 BUILTIN_DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension")
 DISPATCHERS = ("traci", *BUILTIN_DISPATCHERS)
@@ -162,6 +165,10 @@ class LiveRun:
     _gone: set[str] = field(default_factory=set)  # orders the dispatcher gave up: their persons removed
     _rider_ids: set[str] = field(default_factory=set)
     left: dict[str, float] = field(default_factory=dict)  # riders that left SUMO before the end, and when
+    # the background vehicles' interior-edge traversals in this run (the riders' own left out), read when it
+    # closes; None until then, or if SUMO's vehroute output could not be read
+    background: pd.DataFrame | None = None
+    _edge_ids: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.dispatcher not in DISPATCHERS:
@@ -183,6 +190,7 @@ class LiveRun:
         from ueta_sumo.roadnet import load_network
 
         network = load_network(scenario.network_path)
+        self._edge_ids = network.edge_ids
         conditions = conditions_file(self.folder, network, scenario.config.horizon_s)
         self._tmp = tempfile.TemporaryDirectory(prefix="ueta-live-")
         work = Path(self._tmp.name)
@@ -200,6 +208,10 @@ class LiveRun:
             "--device.taxi.dispatch-algorithm", self.dispatcher,
             "--device.taxi.dispatch-period", f"{self.dispatch_period_s:g}",
             "--device.taxi.idle-algorithm", "stop",
+            # the traversals of the background, as the day's own run writes them: the riders' effect on traffic
+            "--vehroute-output", str(work / "vehroutes.xml"),
+            "--vehroute-output.exit-times", "true",
+            "--vehroute-output.write-unfinished", "true",
             "--no-step-log", "true",
             "--no-warnings", "true",
         ]  # fmt: skip
@@ -316,9 +328,20 @@ class LiveRun:
         if self._api is not None:
             try:
                 self._api.close()
+                self._read_background()
             finally:
                 self._api = None
                 self._cleanup()
+
+    def _read_background(self) -> None:
+        from ueta_sumo.sumo.traces import read_traversals
+
+        assert self._tmp is not None
+        try:
+            found = read_traversals(Path(self._tmp.name) / "vehroutes.xml", set(self._edge_ids))
+        except SimulationError:
+            return  # a run that failed before writing it: no traffic figure, the run's own error is raised
+        self.background = found[~found.vehicle_id.isin(self._rider_ids)].reset_index(drop=True)
 
     def _cleanup(self) -> None:
         if self._tmp is not None:
