@@ -163,6 +163,7 @@ class LiveRun:
     _reservation: dict[str, str] = field(default_factory=dict)  # order id -> SUMO reservation id
     _on_board: dict[str, str] = field(default_factory=dict)  # order id -> rider id
     _gone: set[str] = field(default_factory=set)  # orders the dispatcher gave up: their persons removed
+    _arrived: set[str] = field(default_factory=set)  # persons that reached their destination and left SUMO
     _rider_ids: set[str] = field(default_factory=set)
     left: dict[str, float] = field(default_factory=dict)  # riders that left SUMO before the end, and when
     # the background vehicles' interior-edge traversals in this run (the riders' own left out), read when it
@@ -236,13 +237,16 @@ class LiveRun:
                         self.left[vid] = self._now
                 for pid in api.simulation.getArrivedPersonIDList():
                     rider = self._on_board.pop(pid, None)
+                    self._arrived.add(pid)
                     if rider is not None:
                         events.append(LiveEvent(self._now, "delivery", pid, rider))
                 for res in api.person.getTaxiReservations(PICKED_UP):
                     # a reservation whose person was removed (an order given up) lists no usable id
                     for pid in res.persons:
                         known = isinstance(pid, str) and pid in self._ready
-                        if known and pid not in self._on_board and pid not in self._gone:
+                        # a reservation may still list a person that arrived (and left SUMO) this step
+                        fresh = pid not in self._on_board and pid not in self._gone and pid not in self._arrived
+                        if known and fresh:
                             rider = api.person.getVehicle(pid)
                             self._on_board[pid] = rider
                             events.append(LiveEvent(self._now, "pickup", pid, rider))
