@@ -155,6 +155,7 @@ class HindsightPlan:
     planned_outcome: float  # on the day's tables, every leg at its mean
     solves: int
     wall_s: float
+    source: int = 0  # which plan was kept: 0 cheapest insertion, 1 yardstick-aware, 2 relocated, 2 + k OR-Tools' k-th
 
 
 def solve_day(
@@ -181,7 +182,8 @@ def solve_day(
     starts.append(list(reoptimise(starts[-1], {o.order_id: o for o in orders}, paths, params, relocate).routes))
     values = [planned_outcome(s, orders, paths, params, outcome) for s in starts]
     best_value = max(values)
-    best = current = starts[values.index(best_value)]
+    source = values.index(best_value)  # 0 cheapest insertion, 1 yardstick-aware, 2 relocated, 3+ OR-Tools
+    best = current = starts[source]
     budget_ms = 750.0 * config.time_limit_s / (1 + config.refine)
     timed_by: list[Route] | None = None
     solves = 0
@@ -194,6 +196,6 @@ def solve_day(
             break
         value = planned_outcome(found, orders, paths, params, outcome)
         if value > best_value:
-            best, best_value = found, value
+            best, best_value, source = found, value, 2 + solves
         current = timed_by = found
-    return HindsightPlan(list(best), best_value, solves, time.perf_counter() - started)
+    return HindsightPlan(list(best), best_value, solves, time.perf_counter() - started, source)

@@ -66,4 +66,5 @@ def play_hindsight(
         sim.check_invariants()
     kpis = episode_kpis(sim, [1e3 * plan.wall_s], (), outcome)
     return {"reward": math.nan, "steps": 0.0, "fallbacks": 0.0, **kpis,
-            "hindsight_planned_outcome": plan.planned_outcome, "hindsight_solves": float(plan.solves)}  # fmt: skip
+            "hindsight_planned_outcome": plan.planned_outcome, "hindsight_solves": float(plan.solves),
+            "hindsight_source": float(plan.source)}  # fmt: skip
