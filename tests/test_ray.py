@@ -156,3 +156,15 @@ def test_training_seeds_on_ray_come_back_as_model_folders(local_ray: None, tmp_p
     stamp = (seed_folder(out, 0) / "training.json").stat().st_mtime_ns
     train_seeds(str(TINY_TOML), out, days, [0], quick=True, jobs=2, overrides=small, backend=RAY)
     assert (seed_folder(out, 0) / "training.json").stat().st_mtime_ns == stamp  # a finished seed is kept
+
+
+def test_tasks_unpacking_one_bundle_at_once_share_it(tmp_path: Path) -> None:
+    from concurrent.futures import ThreadPoolExecutor
+
+    from ueta_sumo.cluster import pack
+
+    (tmp_path / "a.txt").write_text(f"unique {tmp_path}")  # a bundle no earlier test unpacked
+    bundle = pack({"d/a.txt": tmp_path / "a.txt"})
+    with ThreadPoolExecutor(4) as pool:
+        roots = list(pool.map(lambda _: unpacked(bundle), range(8)))
+    assert len(set(roots)) == 1 and (roots[0] / "d" / "a.txt").read_text() == f"unique {tmp_path}"

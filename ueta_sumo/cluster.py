@@ -145,11 +145,14 @@ def unpacked(bundle: bytes) -> Path:
     digest = hashlib.sha256(bundle).hexdigest()[:20]
     root = Path(tempfile.gettempdir()) / "ueta_ray" / digest
     if not (root / ".complete").exists():
-        from ueta_sumo.fileio import atomic_dir
+        from ueta_sumo.fileio import atomic_dir, folder_lock
 
-        with atomic_dir(root) as tmp:
-            unpack(bundle, tmp)
-            (tmp / ".complete").write_text("", encoding="utf-8")
+        # several tasks on one node may need the same bundle at once: one unpacks, the others wait
+        with folder_lock(root, wait=True):
+            if not (root / ".complete").exists():
+                with atomic_dir(root) as tmp:
+                    unpack(bundle, tmp)
+                    (tmp / ".complete").write_text("", encoding="utf-8")
     return root
 
 

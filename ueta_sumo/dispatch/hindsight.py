@@ -12,12 +12,15 @@ plan improved by ``reopt``'s relocate search for a quarter of the budget. At mai
 alone, from the cheapest insertion, did not improve it within a minute (about 40
 local-search moves a second on 1,500 nodes).
 
-The objective is the outcome yardstick's, as far as a routing model can say it: every
-second of click-to-door and of lateness at the yardstick's price, an order left out at the
-price of its delivery lost and its rejection. The yardstick refunds a late order whole;
-that step is not expressible as a soft bound, so the refund is charged as if it accrued
-over the first minute late (a steeper price for short lateness). Riders' travel is a
-tie-break at a tenth of the price of a second of click-to-door.
+The objective follows the outcome yardstick as far as a routing model can: each second an
+order waits past its ready time for its pickup at the click-to-door price (the ride
+itself is priced only through lateness and travel), an order left out at the price of its
+delivery lost and its rejection. The yardstick refunds a late order whole, a step that a
+soft bound cannot express; lateness is charged at the refund's price per minute plus the
+per-minute price, for every minute late. That is steeper than the yardstick: the solver
+would rather leave out an order than deliver it more than about 3 minutes late, where the
+yardstick would deliver up to about 14. The yardstick-aware start below prices exactly.
+Riders' travel is a tie-break at a tenth of the price of a second of click-to-door.
 
 The solver needs a static matrix: each arc is timed at when its node is expected to be
 left (first from the orders' ready times, then from the previous solution's planned
@@ -129,18 +132,19 @@ def _node_times(problem: PdpProblem, paths: SlotPaths, routes: Sequence[Route] |
     """When each node is expected to be left: from ready times, or from the planned visits of ``routes``."""
     service = problem.service_s
     t = np.array([route.t_start_s for route in problem.routes] + [0.0] * (len(problem.nodes) - problem.end))
+    pickup_left: dict[str, float] = {}
+    for k, node in enumerate(problem.nodes):
+        stop = node.stop
+        if stop is None:
+            continue
+        if stop.kind == StopKind.PICKUP:
+            t[k] = pickup_left[stop.order_id] = stop.ready_s + service
+        else:
+            pickup = problem.nodes[k - 1]  # a pair's drop-off follows its pickup
+            t[k] = pickup_left[stop.order_id] + paths.eta_one(pickup.location, node.location, t[k - 1])[0] + service
     if routes is None:
-        pickup_left: dict[str, float] = {}
-        for k, node in enumerate(problem.nodes):
-            stop = node.stop
-            if stop is None:
-                continue
-            if stop.kind == StopKind.PICKUP:
-                t[k] = pickup_left[stop.order_id] = stop.ready_s + service
-            else:
-                pickup = problem.nodes[k - 1]  # a pair's drop-off follows its pickup
-                t[k] = pickup_left[stop.order_id] + paths.eta_one(pickup.location, node.location, t[k - 1])[0] + service
         return t
+    # the planned visits replace these estimates; an order the plans leave out keeps its own
     node_of = {(n.stop.order_id, n.stop.kind): k for k, n in enumerate(problem.nodes) if n.stop is not None}
     for route in routes:
         plan = simulate_route(route, paths, KernelParams(service_s=service))

@@ -76,8 +76,7 @@ def run_fingerprint(
     """What an episode's result depends on besides its key: resumed episodes must share it."""
     env = json.loads(json.dumps(asdict(base), default=str))
     env.pop("gui")  # watching a day does not change it
-    if env["hindsight"] == json.loads(json.dumps(asdict(HindsightConfig()))):
-        env.pop("hindsight")  # the default budget, left off: results made before the reference resume
+    env.pop("hindsight")  # only the reference's episodes depend on its budget: it is in their file names
     if env["world"] == "replay":  # the fields of the live world, left off: replay results made before it resume
         env.pop("world")
         env.pop("reveal")
@@ -192,8 +191,14 @@ def evaluate(
         make_days(config, network, [*seeds, *training_seeds], folder, jobs=jobs, backend=backend)
         days.update({(scale, s): day_folder(folder, s) for s in seeds})
         training[scale] = [day_folder(folder, s) for s in training_seeds]
+    budget = base.hindsight.time_limit_s
+    bound = "" if base.hindsight == HindsightConfig() else f"{budget:g}s"  # another budget: other result files
     keys = [
-        replace(k, variant=variant) if k.method == "ueta" else k
+        replace(k, variant=variant)
+        if k.method == "ueta"
+        else replace(k, variant=bound)
+        if k.method == "hindsight"
+        else k
         for scale in scales
         for k in episode_keys(experiments, [scale], sorted(s for sc, s in days if sc == scale))
     ]

@@ -57,14 +57,20 @@ def train_seeds(
     backend: Backend = LOCAL,
 ) -> dict[int, dict[str, Any]]:
     """Train one model per seed into ``out/seed_<k>``; their summaries by seed (finished ones read back)."""
-    from ueta_sumo.rl.train import train_rl
+    from dataclasses import asdict
+
+    from ueta_sumo.fingerprints import refuse_if_made_otherwise
+    from ueta_sumo.rl.train import rl_config, train_rl
 
     summaries: dict[int, dict[str, Any]] = {}
     todo = []
     for seed in seeds:
-        done = seed_folder(out, seed) / DONE
-        if done.is_file():
-            summaries[seed] = json.loads(done.read_text(encoding="utf-8"))
+        folder = seed_folder(out, seed)
+        if (folder / DONE).is_file():
+            # a finished seed is kept only if it was trained with these settings
+            settings = {"scale": scale, **asdict(rl_config(quick, {**(overrides or {}), "seed": seed}))}
+            refuse_if_made_otherwise(folder / "rl_config.json", json.loads(json.dumps(settings)), "the model", folder)
+            summaries[seed] = json.loads((folder / DONE).read_text(encoding="utf-8"))
         else:
             todo.append(seed)
     if not backend.is_ray:
