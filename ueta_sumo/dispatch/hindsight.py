@@ -19,7 +19,7 @@ delivery lost and its rejection. The yardstick refunds a late order whole, a ste
 soft bound cannot express; lateness is charged at the refund's price per minute plus the
 per-minute price, for every minute late. That is steeper than the yardstick: the solver
 would rather leave out an order than deliver it more than about 3 minutes late, where the
-yardstick would deliver up to about 14. The yardstick-aware start below prices exactly.
+yardstick would deliver it over ten minutes late. The yardstick-aware start below prices exactly.
 Riders' travel is a tie-break at a tenth of the price of a second of click-to-door.
 
 The solver needs a static matrix: each arc is timed at when its node is expected to be
