@@ -96,6 +96,12 @@ def unpack(bundle: bytes, into: Path) -> None:
         tar.extractall(into, filter="data")
 
 
+def climbs(relative: str) -> int:
+    """How many folders a relative path climbs (its leading ``..``) before it descends."""
+    parts = Path(relative).parts
+    return next((k for k, p in enumerate(parts) if p != ".."), len(parts))
+
+
 def _day_layout(folder: Path) -> tuple[str, str, dict[str, Path]]:
     """Where a day folder and its network go inside a bundle, so that the manifest's relative path holds:
     both under the folder they share on disk, by their own names (``runs/days/main/day_000`` and
@@ -104,7 +110,7 @@ def _day_layout(folder: Path) -> tuple[str, str, dict[str, Path]]:
 
     scenario = load_scenario(folder)
     parts = Path(scenario.manifest.network).parts
-    ups = next((k for k, p in enumerate(parts) if p != ".."), len(parts))
+    ups = climbs(scenario.manifest.network)
     inside = "/".join(folder.resolve().parts[-max(1, ups) :])  # the day, as deep as its path to the network climbs
     files = {f"{inside}/{p.relative_to(folder)}": p for p in sorted(folder.rglob("*")) if p.is_file()}
     network = "/".join(parts[ups:]) if ups else f"{inside}/{scenario.manifest.network}"

@@ -103,10 +103,9 @@ def make_day_on_ray(config: ScaleConfig, network: bytes, relative: str, seed: in
     import shutil
     import tempfile
 
-    from ueta_sumo.cluster import pack_folder
+    from ueta_sumo.cluster import climbs, pack_folder
 
-    parts = Path(relative).parts
-    ups = next((k for k, p in enumerate(parts) if p != ".."), len(parts))
+    ups = climbs(relative)
     root = Path(tempfile.mkdtemp(prefix="ueta_day_"))
     try:
         folder = root.joinpath(*(["up"] * max(0, ups - 1)), day_folder(Path(), seed).name)

@@ -280,12 +280,11 @@ def run_episodes(
     models = models or LearnedModels()
     out.mkdir(parents=True, exist_ok=True)
     todo = sorted((k for k in keys if _read_episode(out / k.file_name) is None), key=lambda k: (k.scale, k.seed))
-    tasks = [(days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, models) for k in todo]
-    finished = (
-        _run_episodes_on_ray(todo, days, training, base, out, models, jobs, backend)
-        if backend.is_ray
-        else run_parallel(run_and_store, tasks, jobs)
-    )
+    if backend.is_ray:
+        finished = _run_episodes_on_ray(todo, days, training, base, out, models, jobs, backend)
+    else:
+        tasks = [(days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, models) for k in todo]
+        finished = run_parallel(run_and_store, tasks, jobs)
     with tqdm(total=len(keys), initial=len(keys) - len(todo), desc="episodes", unit="ep",
               disable=not show_progress) as bar:  # fmt: skip
         for done in finished:
