@@ -110,3 +110,84 @@ def test_cloning_agrees_with_pareto_on_a_held_out_day(tiny_world: World) -> None
     share = agreement(UetaModel(policy, m), test, held_out)
     assert int(held_out.sum()) >= 40
     assert share >= 0.9, share
+
+
+def test_the_training_env_draws_the_fleet_too(simulated_day: Path, training_day: Path) -> None:
+    config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
+    env = DayPoolEnv([simulated_day], [training_day], config, fleets=(1.0, 0.5))
+    full = len(env.env.world.riders)
+    seen = {}
+    for seed in range(12):
+        _, info = env.reset(seed=seed)
+        seen[info["fleet"]] = len(env.env.world.riders)
+    assert seen == {1.0: full, 0.5: max(1, -(-full // 2))}
+    with pytest.raises(ValueError, match="fractions of the riders"):
+        DayPoolEnv([simulated_day], [training_day], config, fleets=(0.0,))
+
+
+def _rider_head_slack(obs: dict[str, np.ndarray], row: int) -> float:
+    return float(obs["candidates"][row, CANDIDATE_FEATURES.index("rider_head_slack")])
+
+
+@pytest.mark.sumo
+def test_an_injected_eta_is_clipped_to_the_planners_range_and_read_by_the_next_observation(tiny_world: World) -> None:
+    """Algorithm 1, l. 17: the head's Ê is clipped to [0.5, 1.5] × the planner's; later rows of the
+    same rider see deadline − (Ê + Σ̂) as its slack; the simulator's quote is the planner's."""
+    from ueta_sumo.env.dispatch_env import DispatchEnv
+    from ueta_sumo.env.observation import SLACK_CAP_S, TIME_SCALE_S
+
+    config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
+    for injected in (None, 1e6, 0.0):
+        env = DispatchEnv(tiny_world, config)
+        env.reset(seed=0)
+        decision = env.decision()
+        c = decision.candidates
+        rider, order = int(c.rider[0]), int(c.order[0])
+        planner_s = float(c.eta_mu_s[0]) - decision.now_s
+        if injected is not None:
+            assert decision.inject is not None
+            decision.inject(0, injected, 0.0)
+        env.step(0)
+        quote = env.sim.records[order]  # type: ignore[union-attr]
+        sigma = 0.0 if injected is not None else float(c.eta_sigma_s[0])
+        expected = {None: planner_s + sigma, 1e6: 1.5 * planner_s, 0.0: 0.5 * planner_s}[injected]
+        deadline = tiny_world.orders[order].deadline_s
+        # the next observation's rows for this rider (if any) carry its head slack
+        obs = env._obs()
+        rows = [i for i in range(len(env.decision().candidates)) if int(env.decision().candidates.rider[i]) == rider]
+        want = min(deadline - (decision.now_s + expected), SLACK_CAP_S) / TIME_SCALE_S
+        for i in rows[: config.top_k]:
+            assert _rider_head_slack(obs, i) <= want + 1e-4  # its other drop-offs can only tighten it
+        assert env._foreseen_s[order] == pytest.approx(decision.now_s + expected)
+        assert quote.quote_s == pytest.approx(float(c.eta_mu_s[0]))  # the simulator keeps the planner's quote
+
+
+def test_eta_greedy_falls_back_to_the_heads_soonest_delivery() -> None:
+    from ueta_sumo.errors import ConfigError
+    from ueta_sumo.policies.ueta import HeadEtaGreedy, UetaPolicy, make_fallback
+
+    class Broken(UetaModel):
+        def evaluate(self, obs, with_eta=True):  # type: ignore[no-untyped-def,override]
+            logits, mu, sigma = super().evaluate(obs, with_eta)
+            assert mu is not None
+            mu[:] = np.arange(K, 0, -1) * 60.0  # the last candidate is the soonest
+            return np.full_like(logits, np.nan), mu, sigma
+
+    rng = np.random.default_rng(3)
+    obs = random_obs(rng, K)
+
+    class FakeDecision:
+        candidates = np.zeros(K)
+        wait_action = K
+        observation = obs
+        inject = None
+
+        def action_mask(self) -> np.ndarray:
+            return np.ones(K + 1, bool)
+
+    policy = UetaPolicy(Broken(make_policy_net(K, 32), meta()), make_fallback("eta-greedy"))
+    assert isinstance(policy.fallback, HeadEtaGreedy)
+    assert policy.act(FakeDecision()) == K - 1  # type: ignore[arg-type]
+    assert policy.fallbacks == 1
+    with pytest.raises(ConfigError, match="one of greedy, eta-greedy, wait"):
+        make_fallback("smart")

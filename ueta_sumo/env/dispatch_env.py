@@ -9,6 +9,11 @@ contract) and ``info["action_mask"]``.
 Candidates are kept in a :class:`CandidateCache`: only riders whose route changed
 are recomputed, and unchanged riders only against newly placed orders.
 
+A learned policy may *inject* its own ETA head's prediction for the candidate it is
+about to choose (:meth:`DispatchEnv.inject`, Algorithm 2, line 12): it is clipped to
+[0.5, 1.5] × the planner's, kept for the order, and read by later observations (the
+``rider_head_slack`` feature); never by the simulator, the quotes or the yardsticks.
+
 Two rewards are computed at every step and both are in ``info``
 (``reward_algorithm1``, ``reward_outcome``); ``EnvConfig.reward_mode`` says which one
 ``step`` returns. ``outcome`` pays each order's realised outcome at the step in which
@@ -135,6 +140,7 @@ class Decision:
     kernel_beta: float
     wait_action: int
     observe: Callable[[], Obs] | None = None
+    inject: Callable[[int, float, float], None] | None = None  # DispatchEnv.inject, for a policy with an ETA head
 
     def action_mask(self) -> npt.NDArray[np.bool_]:
         """Valid actions: the first ``n`` candidate slots and ``wait`` (always)."""
@@ -180,6 +186,9 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._slack: dict[int, tuple[Route, float]] = {}  # rider -> (route, its tightest slack), cached
         self._ff_mean = float(np.mean(world.network.free_flow_s))
         self._orders_by_id = {o.order_id: o for o in world.orders}
+        self._order_index = {o.order_id: k for k, o in enumerate(world.orders)}
+        self._foreseen_s = np.full(len(world.orders), np.nan)  # per order: delivery time, μ + σ, when assigned
+        self._injection: tuple[int, float, float] | None = None  # (action, μ, σ) for the next step
         self.reopt_stats: list[ReoptEpoch] = []
         self.epoch_plan_ms: list[float] = []  # per epoch that a method re-planned (reopt, ortools): its time
         self._blank: Obs = {name: np.zeros(space.shape, np.float32) for name, space in self.observation_space.items()}  # type: ignore[attr-defined]
@@ -199,6 +208,8 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._outcome = 0.0
         self._finished = False  # the last step returned done (an episode may also end during reset)
         self._slack = {}
+        self._foreseen_s = np.full(len(self._world.orders), np.nan)
+        self._injection = None
         self.reopt_stats = []
         self.epoch_plan_ms = []
         self._plan_epoch()
@@ -215,6 +226,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         self.step_candidates_ms = 0.0
         self.step_plan_ms = 0.0
         action = int(action)
+        injection, self._injection = self._injection, None
         if action == k:
             reward += yardstick.r_wait + self._advance_epoch()
         elif not 0 <= action < min(len(self._top), k):
@@ -225,6 +237,10 @@ class DispatchEnv(gym.Env[Obs, int]):
             # ΔC re-priced at the yardstick's β, whatever β the kernel ranked with
             delta_cost = float(c.delta_cost[0]) + (yardstick.cost_beta - self._kernel.beta) * float(c.delta_sigma[0])
             reward += yardstick.dispatch(delta_cost, float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0]))
+            mu_s, sigma_s = float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0])
+            if injection is not None and injection[0] == action:  # Algorithm 1, lines 17–18
+                mu_s, sigma_s = float(np.clip(injection[1], 0.5 * mu_s, 1.5 * mu_s)), min(injection[2], mu_s)
+            self._foreseen_s[order] = sim.now + mu_s + sigma_s
             sim.assign(rider, order, int(c.i[0]), int(c.j[0]), float(c.eta_mu_s[0]), float(c.eta_sigma_s[0]))
         reward += self._to_next_decision()
         done = sim.done()
@@ -245,13 +261,22 @@ class DispatchEnv(gym.Env[Obs, int]):
         if close is not None:
             close()
 
+    def inject(self, action: int, delivery_in_s: float, sigma_s: float) -> None:
+        """The policy's own forecast for the candidate ``action`` it is about to take: delivery in
+        ``delivery_in_s`` from now, uncertainty ``sigma_s`` (Algorithm 2, line 12). Read by the next
+        observations only; it lapses if the next step takes another action."""
+        if not (math.isfinite(delivery_in_s) and math.isfinite(sigma_s)):
+            return  # a prediction that is not a number is no prediction: the planner's stands
+        self._injection = (int(action), float(delivery_in_s), max(0.0, float(sigma_s)))
+
     def action_masks(self) -> npt.NDArray[np.bool_]:
         """Valid actions: the first ``n`` candidate slots and ``wait`` (always); sb3-contrib's contract."""
         return self.decision().action_mask()
 
     def decision(self) -> Decision:
         sim = self._require_sim()
-        return Decision(self._top, sim.now, self.config.reward, self._kernel.beta, self.config.top_k, self._obs)
+        return Decision(self._top, sim.now, self.config.reward, self._kernel.beta, self.config.top_k, self._obs,
+                        self.inject)  # fmt: skip
 
     # --- internals ----------------------------------------------------------------------------
 
@@ -358,6 +383,19 @@ class DispatchEnv(gym.Env[Obs, int]):
             out[r] = cached[1]
         return out
 
+    def _rider_head_slack(self) -> npt.NDArray[np.float64]:
+        """Per rider, the tightest of its drop-offs by the delivery times foreseen at assignment
+        (deadline − (μ + σ), the injected head's where there was one); SLACK_CAP_S with none."""
+        sim = self._require_sim()
+        out = np.full(len(sim.riders), SLACK_CAP_S)
+        for r, rs in enumerate(sim.riders):
+            foreseen = [(st.deadline_s, self._foreseen_s[self._order_index[st.order_id]])
+                        for st in rs.stops if st.kind == StopKind.DROPOFF]  # fmt: skip
+            slack = [deadline - t for deadline, t in foreseen if not math.isnan(t)]  # NaN: planned by an epoch planner
+            if slack:
+                out[r] = min(min(slack), SLACK_CAP_S)
+        return out
+
     def _pending_near(self) -> npt.NDArray[np.float64]:
         """Per order, how many other pending orders have a pickup within NEAR_S of its pickup."""
         sim = self._require_sim()
@@ -379,6 +417,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             rider_load=load,
             route_stops=stops,
             rider_slack_s=self._rider_slack() if need_rows else np.zeros(len(sim.riders)),
+            rider_head_slack_s=self._rider_head_slack() if need_rows else np.zeros(len(sim.riders)),
             placed_s=self._placed,
             deadline_s=self._deadline,
             pending_near=self._pending_near() if need_rows else np.zeros(len(self._world.orders)),

@@ -7,7 +7,10 @@ are candidates (a network that pools over candidates needs it).
 Besides the kernel's objective vector, each row carries what a heuristic does not use:
 the rider's slack (its tightest planned drop-off before the insertion), the lateness
 the insertion adds to the rider's *other* orders, the number of pending orders whose
-pickup is within 5 min of this one, and the order's age and slack. And what Pareto
+pickup is within 5 min of this one, the order's age and slack, and the rider's slack as
+the policy's own ETA head predicted it (the *injected* predictions of Algorithm 2, line
+12: each order's delivery time as the head foresaw it when the order was assigned; the
+planner's where the head made none). And what Pareto
 would make of the set — whether the row is on the front of (ΔU, Δμ, Δσ), the rank of
 its reward-shaped score, whether it is Pareto's choice — so that a learned policy
 starts from the heuristic's judgement and learns when to depart from it.
@@ -31,7 +34,7 @@ SLACK_CAP_S = 3600.0  # a rider with no drop-off planned has this much slack
 NEAR_S = 300.0  # "near": within 5 min of planned travel
 CANDIDATE_FEATURES = (
     "valid", "delta_cost", "delta_mu", "delta_sigma", "delta_utility", "eta_to_delivery", "eta_sigma",
-    "rider_load", "route_stops", "order_age", "order_slack", "rider_slack", "added_lateness_others",
+    "rider_load", "route_stops", "order_age", "order_slack", "rider_slack", "rider_head_slack", "added_lateness_others",
     "pending_near_pickup", "on_pareto_front", "score_rank", "pareto_choice",
 )  # fmt: skip
 GLOBAL_FEATURES = (
@@ -50,6 +53,7 @@ class ObsContext:
     rider_load: FloatArray  # onboard / capacity
     route_stops: FloatArray
     rider_slack_s: FloatArray  # min over planned drop-offs of deadline − arrival (SLACK_CAP_S when none)
+    rider_head_slack_s: FloatArray  # the same, with arrivals as injected by the ETA head (see the module doc)
     placed_s: FloatArray
     deadline_s: FloatArray
     pending_near: FloatArray  # per order: other pending orders with a pickup within NEAR_S
@@ -91,6 +95,7 @@ def encode_candidates(cands: Candidates, k: int, ctx: ObsContext) -> npt.NDArray
         (ctx.now_s - ctx.placed_s[c.order]) / max(ctx.max_wait_s, 1.0),
         (ctx.deadline_s[c.order] - c.eta_mu_s) / TIME_SCALE_S,
         ctx.rider_slack_s[c.rider] / TIME_SCALE_S,
+        ctx.rider_head_slack_s[c.rider] / TIME_SCALE_S,
         np.maximum(0.0, added_late - own_late) / TIME_SCALE_S,
         ctx.pending_near[c.order] / 5.0,
         front.astype(np.float64),

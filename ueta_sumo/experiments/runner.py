@@ -27,7 +27,7 @@ from ueta_sumo.sim.hindsight import play_hindsight
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.live import LiveSimulator
 from ueta_sumo.sim.realised import RealisedTimes, noise_delta
-from ueta_sumo.sim.world import World, load_world
+from ueta_sumo.sim.world import World, load_world, with_fleet
 from ueta_sumo.workers import run_parallel
 
 TRAINING_SEED_BASE = 1000  # training days are seeds 1000, 1001, ... — never an evaluated seed
@@ -161,10 +161,7 @@ def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig
 
 def setting_world(world: World, setting: Setting) -> World:
     """The world of a setting: with a tight fleet, only the first riders of the day work."""
-    if setting.fleet_fraction >= 1.0:
-        return world
-    n = max(1, math.ceil(setting.fleet_fraction * len(world.riders)))
-    return replace(world, riders=world.riders[:n])
+    return with_fleet(world, setting.fleet_fraction)
 
 
 def build_world(day: Path, training: Sequence[Path], eta_model: Path | None = None) -> World:

@@ -1,9 +1,15 @@
 """UETA as a policy: a trained MaskablePPO model acting on the environment's observation.
 
 Its candidate generation is the model's own (``spread``: the best riders of several
-orders, as in training). When the model cannot act (no observation, non-finite
-scores) the fall-back of Algorithm 2, line 19, decides — Greedy by default — and
-``fallbacks`` counts it; the count is a column of ``episodes.csv``.
+orders, as in training). One forward pass gives the logits and the joint ETA head's
+(Ê, Σ̂) of every candidate; a model trained with the head injects the chosen
+candidate's prediction into the environment (Algorithm 2, line 12), which later
+observations read.
+
+When the model cannot act (no observation, non-finite scores) the fall-back of
+Algorithm 2, line 19, decides and ``fallbacks`` counts it (a column of
+``episodes.csv``): ``greedy`` (the default), ``eta-greedy`` (the soonest delivery by
+the head's Ê where it is finite, else by the planner's) or ``wait``.
 """
 
 from __future__ import annotations
@@ -11,10 +17,39 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from ueta_sumo.env.dispatch_env import Decision
+from ueta_sumo.errors import ConfigError
 from ueta_sumo.policies.base import Policy
-from ueta_sumo.policies.heuristics import Greedy
-from ueta_sumo.rl.model import UetaModel
+from ueta_sumo.policies.heuristics import EtaGreedy, Greedy, Wait
+from ueta_sumo.rl.model import UetaModel, best_valid
+
+FALLBACKS = ("greedy", "eta-greedy", "wait")
+
+
+@dataclass
+class HeadEtaGreedy:
+    """Algorithm 2's η-greedy: the candidate the ETA head expects delivered soonest."""
+
+    mu_s: np.ndarray | None = None  # the head's Ê of the current decision's candidates (set before act)
+    name: str = "eta-greedy"
+
+    def act(self, decision: Decision) -> int:
+        n = min(len(decision.candidates), decision.wait_action)
+        if self.mu_s is None or n == 0 or not np.all(np.isfinite(self.mu_s[:n])):
+            return EtaGreedy().act(decision)
+        return int(np.argmin(self.mu_s[:n]))
+
+
+def make_fallback(name: str) -> Policy:
+    if name == "greedy":
+        return Greedy()
+    if name == "eta-greedy":
+        return HeadEtaGreedy()
+    if name == "wait":
+        return Wait()
+    raise ConfigError("--rl-fallback", "fallback", f"one of {', '.join(FALLBACKS)}", name)
 
 
 @dataclass
@@ -25,8 +60,8 @@ class UetaPolicy:
     fallbacks: int = 0
 
     @classmethod
-    def from_folder(cls, folder: Path) -> UetaPolicy:
-        return cls(UetaModel.load(folder))
+    def from_folder(cls, folder: Path, fallback: str = "greedy") -> UetaPolicy:
+        return cls(UetaModel.load(folder), make_fallback(fallback))
 
     @property
     def candidate_rule(self) -> str:
@@ -44,8 +79,20 @@ class UetaPolicy:
         if len(decision.candidates) == 0:
             return decision.wait_action
         mask = decision.action_mask()
-        action = None if decision.observation is None else self.model.act(decision.observation, mask)
+        obs = decision.observation
+        if obs is None:
+            return self._fall_back(decision, None)
+        scores, mu_s, sigma_s = self.model.evaluate(obs, with_eta=True)
+        action = best_valid(scores, mask)
         if action is None:
-            self.fallbacks += 1
-            return self.fallback.act(decision)
+            return self._fall_back(decision, mu_s)
+        if self.model.meta.inject and action < decision.wait_action and decision.inject is not None:
+            assert mu_s is not None and sigma_s is not None
+            decision.inject(action, float(mu_s[action]), float(sigma_s[action]))
         return action
+
+    def _fall_back(self, decision: Decision, mu_s: np.ndarray | None) -> int:
+        self.fallbacks += 1
+        if isinstance(self.fallback, HeadEtaGreedy):
+            self.fallback.mu_s = mu_s
+        return self.fallback.act(decision)

@@ -18,7 +18,7 @@ import numpy as np
 import numpy.typing as npt
 import torch
 
-from ueta_sumo.env.observation import CANDIDATE_FEATURES, FEATURE_BOUND, GLOBAL_FEATURES
+from ueta_sumo.env.observation import CANDIDATE_FEATURES, FEATURE_BOUND, GLOBAL_FEATURES, TIME_SCALE_S
 from ueta_sumo.errors import UetaError
 from ueta_sumo.rl.network import CandidatePolicy
 
@@ -36,6 +36,7 @@ class ModelMeta:
     global_var: tuple[float, ...]
     extra: dict[str, Any]
     epsilon: float = 1e-8  # added to the variance before dividing (VecNormalize's epsilon at training)
+    inject: bool = False  # the ETA head's predictions feed the next observations (trained with λ_η > 0)
 
 
 def spaces(top_k: int) -> tuple[gym.spaces.Dict, gym.spaces.Discrete]:
@@ -97,6 +98,12 @@ class UetaModel:
         return cls(policy, meta)
 
     def logits(self, obs: dict[str, npt.NDArray[np.float32]]) -> npt.NDArray[np.float64]:
+        return self.evaluate(obs, with_eta=False)[0]
+
+    def evaluate(self, obs: dict[str, npt.NDArray[np.float32]], with_eta: bool = True) -> tuple[
+            npt.NDArray[np.float64], npt.NDArray[np.float64] | None, npt.NDArray[np.float64] | None]:  # fmt: skip
+        """One forward pass: the K + 1 logits and (with ``with_eta``) the ETA head's μ and σ of every
+        candidate's delivery, in seconds from now."""
         if obs["candidates"].shape != (self.meta.top_k, len(CANDIDATE_FEATURES)):
             raise UetaError(
                 f"UETA model: field 'observation': expected {self.meta.top_k} candidates of "
@@ -109,12 +116,20 @@ class UetaModel:
         with torch.no_grad():
             features = self.policy.extract_features(batch, self.policy.features_extractor)
             logits = self.policy.mlp_extractor.forward_actor(features)  # type: ignore[arg-type]
+            eta = self.policy.mlp_extractor.forward_eta(features) if with_eta else None  # type: ignore[operator]
         out: npt.NDArray[np.float64] = logits[0].double().numpy()
-        return out
+        if eta is None:
+            return out, None, None
+        mu, log_sigma = (x[0].double().numpy() for x in eta)
+        return out, mu * TIME_SCALE_S, np.exp(log_sigma) * TIME_SCALE_S
 
     def act(self, obs: dict[str, npt.NDArray[np.float32]], mask: npt.NDArray[np.bool_]) -> int | None:
         """The best valid action, or None when the model cannot act (non-finite scores)."""
-        scores = self.logits(obs)
-        if not np.all(np.isfinite(scores[mask])):
-            return None
-        return int(np.argmax(np.where(mask, scores, -math.inf)))
+        return best_valid(self.logits(obs), mask)
+
+
+def best_valid(scores: npt.NDArray[np.float64], mask: npt.NDArray[np.bool_]) -> int | None:
+    """The masked argmax of ``scores``; None when a valid action's score is not finite."""
+    if not np.all(np.isfinite(scores[mask])):
+        return None
+    return int(np.argmax(np.where(mask, scores, -math.inf)))

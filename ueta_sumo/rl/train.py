@@ -3,7 +3,8 @@
 ``ueta train-rl --scale S --out DIR [--quick]``:
 
 1. **Days.** Training days are seeds 2000… (never the planning days 1000–1009 behind
-   the planner's tables, never the evaluated days 0–9), validation days 2100….
+   the planner's tables, never the evaluated days 0–9), validation days 2100…. Each
+   episode draws a day and a fleet (``fleets``: the normal and the tight fleet).
 2. **Warm start.** Pareto (on the same *spread* candidates) plays every training day;
    the actor is cloned from its choices (cross-entropy) and the critic fitted to the
    discounted outcome returns (in the units of the reward normalisation that PPO then
@@ -18,10 +19,12 @@
    chose (labels arrive when the order is delivered), through the shared encoder. The
    PPO and ETA losses are minimised in alternation, not summed in one step (that would
    need a fork of sb3's training loop), with PPO's Adam: Adam's steps hardly depend on a
-   gradient's scale, so λ_η acts as on/off more than as a weight. ``--eta-lambda 0`` is
-   the ablation (no ETA steps at all).
-5. **Learning curve.** Every evaluation, the greedy policy plays the validation days;
-   its outcome return is plotted against Pareto's on the same days.
+   gradient's scale, so λ_η acts as on/off more than as a weight. The head's prediction
+   for each chosen candidate is injected into the environment (line 12;
+   :mod:`ueta_sumo.rl.inject`), where later observations read it. ``--eta-lambda 0`` is
+   the ablation: no ETA steps and no injection.
+5. **Learning curve.** Every evaluation, the greedy policy plays the validation days in
+   every fleet; its outcome return is plotted against Pareto's on the same days.
 
 Steps have different durations (assignments take no time, a ``wait`` 30 s); we do not
 discount by elapsed time: the yardstick is the undiscounted episode return, and γ per
@@ -53,7 +56,7 @@ from ueta_sumo.rl.model import ModelMeta, UetaModel, normalise_global, save_mode
 from ueta_sumo.rl.network import CandidatePolicy
 from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
 from ueta_sumo.sim.kpis import episode_kpis
-from ueta_sumo.sim.world import World, load_world
+from ueta_sumo.sim.world import World, load_world, with_fleet
 
 RL_TRAIN_SEED_BASE = 2000
 RL_VAL_SEED_BASE = 2100
@@ -90,10 +93,11 @@ class RLConfig:
     # a global feature that never varied in the demonstrations (rejections, at a normal fleet) must not jump
     # to ±10 when it first moves: the variance is floored by this epsilon (std >= 0.1)
     obs_epsilon: float = 1e-2
+    fleets: tuple[float, ...] = (1.0, 2 / 3)  # fractions of the riders an episode may draw (the evaluation's)
 
     @classmethod
     def quick(cls) -> RLConfig:
-        return cls(train_days=2, val_days=1, timesteps=2_048, bc_epochs=5, n_steps=512, eval_every=1_024)
+        return cls(train_days=2, val_days=1, timesteps=2_048, bc_epochs=5, n_steps=512, eval_every=1_024, fleets=(1.0,))
 
     def env_config(self) -> EnvConfig:
         return EnvConfig(
@@ -209,8 +213,9 @@ def play(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) ->
     return {"outcome_return": float(np.mean(returns)), "on_time_rate": float(np.mean(on_time))}
 
 
-def _make_env(days: list[Path], planning: list[Path], config: EnvConfig, seed: int) -> DayPoolEnv:
-    env = DayPoolEnv(days, planning, config)
+def _make_env(days: list[Path], planning: list[Path], config: EnvConfig, fleets: tuple[float, ...],
+              seed: int) -> DayPoolEnv:  # fmt: skip
+    env = DayPoolEnv(days, planning, config, fleets)
     env.reset(seed=seed)
     return env
 
@@ -243,6 +248,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     from ueta_sumo.fileio import write_text_atomic
     from ueta_sumo.fingerprints import refuse_if_made_otherwise
     from ueta_sumo.pipeline import day_folder, make_days
+    from ueta_sumo.rl.inject import InjectVecEnv
     from ueta_sumo.sumo.network import build_network, default_network_path
 
     torch.set_num_threads(1)
@@ -263,27 +269,32 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     make_days(scale_config, network, day_seeds(cfg), folder, jobs=jobs)
     planning = [day_folder(folder, s) for s in planning_seeds]
     train_days = [day_folder(folder, s) for s in train_seeds]
-    train_worlds = [load_world(d, planning) for d in train_days]
-    val_worlds = [load_world(day_folder(folder, s), planning) for s in val_seeds]
+    day_worlds = [load_world(d, planning) for d in train_days]
+    # every day in every fleet, fleet by fleet (so a world's day is its index modulo the number of days)
+    train_worlds = [with_fleet(w, f) for f in cfg.fleets for w in day_worlds]
+    val_worlds = [with_fleet(load_world(day_folder(folder, s), planning), f) for f in cfg.fleets for s in val_seeds]
     out.mkdir(parents=True, exist_ok=True)
     write_text_atomic(previous, json.dumps(settings, indent=2) + "\n")
     started = time.perf_counter()
 
     # --- warm start: clone Pareto -------------------------------------------------------------
-    print(f"behaviour cloning: Pareto on {len(train_worlds)} training day(s)")
+    print(f"behaviour cloning: Pareto on {len(day_worlds)} training day(s) × {len(cfg.fleets)} fleet(s)")
     demos = collect_demos(train_worlds, env_config, cfg.gamma)
-    held_out = demos.day == len(train_worlds) - 1 if len(train_worlds) > 1 else np.zeros(len(demos.day), bool)
+    n_days = len(day_worlds)  # the last day, in every fleet, is held out to measure the clone's agreement
+    held_out = demos.day % n_days == n_days - 1 if n_days > 1 else np.zeros(len(demos.day), bool)
     glob_mean, glob_var = demos.globals_.mean(axis=0), demos.globals_.var(axis=0)
     return_scale = float(np.sqrt(demos.running_returns.var() + 1e-8))
 
     def describe(mean: np.ndarray, var: np.ndarray) -> ModelMeta:
         return ModelMeta(cfg.top_k, "spread", cfg.riders_per_order, cfg.hidden,
-                         tuple(map(float, mean)), tuple(map(float, var)), {}, cfg.obs_epsilon)  # fmt: skip
+                         tuple(map(float, mean)), tuple(map(float, var)), {}, cfg.obs_epsilon,
+                         inject=cfg.eta_lambda > 0)  # fmt: skip
 
     cloned_meta = describe(glob_mean, glob_var)
 
-    venv = VecNormalize(
-        SubprocVecEnv([partial(_make_env, train_days, planning, env_config, cfg.seed + i) for i in range(cfg.n_envs)]),
+    norm = VecNormalize(
+        SubprocVecEnv([partial(_make_env, train_days, planning, env_config, cfg.fleets, cfg.seed + i)
+                       for i in range(cfg.n_envs)]),
         norm_obs=True, norm_obs_keys=["global"], norm_reward=True, gamma=cfg.gamma, clip_obs=10.0,
         epsilon=cfg.obs_epsilon,
     )  # fmt: skip
@@ -292,13 +303,15 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         print(f"resuming from {checkpoints[-1]}")
         stats = checkpoints[-1].with_name(checkpoints[-1].stem.replace("ppo_", "ppo_vecnormalize_") + ".pkl")
         if stats.exists():
-            venv = VecNormalize.load(str(stats), venv.venv)
+            norm = VecNormalize.load(str(stats), norm.venv)
+        venv = InjectVecEnv(norm)
         model = MaskablePPO.load(str(checkpoints[-1]), env=venv, tensorboard_log=str(out / "tb"))
         bc_agreement = json.loads((out / "bc.json").read_text())["agreement"]
     else:
-        venv.obs_rms["global"].mean, venv.obs_rms["global"].var = glob_mean.astype(np.float64), glob_var
-        venv.obs_rms["global"].count = float(len(demos.actions))
-        venv.ret_rms.var, venv.ret_rms.count = np.array(return_scale**2), float(len(demos.actions))
+        norm.obs_rms["global"].mean, norm.obs_rms["global"].var = glob_mean.astype(np.float64), glob_var
+        norm.obs_rms["global"].count = float(len(demos.actions))
+        norm.ret_rms.var, norm.ret_rms.count = np.array(return_scale**2), float(len(demos.actions))
+        venv = InjectVecEnv(norm)
         model = MaskablePPO(
             CandidatePolicy, venv, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
             n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
@@ -327,7 +340,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     curve_path = out / "learning_curve.csv"
 
     def current_model() -> UetaModel:
-        meta = describe(venv.obs_rms["global"].mean, venv.obs_rms["global"].var)
+        meta = describe(norm.obs_rms["global"].mean, norm.obs_rms["global"].var)
         return UetaModel(cast(CandidatePolicy, model.policy), meta)
 
     class Curve(BaseCallback):  # type: ignore[misc]
@@ -382,7 +395,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 obs = {
                     "candidates": torch.as_tensor(np.stack([b[0]["candidates"] for b in batch])),
                     "global": torch.as_tensor(
-                        np.stack([venv.normalize_obs({"global": b[0]["global"]})["global"] for b in batch]),
+                        np.stack([norm.normalize_obs({"global": b[0]["global"]})["global"] for b in batch]),
                         dtype=torch.float32,
                     ),
                 }
@@ -397,6 +410,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 losses.append(float(nll.detach()))
             self.logger.record("eta/nll", float(np.mean(losses)))
 
+    if cfg.eta_lambda > 0:
+        venv.policy = cast(CandidatePolicy, model.policy)  # Algorithm 2, line 12, during the rollouts
     every = max(1, cfg.eval_every // cfg.n_envs)
     callbacks = CallbackList([
         Curve(), EtaHead(),
@@ -412,6 +427,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     save_model(out, cast(CandidatePolicy, model.policy), meta)
     venv.close()
     summary = {"scale": scale, "wall_s": round(wall_s, 1), "timesteps": int(model.num_timesteps),
+               "fleets": list(cfg.fleets), "injected_in_rollouts": venv.injected,
                "bc_agreement": bc_agreement, "pareto_validation": pareto_level,
                "ueta_validation": play(val_worlds, env_config, _acting(UetaModel.load(out)))}  # fmt: skip
     write_text_atomic(out / "training.json", json.dumps(summary, indent=2) + "\n")

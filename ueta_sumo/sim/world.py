@@ -13,6 +13,7 @@ So the dispatcher never sees the future of the day it is judged on, as in realit
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -56,6 +57,13 @@ def shortened(world: World, horizon_s: float) -> World:
     if horizon >= world.horizon_s:
         return world
     return replace(world, horizon_s=horizon, orders=tuple(o for o in world.orders if o.t_placed_s < horizon))
+
+
+def with_fleet(world: World, fraction: float) -> World:
+    """``world`` with only its first ``ceil(fraction × riders)`` riders at work (the tight fleet)."""
+    if fraction >= 1.0:
+        return world
+    return replace(world, riders=world.riders[: max(1, math.ceil(fraction * len(world.riders)))])
 
 
 def orders_from_table(frame: pd.DataFrame, network: RoadNetwork) -> tuple[Order, ...]:
