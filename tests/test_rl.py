@@ -9,6 +9,7 @@ import pytest
 
 pytest.importorskip("sb3_contrib", reason="the rl extra is not installed")
 
+import gymnasium as gym
 import torch
 from gymnasium.utils.env_checker import check_env
 
@@ -16,7 +17,7 @@ from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, GLOBAL_FEATURES
 from ueta_sumo.errors import UetaError
 from ueta_sumo.policies.heuristics import make_policy
-from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, save_model
+from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, save_model, spaces
 from ueta_sumo.rl.train import agreement, clone, collect_demos
 from ueta_sumo.rl.training_env import DayPoolEnv
 from ueta_sumo.sim.world import World
@@ -191,3 +192,63 @@ def test_eta_greedy_falls_back_to_the_heads_soonest_delivery() -> None:
     assert policy.fallbacks == 1
     with pytest.raises(ConfigError, match="one of greedy, eta-greedy, wait"):
         make_fallback("smart")
+
+
+class WaitPays(gym.Env[dict[str, np.ndarray], int]):
+    """A toy decision in the dispatch observation's layout, where waiting is optimal.
+
+    SUMO cannot make a day small enough for waiting to be provably optimal, so this is a fake:
+    at the first step one candidate is offered whose dispatch pays −1 (it ends the episode);
+    ``wait`` pays 0 and brings, at the second step, a candidate worth +1. Only a policy that
+    learns to wait first and dispatch second earns the best return (+1).
+    """
+
+    K = 4
+
+    def __init__(self) -> None:
+        self.observation_space, self.action_space = spaces(self.K)
+        self.t = 0
+
+    def _obs(self) -> dict[str, np.ndarray]:
+        cands = np.zeros((self.K, F), dtype=np.float32)
+        cands[0, 0] = 1.0  # one valid candidate
+        cands[0, 1] = 1.0 if self.t == 0 else -1.0  # its ΔC: costly now, cheap after waiting
+        glob = np.zeros(G, dtype=np.float32)
+        glob[0] = float(self.t)
+        return {"candidates": cands, "global": glob}
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):  # type: ignore[no-untyped-def,override]
+        super().reset(seed=seed)
+        self.t = 0
+        return self._obs(), {}
+
+    def step(self, action: int):  # type: ignore[no-untyped-def,override]
+        if int(action) == self.K:  # wait
+            self.t += 1
+            return self._obs(), 0.0, self.t > 1, False, {}
+        return self._obs(), (-1.0 if self.t == 0 else 1.0), True, False, {}
+
+    def action_masks(self) -> np.ndarray:
+        mask = np.zeros(self.K + 1, dtype=bool)
+        mask[[0, self.K]] = True
+        return mask
+
+
+@pytest.mark.slow
+def test_training_learns_to_wait_where_waiting_is_optimal() -> None:
+    from sb3_contrib import MaskablePPO
+
+    from ueta_sumo.rl.network import CandidatePolicy
+
+    env = WaitPays()
+    model = MaskablePPO(CandidatePolicy, env, learning_rate=3e-3, n_steps=256, batch_size=64, gamma=1.0,
+                        seed=0, policy_kwargs={"hidden": 16}, verbose=0)  # fmt: skip
+    model.learn(6_000)
+    env.reset(seed=0)
+    first = env._obs()
+    assert model.predict(first, action_masks=env.action_masks(), deterministic=True)[0] == WaitPays.K
+    env.t = 1
+    assert model.predict(env._obs(), action_masks=env.action_masks(), deterministic=True)[0] == 0
+    batch = {name: torch.as_tensor(value[None]) for name, value in first.items()}
+    probs = model.policy.get_distribution(batch, action_masks=env.action_masks()[None]).distribution.probs[0]
+    assert float(probs[WaitPays.K].detach()) >= 0.9  # not a coin that happened to land on wait
