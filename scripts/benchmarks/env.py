@@ -6,7 +6,9 @@ Uses day 0 of ``--days/<scale>`` as the world and days 1000–1009 as its planni
 tables (made with SUMO if missing). One step is one decision: a policy act plus the
 environment's step (assignment, candidate refresh, and time advancing when due).
 The last line is JSON with ``steps_per_s`` and, per policy, decision latency (its
-candidates plus its choice, as ``decision_ms`` in episodes.csv) and step latency.
+candidates plus its choice, as ``decision_ms`` in episodes.csv), the choice alone (what
+the policy adds to the candidate refresh that every method pays: for UETA, encoding the
+observation and one forward pass) and step latency.
 """
 
 from __future__ import annotations
@@ -30,21 +32,24 @@ from ueta_sumo.sim.world import load_world
 from ueta_sumo.sumo.network import default_network_path
 
 
-def measure(env: DispatchEnv, policy: Policy, seed: int) -> tuple[int, float, list[float], list[float]]:
-    """Steps, wall seconds, per-step latency (act + step) and per-decision latency (candidates + act)."""
+def measure(env: DispatchEnv, policy: Policy, seed: int) -> tuple[int, float, list[float], list[float], list[float]]:
+    """Steps, wall seconds, per-step latency (act + step), per-decision latency (candidates + act)
+    and the choice alone (act)."""
     env.reset(seed=seed)
     latencies: list[float] = []
     decisions: list[float] = []
+    choices: list[float] = []
     steps, done = 0, False
     started = time.perf_counter()
     while not done:
         t = time.perf_counter()
         action = policy.act(env.decision())
-        decisions.append(env.candidates_ms + 1e3 * (time.perf_counter() - t))
+        choices.append(1e3 * (time.perf_counter() - t))
+        decisions.append(env.candidates_ms + choices[-1])
         _, _, done, _, _ = env.step(action)
         latencies.append(1e3 * (time.perf_counter() - t))
         steps += 1
-    return steps, time.perf_counter() - started, latencies, decisions
+    return steps, time.perf_counter() - started, latencies, decisions, choices
 
 
 def main() -> None:
@@ -73,6 +78,7 @@ def main() -> None:
         wall = sum(r[1] for r in runs)
         lat = np.concatenate([r[2] for r in runs])
         decision = np.concatenate([r[3] for r in runs])
+        choice = np.concatenate([r[4] for r in runs])
         result[name] = {
             "steps": steps,
             "steps_per_s": steps / wall,
@@ -80,9 +86,12 @@ def main() -> None:
             "step_ms_p99": float(np.percentile(lat, 99)),
             "decision_ms_p50": float(np.percentile(decision, 50)),
             "decision_ms_p99": float(np.percentile(decision, 99)),
+            "choice_ms_p50": float(np.percentile(choice, 50)),
+            "choice_ms_p99": float(np.percentile(choice, 99)),
         }
         print(f"{args.scale} {name}: {steps / wall:.0f} steps/s, decision (candidates + choice) p50 "
-              f"{np.percentile(decision, 50):.2f} ms, p99 {np.percentile(decision, 99):.2f} ms")  # fmt: skip
+              f"{np.percentile(decision, 50):.2f} ms, p99 {np.percentile(decision, 99):.2f} ms; the choice alone "
+              f"p50 {np.percentile(choice, 50):.2f} ms, p99 {np.percentile(choice, 99):.2f} ms")  # fmt: skip
     result["steps_per_s"] = result["random"]["steps_per_s"]  # type: ignore[index]
     emit(result, args.out)
 

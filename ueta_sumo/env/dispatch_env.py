@@ -189,6 +189,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._order_index = {o.order_id: k for k, o in enumerate(world.orders)}
         self._foreseen_s = np.full(len(world.orders), np.nan)  # per order: delivery time, μ + σ, when assigned
         self._injection: tuple[int, float, float] | None = None  # (action, μ, σ) for the next step
+        self._congestion_at: tuple[float, float] | None = None  # (now, the congestion feature then)
         self.reopt_stats: list[ReoptEpoch] = []
         self.epoch_plan_ms: list[float] = []  # per epoch that a method re-planned (reopt, ortools): its time
         self._blank: Obs = {name: np.zeros(space.shape, np.float32) for name, space in self.observation_space.items()}  # type: ignore[attr-defined]
@@ -210,6 +211,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         self._slack = {}
         self._foreseen_s = np.full(len(self._world.orders), np.nan)
         self._injection = None
+        self._congestion_at = None
         self.reopt_stats = []
         self.epoch_plan_ms = []
         self._plan_epoch()
@@ -366,11 +368,15 @@ class DispatchEnv(gym.Env[Obs, int]):
         self.step_candidates_ms += self.candidates_ms
         return best
 
-    def _rider_slack(self) -> npt.NDArray[np.float64]:
+    # The per-rider and per-order context below is computed only for the riders and orders of the
+    # encoded rows (at most K of each), not the whole fleet and backlog: the rows index nothing else.
+
+    def _rider_slack(self, riders: npt.NDArray[np.int64]) -> npt.NDArray[np.float64]:
         """Per rider, the tightest planned drop-off (deadline − arrival), recomputed only for changed routes."""
         sim = self._require_sim()
         out = np.full(len(sim.riders), SLACK_CAP_S)
-        for r, rs in enumerate(sim.riders):
+        for r in riders.tolist():
+            rs = sim.riders[r]
             if not rs.stops:
                 continue  # nothing planned: the cap
             route = sim.route(r)
@@ -383,12 +389,13 @@ class DispatchEnv(gym.Env[Obs, int]):
             out[r] = cached[1]
         return out
 
-    def _rider_head_slack(self) -> npt.NDArray[np.float64]:
+    def _rider_head_slack(self, riders: npt.NDArray[np.int64]) -> npt.NDArray[np.float64]:
         """Per rider, the tightest of its drop-offs by the delivery times foreseen at assignment
         (deadline − (μ + σ), the injected head's where there was one); SLACK_CAP_S with none."""
         sim = self._require_sim()
         out = np.full(len(sim.riders), SLACK_CAP_S)
-        for r, rs in enumerate(sim.riders):
+        for r in riders.tolist():
+            rs = sim.riders[r]
             foreseen = [(st.deadline_s, self._foreseen_s[self._order_index[st.order_id]])
                         for st in rs.stops if st.kind == StopKind.DROPOFF]  # fmt: skip
             slack = [deadline - t for deadline, t in foreseen if not math.isnan(t)]  # NaN: planned by an epoch planner
@@ -396,31 +403,42 @@ class DispatchEnv(gym.Env[Obs, int]):
                 out[r] = min(min(slack), SLACK_CAP_S)
         return out
 
-    def _pending_near(self) -> npt.NDArray[np.float64]:
-        """Per order, how many other pending orders have a pickup within NEAR_S of its pickup."""
+    def _pending_near(self, orders: npt.NDArray[np.int64]) -> npt.NDArray[np.float64]:
+        """Per (pending) order, how many other pending orders have a pickup within NEAR_S of its pickup."""
         sim = self._require_sim()
         out = np.zeros(len(self._world.orders))
         pending = np.array(sim.pending(), dtype=np.int64)
-        if pending.size > 1:
+        if pending.size > 1 and orders.size:
             pick = np.array([self._world.orders[k].pickup for k in pending], dtype=np.int64)
-            eta, _ = sim.paths.eta(pick[:, None], pick[None, :], np.full((pick.size, pick.size), sim.now))
-            out[pending] = (eta <= NEAR_S).sum(axis=1) - 1  # minus itself
+            own = np.array([self._world.orders[k].pickup for k in orders.tolist()], dtype=np.int64)
+            eta, _ = sim.paths.eta(own[:, None], pick[None, :], np.full((own.size, pick.size), sim.now))
+            out[orders] = (eta <= NEAR_S).sum(axis=1) - 1  # minus itself (a candidate's order is pending)
         return out
+
+    def _congestion(self) -> float:
+        """Mean τ over the network 15 min ahead, against free flow (cached: decisions share their epoch's now)."""
+        sim = self._require_sim()
+        if self._congestion_at is None or self._congestion_at[0] != sim.now:
+            tt = sim.paths.tt
+            ratio = float(np.mean(tt.mean_at(np.arange(tt.n_edges), sim.now + 900.0))) / self._ff_mean
+            self._congestion_at = (sim.now, ratio)
+        return self._congestion_at[1]
 
     def _obs(self) -> Obs:
         sim = self._require_sim()
         load = np.array([rs.onboard / rs.capacity for rs in sim.riders])
         stops = np.array([len(rs.stops) for rs in sim.riders], dtype=np.float64)
-        need_rows = len(self._top) > 0
+        rows = np.arange(min(len(self._top), self.config.top_k))
+        riders, orders = np.unique(self._top.rider[rows]), np.unique(self._top.order[rows])
         ctx = ObsContext(
             now_s=sim.now,
             rider_load=load,
             route_stops=stops,
-            rider_slack_s=self._rider_slack() if need_rows else np.zeros(len(sim.riders)),
-            rider_head_slack_s=self._rider_head_slack() if need_rows else np.zeros(len(sim.riders)),
+            rider_slack_s=self._rider_slack(riders),
+            rider_head_slack_s=self._rider_head_slack(riders),
             placed_s=self._placed,
             deadline_s=self._deadline,
-            pending_near=self._pending_near() if need_rows else np.zeros(len(self._world.orders)),
+            pending_near=self._pending_near(orders),
             max_wait_s=self.config.sim.max_wait_s,
             kernel_beta=self._kernel.beta,
             late_weight=self._kernel.late_weight,
@@ -428,8 +446,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             spread=self.config.candidate_rule == "spread",
         )
         cands = encode_candidates(self._top, self.config.top_k, ctx)
-        tt = sim.paths.tt
-        congestion = float(np.mean(tt.mean_at(np.arange(tt.n_edges), sim.now + 900.0))) / self._ff_mean
+        congestion = self._congestion()
         idle = np.mean([not rs.stops for rs in sim.riders])
         g = np.array(
             [

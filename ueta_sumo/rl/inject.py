@@ -49,5 +49,6 @@ class InjectVecEnv(VecEnvWrapper):  # type: ignore[misc]
 
     def step_wait(self) -> Any:
         obs, rewards, dones, infos = self.venv.step_wait()
-        self._obs = cast(dict[str, np.ndarray], obs)  # after an episode's end, the next one's first observation (sb3 resets itself)
+        # after an episode's end, the next one's first observation (sb3 resets by itself)
+        self._obs = cast(dict[str, np.ndarray], obs)
         return obs, rewards, dones, infos

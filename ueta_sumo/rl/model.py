@@ -113,8 +113,9 @@ class UetaModel:
             "candidates": torch.as_tensor(obs["candidates"][None]),
             "global": torch.as_tensor(normalise_global(obs["global"], self.meta)[None]),
         }
-        with torch.no_grad():
-            features = self.policy.extract_features(batch, self.policy.features_extractor)
+        with torch.inference_mode():
+            # the encoder directly: sb3's preprocessing of a Box observation is the identity
+            features = self.policy.features_extractor(batch)
             logits = self.policy.mlp_extractor.forward_actor(features)  # type: ignore[arg-type]
             eta = self.policy.mlp_extractor.forward_eta(features) if with_eta else None  # type: ignore[operator]
         out: npt.NDArray[np.float64] = logits[0].double().numpy()
