@@ -117,7 +117,7 @@ class UetaModel:
             # the encoder directly: sb3's preprocessing of a Box observation is the identity
             features = self.policy.features_extractor(batch)
             logits = self.policy.mlp_extractor.forward_actor(features)  # type: ignore[arg-type]
-            eta = self.policy.mlp_extractor.forward_eta(features) if with_eta else None  # type: ignore[operator]
+            eta = self.policy.eta_from(batch, features) if with_eta else None
         out: npt.NDArray[np.float64] = logits[0].double().numpy()
         if eta is None:
             return out, None, None

@@ -11,6 +11,8 @@ Built into sb3-contrib's :class:`MaskableActorCriticPolicy` through its two seam
   reach the masked categorical unchanged (masked candidates get zero probability).
 * The joint ETA head of Algorithm 2 (lines 10–15) reads the same embedding and context
   and predicts (Ê, log Σ̂) of a candidate's delivery time, in units of 10 minutes from now.
+  Ê is a correction to the planner's own forecast (the row's ``eta_to_delivery``): an
+  untrained head forecasts what the planner does, so what it injects is never noise.
 """
 
 from __future__ import annotations
@@ -22,6 +24,10 @@ import torch
 from sb3_contrib.common.maskable.policies import MaskableActorCriticPolicy
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from torch import nn
+
+from ueta_sumo.env.observation import CANDIDATE_FEATURES
+
+PLANNER_ETA = CANDIDATE_FEATURES.index("eta_to_delivery")  # the planner's delivery forecast, 10-min units
 
 
 def _mlp(n_in: int, hidden: int, n_out: int) -> nn.Sequential:
@@ -85,7 +91,7 @@ class CandidateHeads(nn.Module):
         return self.forward_actor(features), self.forward_critic(features)
 
     def forward_eta(self, features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """(B, K) mean and log-std of each candidate's delivery time, in 10-minute units from now."""
+        """(B, K) correction to the planner's mean and log-std of each candidate's delivery time (10-min units)."""
         out = self.eta(self._pairs(features)[0])
         return out[..., 0], out[..., 1].clamp(-5.0, 3.0)
 
@@ -115,6 +121,10 @@ class CandidatePolicy(MaskableActorCriticPolicy):
         return data
 
     def eta(self, obs: dict[str, torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor]:
-        """The joint ETA head on an observation batch: (B, K) μ and log σ."""
-        features = self.extract_features(obs, self.features_extractor)
-        return self.mlp_extractor.forward_eta(features)  # type: ignore[operator,no-any-return]
+        """The joint ETA head on an observation batch: (B, K) μ and log σ (10-minute units from now)."""
+        return self.eta_from(obs, self.features_extractor(obs))
+
+    def eta_from(self, obs: dict[str, torch.Tensor], features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """:meth:`eta` from the encoder's output already computed (one forward pass for acting and forecasting)."""
+        correction, log_sigma = self.mlp_extractor.forward_eta(features)  # type: ignore[operator]
+        return obs["candidates"][..., PLANNER_ETA] + correction, log_sigma

@@ -48,7 +48,7 @@ import numpy as np
 import torch
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
-from ueta_sumo.env.observation import CANDIDATE_FEATURES
+from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
 from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.policies.heuristics import Pareto, Wait
 from ueta_sumo.policies.ueta import UetaPolicy
@@ -56,6 +56,7 @@ from ueta_sumo.rl.model import ModelMeta, UetaModel, normalise_global, save_mode
 from ueta_sumo.rl.network import CandidatePolicy
 from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
 from ueta_sumo.sim.kpis import episode_kpis
+from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, load_world, with_fleet
 
 RL_TRAIN_SEED_BASE = 2000
@@ -116,6 +117,7 @@ class Demos:
     returns: np.ndarray
     running_returns: np.ndarray  # VecNormalize's running discounted return, to seed its scale
     day: np.ndarray
+    eta_targets: np.ndarray  # the chosen order's delivery after the decision [10 min]; NaN: none (wait, undelivered)
 
 
 def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
@@ -128,21 +130,32 @@ def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
 
 def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float) -> Demos:
     """One episode of the Pareto policy per world (its choice is always among the candidates), step by step."""
-    rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day")}
+    rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day", "eta")}
     for d, world in enumerate(worlds):
         env = DispatchEnv(world, config)
         obs, _ = env.reset(seed=d)
         done = False
+        chosen: list[tuple[int, int, float]] = []  # (row, order, decision time): labelled when the day is over
         while not done:
             action = pareto_action(obs, env.action_masks())
+            top = env.decision().candidates
+            if action < min(len(top), config.top_k):
+                assert env.sim is not None
+                chosen.append((len(rows["a"]), int(top.order[action]), env.sim.now))
             rows["c"].append(obs["candidates"])
             rows["g"].append(obs["global"])
             rows["m"].append(env.action_masks())
             rows["a"].append(action)
+            rows["eta"].append(math.nan)
             obs, r, done, _, _ = env.step(action)
             rows["r"].append(r)
             rows["d"].append(done)
             rows["day"].append(d)
+        assert env.sim is not None
+        for row, order, t_decided in chosen:
+            record = env.sim.records[order]
+            if record.status == OrderStatus.DELIVERED:
+                rows["eta"][row] = (record.t_delivered_s - t_decided) / TIME_SCALE_S
     rewards, dones = np.array(rows["r"]), np.array(rows["d"])
     returns, running = np.zeros_like(rewards), np.zeros_like(rewards)
     acc = 0.0
@@ -156,13 +169,27 @@ def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float) -> D
         if dones[t]:
             acc = 0.0
     return Demos(np.array(rows["c"]), np.array(rows["g"]), np.array(rows["m"]), np.array(rows["a"]), returns,
-                 running, np.array(rows["day"]))  # fmt: skip
+                 running, np.array(rows["day"]), np.array(rows["eta"]))  # fmt: skip
+
+
+def gaussian_nll(mu: torch.Tensor, log_sigma: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Mean Gaussian negative log-likelihood (without the constant) of ``target`` under (μ, σ = e^log σ)."""
+    return (log_sigma + 0.5 * ((target - mu) / log_sigma.exp()) ** 2).mean()
+
+
+def chosen_eta(policy: CandidatePolicy, obs: dict[str, torch.Tensor], action: torch.Tensor) -> tuple[
+        torch.Tensor, torch.Tensor]:  # fmt: skip
+    """The joint ETA head's (μ, log σ) of the chosen candidate of each row."""
+    mu, log_sigma = policy.eta(obs)
+    return mu.gather(1, action[:, None]).squeeze(1), log_sigma.gather(1, action[:, None]).squeeze(1)
 
 
 def clone(policy: CandidatePolicy, demos: Demos, train: np.ndarray, meta: ModelMeta, return_scale: float,
-          epochs: int, lr: float, seed: int, smoothing: float = 0.0) -> None:  # fmt: skip
+          epochs: int, lr: float, seed: int, smoothing: float = 0.0, eta_weight: float = 0.0) -> None:  # fmt: skip
     """Behaviour cloning of the actor (cross-entropy to Pareto's action, smoothed over the valid actions so that
-    the clone keeps some entropy to explore with) and the critic (MSE to the scaled discounted returns)."""
+    the clone keeps some entropy to explore with) and the critic (MSE to the scaled discounted returns); with
+    ``eta_weight`` > 0 also the joint ETA head (``eta_weight`` × NLL of the chosen orders' deliveries), so that
+    what it injects from the first rollout on is a forecast, not an untrained head's noise."""
     gen = torch.Generator().manual_seed(seed)
     opt = torch.optim.Adam(policy.parameters(), lr=lr)
     idx = np.flatnonzero(train)
@@ -171,6 +198,7 @@ def clone(policy: CandidatePolicy, demos: Demos, train: np.ndarray, meta: ModelM
     masks = torch.as_tensor(demos.masks[idx])
     actions = torch.as_tensor(demos.actions[idx])
     targets = torch.as_tensor(demos.returns[idx] / return_scale, dtype=torch.float32)
+    eta_targets = torch.as_tensor(demos.eta_targets[idx], dtype=torch.float32)
     for _ in range(epochs):
         for batch in torch.randperm(len(idx), generator=gen).split(256):  # type: ignore[no-untyped-call]
             obs = {"candidates": cands[batch], "global": globs[batch]}
@@ -182,9 +210,33 @@ def clone(policy: CandidatePolicy, demos: Demos, train: np.ndarray, meta: ModelM
             target = target + (1.0 - smoothing) * torch.nn.functional.one_hot(actions[batch], mask.shape[1])
             values = policy.value_net(policy.mlp_extractor.forward_critic(features)).squeeze(-1)  # type: ignore[arg-type]
             loss = -(target * log_p).sum(dim=1).mean() + torch.nn.functional.mse_loss(values, targets[batch])
+            labelled = batch[torch.isfinite(eta_targets[batch])]
+            if eta_weight > 0 and labelled.numel():
+                mu, log_sigma = chosen_eta(policy, {"candidates": cands[labelled], "global": globs[labelled]},
+                                           actions[labelled])  # fmt: skip
+                loss = loss + eta_weight * gaussian_nll(mu, log_sigma, eta_targets[labelled])
             opt.zero_grad()
             loss.backward()  # type: ignore[no-untyped-call]
             opt.step()
+
+
+def eta_fit(policy: CandidatePolicy, demos: Demos, rows: np.ndarray, meta: ModelMeta) -> dict[str, float]:
+    """The joint ETA head against the planner on the labelled decisions in ``rows``: MAE [min] of the
+    chosen order's delivery after the decision, and the head's NLL (10-minute units)."""
+    idx = np.flatnonzero(rows & np.isfinite(demos.eta_targets))
+    if idx.size == 0:
+        return {"head_mae_min": math.nan, "planner_mae_min": math.nan, "head_nll": math.nan, "labels": 0}
+    obs = {"candidates": torch.as_tensor(demos.candidates[idx]),
+           "global": torch.as_tensor(normalise_global(demos.globals_[idx], meta))}  # fmt: skip
+    action = torch.as_tensor(demos.actions[idx])
+    target = torch.as_tensor(demos.eta_targets[idx], dtype=torch.float32)
+    with torch.no_grad():
+        mu, log_sigma = chosen_eta(policy, obs, action)
+    planner = demos.candidates[idx, demos.actions[idx], CANDIDATE_FEATURES.index("eta_to_delivery")]
+    minutes = TIME_SCALE_S / 60.0
+    return {"head_mae_min": float((mu - target).abs().mean()) * minutes,
+            "planner_mae_min": float(np.abs(planner - demos.eta_targets[idx]).mean()) * minutes,
+            "head_nll": float(gaussian_nll(mu, log_sigma, target)), "labels": int(idx.size)}  # fmt: skip
 
 
 def agreement(model: UetaModel, demos: Demos, rows: np.ndarray) -> float:
@@ -328,13 +380,17 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
             cfg.bc_lr,
             cfg.seed,
             cfg.bc_smoothing,
+            eta_weight=cfg.eta_lambda,
         )
         bc_agreement = agreement(UetaModel(cast(CandidatePolicy, model.policy), cloned_meta), demos, held_out)
+        head = eta_fit(cast(CandidatePolicy, model.policy), demos, held_out, cloned_meta)
         model.policy.train()
-        write_text_atomic(
-            out / "bc.json", json.dumps({"agreement": bc_agreement, "decisions": int(held_out.sum())}) + "\n"
+        write_text_atomic(out / "bc.json", json.dumps({"agreement": bc_agreement, "decisions": int(held_out.sum()),
+                                                       **head}) + "\n")  # fmt: skip
+        print(
+            f"cloned: agrees with Pareto on {bc_agreement:.1%} of {int(held_out.sum())} held-out decisions; "
+            f"ETA head MAE {head['head_mae_min']:.2f} min against the planner's {head['planner_mae_min']:.2f} min"
         )
-        print(f"cloned: agrees with Pareto on {bc_agreement:.1%} of {int(held_out.sum())} held-out decisions")
 
     pareto_level = play(val_worlds, EnvConfig(), Pareto().act)  # the evaluation's Pareto, its own candidates
     curve_path = out / "learning_curve.csv"
@@ -401,9 +457,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 }
                 action = torch.as_tensor([b[1] for b in batch])
                 target = torch.as_tensor([b[2] for b in batch], dtype=torch.float32)
-                mu, log_sigma = policy.eta(obs)
-                mu_a, ls_a = mu.gather(1, action[:, None]).squeeze(1), log_sigma.gather(1, action[:, None]).squeeze(1)
-                nll = (ls_a + 0.5 * ((target - mu_a) / ls_a.exp()) ** 2).mean()
+                nll = gaussian_nll(*chosen_eta(policy, obs, action), target)
                 policy.optimizer.zero_grad()
                 (cfg.eta_lambda * nll).backward()  # type: ignore[no-untyped-call]
                 policy.optimizer.step()
