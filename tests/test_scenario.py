@@ -82,6 +82,19 @@ def test_restaurants_are_the_same_every_day(tiny_config: ScaleConfig, grid3: Roa
     assert len(shops) == tiny_config.orders.restaurants
 
 
+def test_an_arrival_just_before_the_horizon_is_not_rounded_onto_it(
+    tiny_config: ScaleConfig, grid3: RoadNetwork, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Times are rounded to 0.1 s; 7199.97 s must stay before a 7200 s horizon (the scenario check refuses it)."""
+    import ueta_sumo.scenario.generate as generate
+
+    horizon = tiny_config.horizon_s
+    monkeypatch.setattr(generate, "arrival_times", lambda *_: np.array([1.04, horizon - 0.03]))
+    orders = generate_orders(tiny_config, grid3, np.random.default_rng(0))
+    assert orders.t_placed_s.tolist() == [1.0, pytest.approx(horizon - 0.1)]
+    assert (orders.t_placed_s < horizon).all()
+
+
 def test_existing_scenario_is_not_overwritten_without_force(fresh_scenario: Path, tiny_config: ScaleConfig) -> None:
     with pytest.raises(ScenarioError, match="pass --force"):
         make_scenario(tiny_config, GRID3, 1, fresh_scenario)

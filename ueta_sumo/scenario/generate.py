@@ -40,7 +40,8 @@ def generate_orders(
     config: ScaleConfig, network: RoadNetwork, rng: np.random.Generator, rate_factor: float = 1.0
 ) -> pd.DataFrame:
     """A day's orders in the ``orders.csv`` layout, times rounded to 0.1 s."""
-    placed = np.round(arrival_times(config, rng, rate_factor), 1)
+    # rounded to 0.1 s, but never up to the horizon itself (a time just below it would round onto it)
+    placed = np.minimum(np.round(arrival_times(config, rng, rate_factor), 1), np.floor(config.horizon_s * 10 - 1) / 10)
     n = len(placed)
     shops = restaurant_edges(config, network)
     pickup = rng.integers(0, len(shops), size=n)
