@@ -415,15 +415,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 model.policy.train(was_training)
                 self.logger.record("eval/outcome_return", level["outcome_return"])
                 self.logger.record("eval/on_time_rate", level["on_time_rate"])
-                new = not curve_path.exists()
-                with curve_path.open("a", newline="") as fh:
-                    writer = csv.writer(fh)
-                    if new:
-                        writer.writerow(["timesteps", "wall_s", "outcome_return", "on_time_rate",
-                                         "pareto_outcome_return", "pareto_on_time_rate"])  # fmt: skip
-                    writer.writerow([self.num_timesteps, round(time.perf_counter() - started, 1),
-                                     level["outcome_return"], level["on_time_rate"],
-                                     pareto_level["outcome_return"], pareto_level["on_time_rate"]])  # fmt: skip
+                append_curve(curve_path, self.num_timesteps, time.perf_counter() - started, level, pareto_level)
             return True
 
     class EtaHead(BaseCallback):  # type: ignore[misc]
@@ -485,8 +477,22 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                "bc_agreement": bc_agreement, "pareto_validation": pareto_level,
                "ueta_validation": play(val_worlds, env_config, _acting(UetaModel.load(out)))}  # fmt: skip
     write_text_atomic(out / "training.json", json.dumps(summary, indent=2) + "\n")
+    # the last point is the saved model (PPO updates once more after the last evaluation)
+    append_curve(curve_path, int(model.num_timesteps), wall_s, summary["ueta_validation"], pareto_level)
     plot_curve(curve_path, out / "learning_curve.png")
     return summary
+
+
+def append_curve(path: Path, timesteps: int, wall_s: float, level: dict[str, float], pareto: dict[str, float]) -> None:
+    """One evaluation of the learning curve: UETA's validation level and Pareto's on the same days."""
+    new = not path.exists()
+    with path.open("a", newline="") as fh:
+        writer = csv.writer(fh)
+        if new:
+            writer.writerow(["timesteps", "wall_s", "outcome_return", "on_time_rate", "pareto_outcome_return",
+                             "pareto_on_time_rate"])  # fmt: skip
+        writer.writerow([timesteps, round(wall_s, 1), level["outcome_return"], level["on_time_rate"],
+                         pareto["outcome_return"], pareto["on_time_rate"]])  # fmt: skip
 
 
 def _acting(model: UetaModel) -> Any:
@@ -510,6 +516,7 @@ def plot_curve(csv_path: Path, png: Path) -> None:
     fig, ax = plt.subplots(figsize=(6, 3.6))
     ax.plot(curve.timesteps, curve.outcome_return, marker="o", label="UETA (greedy action)")
     ax.axhline(float(curve.pareto_outcome_return.iloc[0]), color="k", ls="--", label="Pareto")
+    ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:.0f}k")
     ax.set_xlabel("PPO timesteps (after cloning)")
     ax.set_ylabel("outcome return, validation days")
     ax.legend(fontsize=8)
