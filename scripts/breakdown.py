@@ -10,7 +10,7 @@ orders sum to its outcome return (checked). Orders are then grouped
 
 * by **placement time**, in 15-minute slots of the day, and
 * by **load**: orders placed in the 15 minutes before the order, per working rider
-  (the same for every method, so the groups pair), in terciles over all days,
+  (the same for every method, so the groups pair), in terciles over all days of a fleet,
 
 and for each group the paired difference (first method − second) of the day's summed
 outcome and on-time count is averaged over days with a 95% t interval. Writes
@@ -133,7 +133,8 @@ def main() -> None:
         frames.append(orders.assign(setting=setting_name, seed=seed, method=method))
     orders = pd.concat(frames, ignore_index=True)
     orders["slot"] = (orders.t_placed_s // SLOT_S * SLOT_S / 60).astype(int)  # the slot's first minute
-    orders["load"] = pd.qcut(orders.load, 3, labels=["low", "mid", "high"])
+    # terciles within each fleet: a tight fleet's riders are busier, and its groups should split its own orders
+    orders["load"] = orders.groupby("setting").load.transform(lambda x: pd.qcut(x, 3, labels=["low", "mid", "high"]))
     args.out.mkdir(parents=True, exist_ok=True)
     write_csv_atomic(args.out / "orders.csv", orders)
     by_slot = paired_by(orders, "slot", first, second)
