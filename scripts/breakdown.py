@@ -45,6 +45,7 @@ from ueta_sumo.sim.simulator import OrderStatus
 
 SLOT_S = 900.0
 SETTINGS = {"final": FINAL, "tight": TIGHT}
+FLEET_NAMES = {"final": "normal"}  # the final setting runs the normal fleet
 
 
 def order_rows(env, world, outcome: OutcomeConfig) -> pd.DataFrame:  # type: ignore[no-untyped-def]
@@ -101,7 +102,7 @@ def plot(by_slot: pd.DataFrame, by_load: pd.DataFrame, first: str, second: str, 
             ax.set_xticks(x, [str(v) for v in t[group]], fontsize=7, rotation=30)
             ax.set_xlabel(label)
             ax.set_ylabel(f"outcome, {first} − {second}")
-            ax.set_title(f"{setting} fleet", fontsize=9)
+            ax.set_title(f"{FLEET_NAMES.get(setting, setting)} fleet", fontsize=9)
     fig.tight_layout()
     with atomic_path(png) as tmp:
         fig.savefig(tmp, dpi=110)
