@@ -153,12 +153,13 @@ def test_an_injected_eta_is_clipped_to_the_planners_range_and_read_by_the_next_o
         sigma = 0.0 if injected is not None else float(c.eta_sigma_s[0])
         expected = {None: planner_s + sigma, 1e6: 1.5 * planner_s, 0.0: 0.5 * planner_s}[injected]
         deadline = tiny_world.orders[order].deadline_s
-        # the next observation's rows for this rider (if any) carry its head slack
-        obs = env._obs()
-        rows = [i for i in range(len(env.decision().candidates)) if int(env.decision().candidates.rider[i]) == rider]
-        want = min(deadline - (decision.now_s + expected), SLACK_CAP_S) / TIME_SCALE_S
-        for i in rows[: config.top_k]:
-            assert _rider_head_slack(obs, i) <= want + 1e-4  # its other drop-offs can only tighten it
+        # the rider carries only this order (the first decision of the day): its head slack is this one's
+        want = min(deadline - (decision.now_s + expected), SLACK_CAP_S)
+        assert env._rider_head_slack(np.array([rider]))[rider] == pytest.approx(want)
+        obs = env._obs()  # and the next observation's rows for this rider carry it
+        top = env.decision().candidates
+        for i in [i for i in range(min(len(top), config.top_k)) if int(top.rider[i]) == rider]:
+            assert _rider_head_slack(obs, i) == pytest.approx(want / TIME_SCALE_S, abs=1e-4)
         assert env._foreseen_s[order] == pytest.approx(decision.now_s + expected)
         assert quote.quote_s == pytest.approx(float(c.eta_mu_s[0]))  # the simulator keeps the planner's quote
 
@@ -252,3 +253,68 @@ def test_training_learns_to_wait_where_waiting_is_optimal() -> None:
     batch = {name: torch.as_tensor(value[None]) for name, value in first.items()}
     probs = model.policy.get_distribution(batch, action_masks=env.action_masks()[None]).distribution.probs[0]
     assert float(probs[WaitPays.K].detach()) >= 0.9  # not a coin that happened to land on wait
+
+
+class RecordsInjections(gym.Env[dict[str, np.ndarray], int]):
+    """Episodes of ``length`` steps with one valid candidate; it records every injection it is given."""
+
+    def __init__(self, length: int) -> None:
+        self.observation_space, self.action_space = spaces(WaitPays.K)
+        self.length, self.t, self.episode = length, 0, -1
+        self.calls: list[tuple[int, int, int, float, float]] = []  # (episode, step, action, μ, σ)
+
+    def _obs(self) -> dict[str, np.ndarray]:
+        cands = np.zeros((WaitPays.K, F), dtype=np.float32)
+        cands[0, 0] = 1.0
+        cands[0, CANDIDATE_FEATURES.index("eta_to_delivery")] = 1.0 + self.t  # the planner's forecast [10 min]
+        return {"candidates": cands, "global": np.full(G, float(self.t), dtype=np.float32)}
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):  # type: ignore[no-untyped-def,override]
+        super().reset(seed=seed)
+        self.t, self.episode = 0, self.episode + 1
+        return self._obs(), {}
+
+    def step(self, action: int):  # type: ignore[no-untyped-def,override]
+        self.t += 1
+        return self._obs(), 0.0, self.t >= self.length, False, {}
+
+    def inject(self, action: int, delivery_in_s: float, sigma_s: float) -> None:
+        self.calls.append((self.episode, self.t, int(action), delivery_in_s, sigma_s))
+
+    def action_masks(self) -> np.ndarray:
+        mask = np.zeros(WaitPays.K + 1, dtype=bool)
+        mask[[0, WaitPays.K]] = True
+        return mask
+
+
+def test_rollouts_inject_the_heads_forecast_into_the_env_that_takes_the_action() -> None:
+    """Each env gets the forecast of the observation its action was chosen from (also right after an
+    automatic reset), and only for candidate actions, never for wait."""
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from ueta_sumo.env.observation import TIME_SCALE_S
+    from ueta_sumo.rl.inject import InjectVecEnv
+
+    envs = [RecordsInjections(3), RecordsInjections(5)]
+    venv = InjectVecEnv(VecNormalize(DummyVecEnv([lambda e=e: e for e in envs]), norm_obs_keys=["global"]))
+    policy = make_policy_net(WaitPays.K, 16)
+    venv.policy = policy
+    obs = venv.reset()
+    plan = [np.array([0, WaitPays.K]), np.array([WaitPays.K, 0])] * 4  # 8 steps: both envs reset on the way
+    expected: list[list[tuple[int, int, float]]] = [[], []]
+    for actions in plan:
+        batch = {name: torch.as_tensor(value) for name, value in obs.items()}
+        with torch.no_grad():
+            mu, _ = policy.eta(batch)
+        for i, env in enumerate(envs):
+            if actions[i] == 0:
+                expected[i].append((env.episode, env.t, float(mu[i, 0]) * TIME_SCALE_S))
+        obs, _, _, _ = venv.step(actions)
+    for i, env in enumerate(envs):
+        assert [(e, t, a) for e, t, a, _, _ in env.calls] == [(e, t, 0) for e, t, _ in expected[i]]
+        np.testing.assert_allclose([c[3] for c in env.calls], [m for _, _, m in expected[i]], rtol=1e-5)
+        assert all(c[4] > 0 for c in env.calls)
+    assert envs[0].episode >= 2 and envs[1].episode >= 1  # the plan crossed automatic resets
+    assert venv.injected == sum(len(e) for e in expected)
+    # an untrained head forecasts about what the planner does (its correction starts near zero)
+    assert all(abs(c[3] / TIME_SCALE_S - (1.0 + c[1])) < 1.0 for env in envs for c in env.calls)

@@ -240,7 +240,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             delta_cost = float(c.delta_cost[0]) + (yardstick.cost_beta - self._kernel.beta) * float(c.delta_sigma[0])
             reward += yardstick.dispatch(delta_cost, float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0]))
             mu_s, sigma_s = float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0])
-            if injection is not None and injection[0] == action:  # Algorithm 1, lines 17–18
+            if injection is not None and injection[0] == action:  # injected (Alg. 2, l. 12), clipped (Alg. 1, l. 17)
                 mu_s, sigma_s = float(np.clip(injection[1], 0.5 * mu_s, 1.5 * mu_s)), min(injection[2], mu_s)
             self._foreseen_s[order] = sim.now + mu_s + sigma_s
             sim.assign(rider, order, int(c.i[0]), int(c.j[0]), float(c.eta_mu_s[0]), float(c.eta_sigma_s[0]))

@@ -49,7 +49,7 @@ def make_fallback(name: str) -> Policy:
         return HeadEtaGreedy()
     if name == "wait":
         return Wait()
-    raise ConfigError("--rl-fallback", "fallback", f"one of {', '.join(FALLBACKS)}", name)
+    raise ConfigError("<UETA policy>", "fallback", f"one of {', '.join(FALLBACKS)}", name)
 
 
 @dataclass
@@ -82,7 +82,9 @@ class UetaPolicy:
         obs = decision.observation
         if obs is None:
             return self._fall_back(decision, None)
-        scores, mu_s, sigma_s = self.model.evaluate(obs, with_eta=True)
+        # the ETA head only when something reads it: injection, or the eta-greedy fall-back
+        with_eta = self.model.meta.inject or isinstance(self.fallback, HeadEtaGreedy)
+        scores, mu_s, sigma_s = self.model.evaluate(obs, with_eta=with_eta)
         action = best_valid(scores, mask)
         if action is None:
             return self._fall_back(decision, mu_s)

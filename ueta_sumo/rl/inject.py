@@ -36,7 +36,7 @@ class InjectVecEnv(VecEnvWrapper):  # type: ignore[misc]
     def step_async(self, actions: np.ndarray) -> None:
         if self.policy is not None and self._obs is not None:
             k = int(self._obs["candidates"].shape[1])
-            obs = {name: torch.as_tensor(value) for name, value in self._obs.items()}
+            obs = {name: torch.as_tensor(value, device=self.policy.device) for name, value in self._obs.items()}
             with torch.no_grad():
                 mu, log_sigma = self.policy.eta(obs)
             for i, action in enumerate(np.asarray(actions).reshape(-1)):

@@ -91,7 +91,7 @@ class CandidateHeads(nn.Module):
         return self.forward_actor(features), self.forward_critic(features)
 
     def forward_eta(self, features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """(B, K) correction to the planner's mean and log-std of each candidate's delivery time (10-min units)."""
+        """(B, K) correction to the planner's mean, and log-std, of each candidate's delivery time (10-min units)."""
         out = self.eta(self._pairs(features)[0])
         return out[..., 0], out[..., 1].clamp(-5.0, 3.0)
 

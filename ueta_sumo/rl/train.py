@@ -409,8 +409,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         def _on_step(self) -> bool:
             if self.num_timesteps >= self.next_eval:
                 self.next_eval = self.num_timesteps + cfg.eval_every
+                was_training = model.policy.training  # read first: UetaModel() puts the policy in eval mode
                 ueta = current_model()
-                was_training = model.policy.training
                 level = play(val_worlds, env_config, _acting(ueta))
                 model.policy.train(was_training)
                 self.logger.record("eval/outcome_return", level["outcome_return"])
