@@ -1,0 +1,57 @@
+"""Several UETA training runs' learning curves on one plot, against Pareto's level on the same validation days.
+
+    python scripts/learning_curves.py runs/ueta_main_v2 runs/ueta_seeds/seed_1 runs/ueta_main_eta0 \
+        --out docs/results/ueta_learning_curves_main.png
+
+Each folder is a ``ueta train-rl`` output (``learning_curve.csv``, ``rl_config.json``); a run is labelled
+with its seed and λ_η. Runs must share their validation days (the same Pareto level), or the plot says so.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import pandas as pd
+
+from ueta_sumo.fileio import atomic_path
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("runs", type=Path, nargs="+")
+    parser.add_argument("--out", type=Path, required=True)
+    args = parser.parse_args()
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    levels = set()
+    for run in args.runs:
+        curve = pd.read_csv(run / "learning_curve.csv")
+        config = json.loads((run / "rl_config.json").read_text())
+        label = f"seed {config['seed']}, λ_η = {config['eta_lambda']:g}"
+        ax.plot(curve.timesteps, curve.outcome_return, marker="o", ms=3, label=label)
+        levels.add(round(float(curve.pareto_outcome_return.iloc[0]), 6))
+    for level in sorted(levels):
+        ax.axhline(level, color="k", ls="--", lw=1)
+    title = "Pareto: dashed" if len(levels) == 1 else "runs with different validation days (one dashed line each)"
+    ax.set_title(title, fontsize=9)
+    ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:.0f}k")
+    ax.set_xlabel("PPO timesteps (after cloning); the last point is the saved model")
+    ax.set_ylabel("outcome return, validation days")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    with atomic_path(args.out) as tmp:
+        fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
