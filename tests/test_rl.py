@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 pytest.importorskip("sb3_contrib", reason="the rl extra is not installed")
@@ -318,3 +319,30 @@ def test_rollouts_inject_the_heads_forecast_into_the_env_that_takes_the_action()
     assert venv.injected == sum(len(e) for e in expected)
     # an untrained head forecasts about what the planner does (its correction starts near zero)
     assert all(abs(c[3] / TIME_SCALE_S - (1.0 + c[1])) < 1.0 for env in envs for c in env.calls)
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_the_model_kept_is_the_best_validation_point_and_plays_as_it_did(tmp_path: Path) -> None:
+    """A short run on the tiny grid: the model written is the learning curve's best point, and playing
+    it again on the validation days gives that point's value exactly (the checkpoint is the one evaluated)."""
+    from ueta_sumo.config import load_config
+    from ueta_sumo.pipeline import day_folder
+    from ueta_sumo.rl.train import LAST, RL_VAL_SEED_BASE, _acting, play, rl_config, train_rl
+    from ueta_sumo.sim.world import load_world
+
+    from .conftest import TINY_TOML
+
+    small = {"planning_days": 1, "train_days": 1, "val_days": 1, "timesteps": 1024, "n_steps": 128,
+             "batch_size": 64, "bc_epochs": 2, "eval_every": 256, "n_envs": 1, "learning_rate": 3e-3}  # fmt: skip
+    out, days = tmp_path / "ueta", tmp_path / "days"
+    summary = train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
+    curve = pd.read_csv(out / "learning_curve.csv")
+    kept = summary["kept"]
+    assert kept["validation_outcome_return"] == pytest.approx(curve.outcome_return.max())
+    assert (out / LAST / "policy.pt").is_file()
+    folder = days / load_config(str(TINY_TOML)).name
+    planning = [day_folder(folder, 1000)]
+    val = [load_world(day_folder(folder, RL_VAL_SEED_BASE), planning)]
+    again = play(val, rl_config(True, small).env_config(), _acting(UetaModel.load(out)))
+    assert again["outcome_return"] == pytest.approx(kept["validation_outcome_return"], abs=1e-9)

@@ -25,6 +25,10 @@
    the ablation: no ETA steps and no injection.
 5. **Learning curve.** Every evaluation, the greedy policy plays the validation days in
    every fleet; its outcome return is plotted against Pareto's on the same days.
+6. **The model kept** is the evaluation with the best validation return (the clone, a
+   checkpoint, or the last policy, which is also kept in ``last/``): PPO here can collapse
+   late (a seed that learned to wait for every order), and the validation days, never
+   evaluated on, are what early stopping is for. ``training.json`` says which was kept.
 
 Steps have different durations (assignments take no time, a ``wait`` 30 s); we do not
 discount by elapsed time: the yardstick is the undiscounted episode return, and γ per
@@ -52,7 +56,7 @@ from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
 from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.policies.heuristics import Pareto, Wait
 from ueta_sumo.policies.ueta import UetaPolicy
-from ueta_sumo.rl.model import ModelMeta, UetaModel, normalise_global, save_model
+from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, normalise_global, save_model
 from ueta_sumo.rl.network import CandidatePolicy
 from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
 from ueta_sumo.sim.kpis import episode_kpis
@@ -293,7 +297,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
 
     require_rl()
     from sb3_contrib import MaskablePPO
-    from stable_baselines3.common.callbacks import BaseCallback, CallbackList, CheckpointCallback
+    from stable_baselines3.common.callbacks import BaseCallback, CallbackList
     from stable_baselines3.common.vec_env import SubprocVecEnv, VecNormalize
 
     from ueta_sumo.config import load_config
@@ -415,6 +419,10 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 model.policy.train(was_training)
                 self.logger.record("eval/outcome_return", level["outcome_return"])
                 self.logger.record("eval/on_time_rate", level["on_time_rate"])
+                # the checkpoint of exactly the policy (and normalisation) evaluated: resumable, and a
+                # candidate for the model kept
+                model.save(out / "checkpoints" / f"ppo_{self.num_timesteps}_steps.zip")
+                norm.save(str(out / "checkpoints" / f"ppo_vecnormalize_{self.num_timesteps}_steps.pkl"))
                 append_curve(curve_path, self.num_timesteps, time.perf_counter() - started, level, pareto_level)
             return True
 
@@ -458,11 +466,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
 
     if cfg.eta_lambda > 0:
         venv.policy = cast(CandidatePolicy, model.policy)  # Algorithm 2, line 12, during the rollouts
-    every = max(1, cfg.eval_every // cfg.n_envs)
-    callbacks = CallbackList([
-        Curve(), EtaHead(),
-        CheckpointCallback(every, str(out / "checkpoints"), name_prefix="ppo", save_vecnormalize=True),
-    ])  # fmt: skip
+    callbacks = CallbackList([Curve(), EtaHead()])
     remaining = max(0, cfg.timesteps - model.num_timesteps)
     print(f"PPO: {remaining} steps on {cfg.n_envs} processes (TensorBoard: tensorboard --logdir {out / 'tb'})")
     model.learn(remaining, callback=callbacks, progress_bar=True, reset_num_timesteps=not checkpoints)
@@ -470,17 +474,61 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     final = current_model()
     meta = replace(final.meta, extra={"scale": scale, "train_seeds": train_seeds, "eta_lambda": cfg.eta_lambda,
                                       "timesteps": int(model.num_timesteps), "bc_agreement": bc_agreement})  # fmt: skip
-    save_model(out, cast(CandidatePolicy, model.policy), meta)
+    save_model(out / LAST, cast(CandidatePolicy, model.policy), meta)
     venv.close()
-    summary = {"scale": scale, "wall_s": round(wall_s, 1), "timesteps": int(model.num_timesteps),
-               "fleets": list(cfg.fleets), "injected_in_rollouts": venv.injected,
-               "bc_agreement": bc_agreement, "pareto_validation": pareto_level,
-               "ueta_validation": play(val_worlds, env_config, _acting(UetaModel.load(out)))}  # fmt: skip
-    write_text_atomic(out / "training.json", json.dumps(summary, indent=2) + "\n")
-    # the last point is the saved model (PPO updates once more after the last evaluation)
+    summary: dict[str, Any] = {
+        "scale": scale, "wall_s": round(wall_s, 1), "timesteps": int(model.num_timesteps),
+        "fleets": list(cfg.fleets), "injected_in_rollouts": venv.injected, "bc_agreement": bc_agreement,
+        "pareto_validation": pareto_level,
+        "ueta_validation": play(val_worlds, env_config, _acting(UetaModel.load(out / LAST))),
+    }  # fmt: skip
+    # the last point is the last policy (PPO updates once more after the last evaluation)
     append_curve(curve_path, int(model.num_timesteps), wall_s, summary["ueta_validation"], pareto_level)
+    summary["kept"] = keep_best(out)
+    write_text_atomic(out / "training.json", json.dumps(summary, indent=2) + "\n")
     plot_curve(curve_path, out / "learning_curve.png")
     return summary
+
+
+LAST = "last"  # the last policy of a run, beside the model kept
+
+
+def keep_best(out: Path) -> dict[str, Any]:
+    """Write the model of the learning curve's best validation point to ``out`` (see the module doc, 6).
+
+    A curve point at t steps is the checkpoint saved with its evaluation (``ppo_<t>_steps``), or the
+    last policy (``out/last``) for the curve's last point. Points without one on disk are skipped."""
+    import pickle
+    import shutil
+
+    import pandas as pd
+    from stable_baselines3.common.save_util import load_from_zip_file
+
+    curve = pd.read_csv(out / "learning_curve.csv")
+    last_steps = int(curve["timesteps"].iloc[-1])
+    saved = {int(p.stem.split("_")[1]): p for p in (out / "checkpoints").glob("ppo_*_steps.zip")}
+    candidates: list[tuple[float, int, int | None]] = []
+    for steps, value in zip(curve["timesteps"].astype(int).tolist(), curve["outcome_return"].tolist(), strict=True):
+        if steps == last_steps:
+            candidates.append((float(value), steps, None))
+        elif steps in saved:
+            candidates.append((float(value), steps, steps))
+    level, steps, checkpoint = max(candidates, key=lambda c: (c[0], -c[1]))  # the earliest of equal best
+    last_meta = json.loads((out / LAST / "policy.json").read_text())
+    if checkpoint is None:
+        for name in ("policy.pt", "policy.json"):
+            shutil.copyfile(out / LAST / name, out / name)
+    else:
+        _, params, _ = load_from_zip_file(saved[checkpoint], device="cpu")
+        with (out / "checkpoints" / f"ppo_vecnormalize_{checkpoint}_steps.pkl").open("rb") as fh:
+            rms = pickle.load(fh).obs_rms["global"]
+        meta = ModelMeta(**{**last_meta, "global_mean": tuple(map(float, rms.mean)),
+                            "global_var": tuple(map(float, rms.var)),
+                            "extra": {**last_meta["extra"], "timesteps": checkpoint}})  # fmt: skip
+        policy = make_policy_net(meta.top_k, meta.hidden)
+        policy.load_state_dict(cast(dict[str, Any], params["policy"]))
+        save_model(out, policy, meta)
+    return {"timesteps": steps, "checkpoint": checkpoint, "validation_outcome_return": level}
 
 
 def append_curve(path: Path, timesteps: int, wall_s: float, level: dict[str, float], pareto: dict[str, float]) -> None:
