@@ -35,14 +35,17 @@ def main() -> None:
         curve = pd.read_csv(run / "learning_curve.csv")
         config = json.loads((run / "rl_config.json").read_text())
         label = f"seed {config['seed']}, λ_η = {config['eta_lambda']:g}"
-        ax.plot(curve.timesteps, curve.outcome_return, marker="o", ms=3, label=label)
+        (line,) = ax.plot(curve.timesteps, curve.outcome_return, marker="o", ms=3, label=label)
+        kept = json.loads((run / "training.json").read_text()).get("kept") if (run / "training.json").exists() else None
+        if kept:  # the model kept (the best validation point), starred
+            ax.plot([kept["timesteps"]], [kept["validation_outcome_return"]], marker="*", ms=12, color=line.get_color())
         levels.add(round(float(curve.pareto_outcome_return.iloc[0]), 6))
     for level in sorted(levels):
         ax.axhline(level, color="k", ls="--", lw=1)
     title = "Pareto: dashed" if len(levels) == 1 else "runs with different validation days (one dashed line each)"
     ax.set_title(title, fontsize=9)
     ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:.0f}k")
-    ax.set_xlabel("PPO timesteps (after cloning); the last point is the saved model")
+    ax.set_xlabel("PPO timesteps (after cloning); the last point is the last policy, ★ the model kept")
     ax.set_ylabel("outcome return, validation days")
     ax.legend(fontsize=8)
     fig.tight_layout()
