@@ -346,3 +346,17 @@ def test_the_model_kept_is_the_best_validation_point_and_plays_as_it_did(tmp_pat
     val = [load_world(day_folder(folder, RL_VAL_SEED_BASE), planning)]
     again = play(val, rl_config(True, small).env_config(), _acting(UetaModel.load(out)))
     assert again["outcome_return"] == pytest.approx(kept["validation_outcome_return"], abs=1e-9)
+
+
+def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from ueta_sumo.cli import main
+    from ueta_sumo.policies.heuristics import Greedy, Wait
+    from ueta_sumo.policies.ueta import HeadEtaGreedy
+
+    save_model(tmp_path, make_policy_net(K, 32), meta())
+    kinds = {name: type(make_policy("ueta", 0, tmp_path, name).fallback) for name in ("greedy", "eta-greedy", "wait")}
+    assert kinds == {"greedy": Greedy, "eta-greedy": HeadEtaGreedy, "wait": Wait}
+    with pytest.raises(SystemExit):
+        main(["evaluate", "--scales", "small", "--out", str(tmp_path / "e"), "--rl-model", str(tmp_path),
+              "--rl-fallback", "smart"])  # fmt: skip
+    assert "--rl-fallback: invalid choice: 'smart'" in capsys.readouterr().err

@@ -145,7 +145,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     experiments = select(args.experiment)
     scales, seeds = parse_scales(args.scales), parse_seeds(args.seeds, limit=_seed_limit(args))
     eta_model = getattr(args, "eta_model", None)
-    models = LearnedModels(eta_model=eta_model, rl_model=getattr(args, "rl_model", None))
+    models = LearnedModels(eta_model=eta_model, rl_model=getattr(args, "rl_model", None),
+                           rl_fallback=getattr(args, "rl_fallback", "greedy"))  # fmt: skip
     if eta_model is not None and args.scenario:
         raise UetaError(
             "ueta evaluate: --eta-model with --scenario is not supported yet (the model's training days are "
@@ -351,6 +352,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--eta-model", type=Path, help="plan on this trained ETA model (a train-eta folder)")
     p.add_argument("--beta", type=float, help="risk weight β of the planned cost μ + βσ (default 0.5)")
     p.add_argument("--rl-model", type=Path, help="add the UETA method with this model (a train-rl folder)")
+    p.add_argument(
+        "--rl-fallback",
+        choices=("greedy", "eta-greedy", "wait"),
+        default="greedy",
+        help="what UETA does when its model cannot act (Algorithm 2, line 19; counted in 'fallbacks'): greedy "
+        "(default), eta-greedy (the soonest delivery by its ETA head) or wait",
+    )
     p.add_argument(
         "--world",
         choices=("replay", "sumo"),

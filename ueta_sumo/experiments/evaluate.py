@@ -151,6 +151,8 @@ def evaluate(
 
         UetaModel.load(rl_model)  # a clear error now, not in a worker later
         variant = file_sha256(rl_model / "policy.pt")[:12]
+        if models.rl_fallback != "greedy":  # another fall-back, other results: their own files
+            variant += "-" + models.rl_fallback
         experiments = with_ueta(experiments)
     if any({"ortools", HINDSIGHT} & set(e.methods) for e in experiments):
         from ueta_sumo.dispatch.ortools_plan import require_ortools
@@ -215,7 +217,9 @@ def evaluate(
         "days_root": str(days_root),
         "env_config": asdict(base),
         "planner": f"GNN ensemble {eta_model}" if eta_model else "historical average of the training days",
-        "rl_model": None if rl_model is None else {"path": str(rl_model), "sha256_12": variant},
+        "rl_model": None
+        if rl_model is None
+        else {"path": str(rl_model), "sha256_12": variant[:12], "fallback": models.rl_fallback},
         "episodes": len(keys),
         "versions": _versions(),
         "git_revision": _git_revision(),

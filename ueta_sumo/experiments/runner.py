@@ -60,18 +60,21 @@ class LearnedModels:
 
     eta_model: Path | None = None
     rl_model: Path | None = None
+    rl_fallback: str = "greedy"  # UETA's fall-back when its model cannot act (Algorithm 2, line 19)
 
 
 def run_episode(
-    world: World, config: EnvConfig, method: str, seed: int, rl_model: Path | None = None
-) -> dict[str, float]:
+    world: World, config: EnvConfig, method: str, seed: int, rl_model: Path | None = None,
+    rl_fallback: str = "greedy",
+) -> dict[str, float]:  # fmt: skip
     """One episode of ``method`` on ``world``, scored with both yardsticks (the same for every method)."""
-    return play_episode(world, config, method, seed, rl_model)[1]
+    return play_episode(world, config, method, seed, rl_model, rl_fallback)[1]
 
 
 def play_episode(
-    world: World, config: EnvConfig, method: str, seed: int, rl_model: Path | None = None
-) -> tuple[DispatchEnv | None, dict[str, float]]:
+    world: World, config: EnvConfig, method: str, seed: int, rl_model: Path | None = None,
+    rl_fallback: str = "greedy",
+) -> tuple[DispatchEnv | None, dict[str, float]]:  # fmt: skip
     """:func:`run_episode`, also returning the finished environment (its simulator's records and traversals;
     None for SUMO's own dispatchers and the hindsight reference, which run without one).
 
@@ -90,7 +93,7 @@ def play_episode(
         if config.world != "sumo":
             raise ConfigError("--methods", "method", f"{method!r} only in the live world (--world sumo)", method)
         method, config = method.removesuffix(READY_SUFFIX), replace(config, reveal="ready")
-    policy = make_policy(method, seed, rl_model)
+    policy = make_policy(method, seed, rl_model, rl_fallback)
     # policies read what they need from the Decision; no observation is encoded they would not use
     config = replace(env_config_for(policy, config), observe=False)
     env = DispatchEnv(world, config)
@@ -190,7 +193,8 @@ def episode_row(
     world = _cached_world(day, training, models.eta_model)
     world = setting_world(world, key.setting)
     started = time.perf_counter()
-    result = run_episode(world, setting_config(base, key.setting, world), key.method, key.seed, models.rl_model)
+    result = run_episode(world, setting_config(base, key.setting, world), key.method, key.seed, models.rl_model,
+                         models.rl_fallback)  # fmt: skip
     wall = time.perf_counter() - started  # a timing column: machine-dependent, like decision_ms
     return {"setting": key.setting.name, "scale": key.scale, "method": key.method, "seed": key.seed, **result,
             "wall_s": wall}  # fmt: skip
@@ -210,13 +214,13 @@ def run_and_store(
 
 def episode_on_ray(
     day: bytes, day_inside: str, training: bytes, training_inside: tuple[str, ...], key: EpisodeKey,
-    base: EnvConfig, policy: bytes | None,
+    base: EnvConfig, policy: bytes | None, rl_fallback: str = "greedy",
 ) -> dict[str, Any]:  # fmt: skip
     """One episode on a Ray worker, from bundles (no shared file system): its row goes back to the driver."""
     from ueta_sumo.cluster import unpacked
 
     days, trained = unpacked(day), unpacked(training)
-    models = LearnedModels(rl_model=None if policy is None else unpacked(policy) / "rl")
+    models = LearnedModels(rl_model=None if policy is None else unpacked(policy) / "rl", rl_fallback=rl_fallback)
     return episode_row(days / day_inside, tuple(trained / t for t in training_inside), key, base, models)
 
 
@@ -247,7 +251,7 @@ def _run_episodes_on_ray(
             bundle = pack_days(training[k.scale])
             train_refs[k.scale] = (ray.put(bundle.data), bundle.days)
     policy = None if models.rl_model is None else ray.put(pack_folder(models.rl_model, "rl"))
-    tasks = [(*day_refs[(k.scale, k.seed)], *train_refs[k.scale], k, base, policy) for k in todo]
+    tasks = [(*day_refs[(k.scale, k.seed)], *train_refs[k.scale], k, base, policy, models.rl_fallback) for k in todo]
     labels = [f"episode {k.setting.name}/{k.scale}/{k.method}/{k.seed}" for k in todo]
     written: set[str] = set()
     for index, row in run_on_ray(episode_on_ray, tasks, labels, backend, jobs):

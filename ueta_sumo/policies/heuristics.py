@@ -149,8 +149,9 @@ class Fallback:
 METHODS = ("greedy", "pareto", "reopt", "ortools", "ueta", "random", "ablation")
 
 
-def make_policy(name: str, seed: int, rl_model: Path | None = None) -> Policy:
-    """A policy by its method name (the CLI boundary); ``ueta`` needs a trained model (``rl_model``)."""
+def make_policy(name: str, seed: int, rl_model: Path | None = None, rl_fallback: str = "greedy") -> Policy:
+    """A policy by its method name (the CLI boundary); ``ueta`` needs a trained model (``rl_model``) and
+    falls back on ``rl_fallback`` when it cannot act."""
     from ueta_sumo.errors import ConfigError
 
     if name == "greedy":
@@ -178,5 +179,5 @@ def make_policy(name: str, seed: int, rl_model: Path | None = None) -> Policy:
         require_rl()
         from ueta_sumo.policies.ueta import UetaPolicy  # torch only when UETA is asked for
 
-        return UetaPolicy.from_folder(rl_model)
+        return UetaPolicy.from_folder(rl_model, rl_fallback)
     raise ConfigError("--methods", "method", f"one of {', '.join(METHODS)}", name)

@@ -49,7 +49,7 @@ def make_fallback(name: str) -> Policy:
         return HeadEtaGreedy()
     if name == "wait":
         return Wait()
-    raise ConfigError("<UETA policy>", "fallback", f"one of {', '.join(FALLBACKS)}", name)
+    raise ConfigError("--rl-fallback", "fallback", f"one of {', '.join(FALLBACKS)}", name)
 
 
 @dataclass
