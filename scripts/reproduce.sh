@@ -14,7 +14,7 @@ PY=${PY:-.venv/bin/python}
 JOBS=${JOBS:-2}
 
 cat <<'PLAN'
-Expected wall time on a 2-core machine: about 6 h 30 min in all —
+Expected wall time on a 2-core machine: about 7 h in all —
   days (small, main, large; evaluated 0-9, planning 1000-1011)   ~75 min (main: 47 s a varied day)
   experiment groups A-E at every scale (660 episodes)             ~55 min
   group F (Pareto, reopt, OR-Tools) at small and main             ~20 min
@@ -22,7 +22,7 @@ Expected wall time on a 2-core machine: about 6 h 30 min in all —
   live world at small, replay vs live                             ~10 min
   UETA training at main (clone Pareto, 200k PPO steps)            ~20 min
   UETA in every group at main, and the final group at large       ~45 min
-  UETA: the λ_η = 0 ablation, a second seed of each, where it differs ~65 min
+  UETA: the λ_η = 0 ablation, seeds 1-2 of each, where it differs ~90 min
   GNN ETA ensemble at main (train on varied days, score)          ~15 min
   dispatch on varied days: history vs GNN planner, β sweep       ~25 min
   benchmarks (kernel, paths, environment, CRN, reopt, Ray, live)  ~35 min
@@ -51,18 +51,19 @@ step "UETA: every group at main"
 step "UETA: final group at large"
 "$UETA" evaluate --experiment final --scales large --out runs/eval_ueta_large --rl-model runs/ueta_main \
   --jobs "$JOBS" | tail -n 1
-step "UETA: the λ_η = 0 ablation and a second training seed of each arm at main (final group); where UETA differs"
+step "UETA: the λ_η = 0 ablation and training seeds 1-2 of each arm at main (final group); where UETA differs"
 "$UETA" train-rl --scale main --out runs/ueta_main_eta0 --eta-lambda 0 --jobs "$JOBS" | tail -n 1
-"$UETA" train-rl --scale main --out runs/ueta_seeds --seeds 1 --jobs "$JOBS" | tail -n 1
-"$UETA" train-rl --scale main --out runs/ueta_seeds_eta0 --seeds 1 --eta-lambda 0 --jobs "$JOBS" | tail -n 1
-for pair in ueta_main_eta0:eval_ueta_eta0 ueta_seeds/seed_1:eval_ueta_s1 ueta_seeds_eta0/seed_1:eval_ueta_eta0_s1; do
+"$UETA" train-rl --scale main --out runs/ueta_seeds --seeds 1-2 --jobs "$JOBS" | tail -n 1
+"$UETA" train-rl --scale main --out runs/ueta_seeds_eta0 --seeds 1-2 --eta-lambda 0 --jobs "$JOBS" | tail -n 1
+for pair in ueta_main_eta0:eval_ueta_eta0 ueta_seeds/seed_1:eval_ueta_s1 ueta_seeds/seed_2:eval_ueta_s2 \
+    ueta_seeds_eta0/seed_1:eval_ueta_eta0_s1 ueta_seeds_eta0/seed_2:eval_ueta_eta0_s2; do
   "$UETA" evaluate --experiment final --scales main --out "runs/${pair#*:}" --rl-model "runs/${pair%%:*}" \
     --jobs "$JOBS" | tail -n 1
 done
 "$PY" scripts/breakdown.py --scale main --methods ueta,pareto --rl-model runs/ueta_main --out runs/breakdown_main \
   | tail -n 1
-"$PY" scripts/learning_curves.py runs/ueta_main runs/ueta_seeds/seed_1 runs/ueta_main_eta0 runs/ueta_seeds_eta0/seed_1 \
-  --out docs/results/ueta_learning_curves_main.png
+"$PY" scripts/learning_curves.py runs/ueta_main runs/ueta_seeds/seed_{1,2} runs/ueta_main_eta0 \
+  runs/ueta_seeds_eta0/seed_{1,2} --out docs/results/ueta_learning_curves_main.png
 step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
 "$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else
