@@ -182,6 +182,7 @@ def test_eta_greedy_falls_back_to_the_heads_soonest_delivery() -> None:
     class FakeDecision:
         candidates = np.zeros(K)
         wait_action = K
+        n_choices = K
         observation = obs
         inject = None
 

@@ -142,10 +142,15 @@ class Decision:
     observe: Callable[[], Obs] | None = None
     inject: Callable[[int, float, float], None] | None = None  # DispatchEnv.inject, for a policy with an ETA head
 
+    @property
+    def n_choices(self) -> int:
+        """How many candidates can be chosen: actions ``0 … n_choices − 1`` (at most K)."""
+        return min(len(self.candidates), self.wait_action)
+
     def action_mask(self) -> npt.NDArray[np.bool_]:
-        """Valid actions: the first ``n`` candidate slots and ``wait`` (always)."""
+        """Valid actions: the first ``n_choices`` candidate slots and ``wait`` (always)."""
         mask = np.zeros(self.wait_action + 1, dtype=np.bool_)
-        mask[: min(len(self.candidates), self.wait_action)] = True
+        mask[: self.n_choices] = True
         mask[-1] = True
         return mask
 
@@ -238,8 +243,8 @@ class DispatchEnv(gym.Env[Obs, int]):
             rider, order = int(c.rider[0]), int(c.order[0])
             # ΔC re-priced at the yardstick's β, whatever β the kernel ranked with
             delta_cost = float(c.delta_cost[0]) + (yardstick.cost_beta - self._kernel.beta) * float(c.delta_sigma[0])
-            reward += yardstick.dispatch(delta_cost, float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0]))
-            mu_s, sigma_s = float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0])
+            mu_s, sigma_s = float(c.eta_mu_s[0]) - sim.now, float(c.eta_sigma_s[0])  # the planner's, from now
+            reward += yardstick.dispatch(delta_cost, mu_s, sigma_s)
             if injection is not None and injection[0] == action:  # injected (Alg. 2, l. 12), clipped (Alg. 1, l. 17)
                 mu_s, sigma_s = float(np.clip(injection[1], 0.5 * mu_s, 1.5 * mu_s)), min(injection[2], mu_s)
             self._foreseen_s[order] = sim.now + mu_s + sigma_s
@@ -396,9 +401,9 @@ class DispatchEnv(gym.Env[Obs, int]):
         out = np.full(len(sim.riders), SLACK_CAP_S)
         for r in riders.tolist():
             rs = sim.riders[r]
-            foreseen = [(st.deadline_s, self._foreseen_s[self._order_index[st.order_id]])
-                        for st in rs.stops if st.kind == StopKind.DROPOFF]  # fmt: skip
-            slack = [deadline - t for deadline, t in foreseen if not math.isnan(t)]  # NaN: planned by an epoch planner
+            slack = [st.deadline_s - self._foreseen_s[self._order_index[st.order_id]]
+                     for st in rs.stops if st.kind == StopKind.DROPOFF]  # fmt: skip
+            slack = [s for s in slack if not math.isnan(s)]  # NaN: an order an epoch planner placed
             if slack:
                 out[r] = min(min(slack), SLACK_CAP_S)
         return out

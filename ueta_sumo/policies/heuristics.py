@@ -31,16 +31,12 @@ from ueta_sumo.env.dispatch_env import Decision
 from ueta_sumo.policies.base import Policy, non_dominated, reward_score
 
 
-def _n(decision: Decision) -> int:
-    return min(len(decision.candidates), decision.wait_action)
-
-
 @dataclass
 class Greedy:
     name: str = "greedy"
 
     def act(self, decision: Decision) -> int:
-        n = _n(decision)
+        n = decision.n_choices
         if n == 0:
             return decision.wait_action
         return int(np.argmax(reward_score(decision, decision.reward.alpha, decision.reward.beta)[:n]))
@@ -60,7 +56,7 @@ class Pareto:
     reopt: ReoptConfig | None = None  # re-optimise the plans every epoch (the ``reopt`` method)
 
     def act(self, decision: Decision) -> int:
-        n = _n(decision)
+        n = decision.n_choices
         if n == 0:
             return decision.wait_action
         c = decision.candidates
@@ -92,7 +88,7 @@ class RandomPolicy:
         self.rng = np.random.default_rng(self.seed)
 
     def act(self, decision: Decision) -> int:
-        n = _n(decision)
+        n = decision.n_choices
         choice = int(self.rng.integers(0, n + 1))
         return choice if choice < n else decision.wait_action
 
@@ -102,7 +98,7 @@ class EtaGreedy:
     name: str = "eta_greedy"
 
     def act(self, decision: Decision) -> int:
-        n = _n(decision)
+        n = decision.n_choices
         if n == 0:
             return decision.wait_action
         return int(np.argmin(decision.candidates.eta_mu_s[:n]))
@@ -141,7 +137,7 @@ class Fallback:
 
     def act(self, decision: Decision) -> int:
         action = self.primary.act(decision)
-        if action == decision.wait_action or 0 <= action < _n(decision):
+        if action == decision.wait_action or 0 <= action < decision.n_choices:
             return action
         return self.fallback.act(decision)
 

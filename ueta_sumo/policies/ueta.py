@@ -36,7 +36,7 @@ class HeadEtaGreedy:
     name: str = "eta-greedy"
 
     def act(self, decision: Decision) -> int:
-        n = min(len(decision.candidates), decision.wait_action)
+        n = decision.n_choices
         if self.mu_s is None or n == 0 or not np.all(np.isfinite(self.mu_s[:n])):
             return EtaGreedy().act(decision)
         return int(np.argmin(self.mu_s[:n]))

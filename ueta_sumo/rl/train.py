@@ -142,10 +142,9 @@ def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float) -> D
         chosen: list[tuple[int, int, float]] = []  # (row, order, decision time): labelled when the day is over
         while not done:
             action = pareto_action(obs, env.action_masks())
-            top = env.decision().candidates
-            if action < min(len(top), config.top_k):
-                assert env.sim is not None
-                chosen.append((len(rows["a"]), int(top.order[action]), env.sim.now))
+            decision = env.decision()
+            if action < decision.n_choices:
+                chosen.append((len(rows["a"]), int(decision.candidates.order[action]), decision.now_s))
             rows["c"].append(obs["candidates"])
             rows["g"].append(obs["global"])
             rows["m"].append(env.action_masks())

@@ -69,9 +69,9 @@ class DayPoolEnv(gym.Env[Obs, int]):
         sim = self.env.sim
         assert sim is not None and self._obs is not None
         action = int(action)
-        top = self.env.decision().candidates
-        if 0 <= action < min(len(top), self.config.top_k):
-            self._waiting[int(top.order[action])] = (self._obs, action, sim.now)
+        decision = self.env.decision()
+        if 0 <= action < decision.n_choices:
+            self._waiting[int(decision.candidates.order[action])] = (self._obs, action, sim.now)
         obs, reward, done, truncated, info = self.env.step(action)
         labels: list[EtaLabel] = []
         for order in [o for o in self._waiting if sim.records[o].status == OrderStatus.DELIVERED]:
