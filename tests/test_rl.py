@@ -361,3 +361,21 @@ def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureF
         main(["evaluate", "--scales", "small", "--out", str(tmp_path / "e"), "--rl-model", str(tmp_path),
               "--rl-fallback", "smart"])  # fmt: skip
     assert "--rl-fallback: invalid choice: 'smart'" in capsys.readouterr().err
+
+
+def test_the_seed_evaluated_is_the_best_on_validation_days_and_a_bad_record_is_a_clear_error(tmp_path: Path) -> None:
+    from ueta_sumo.rl.seeds import SELECTED, resolve_model, seed_folder, select_seed
+
+    values = {0: -918.0, 1: -812.0, 2: -849.0, 3: -812.0}  # seeds 1 and 3 tie: the lower is kept
+    for seed in values:
+        save_model(seed_folder(tmp_path, seed), make_policy_net(K, 32), meta())
+    record = select_seed(tmp_path, {s: {"kept": {"validation_outcome_return": v}} for s, v in values.items()})
+    assert record["selected"] == 1
+    assert resolve_model(tmp_path) == seed_folder(tmp_path, 1)
+    assert resolve_model(seed_folder(tmp_path, 2)) == seed_folder(tmp_path, 2)  # a model folder is itself
+    (tmp_path / SELECTED).write_text('{"model": "seed_7"}')
+    with pytest.raises(UetaError, match=r"selected.json: field 'model': expected a seed_<k> folder.*'seed_7'"):
+        resolve_model(tmp_path)
+    (tmp_path / SELECTED).write_text("{")
+    with pytest.raises(UetaError, match=r"selected.json: field 'model'"):
+        resolve_model(tmp_path)

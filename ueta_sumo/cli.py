@@ -251,13 +251,16 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
         print(f"model in {args.out}: policy.pt, policy.json, learning_curve.png, tb/ (TensorBoard)")
         return 0
     from ueta_sumo.pipeline import parse_seeds
-    from ueta_sumo.rl.seeds import train_seeds
+    from ueta_sumo.rl.seeds import SELECTED, train_seeds
 
     seeds = parse_seeds(args.seeds)
     summaries = train_seeds(args.scale, args.out, args.days, seeds, quick=args.quick, jobs=args.jobs,
                             overrides=overrides, backend=backend)  # fmt: skip
     print(json.dumps(summaries, indent=2))
+    selected = json.loads((args.out / SELECTED).read_text(encoding="utf-8"))["selected"]
     print(f"models in {args.out}/seed_<k>/: policy.pt, policy.json, learning_curve.png, tb/ (TensorBoard)")
+    print(f"seed {selected} did best on the validation days ({args.out / SELECTED}); "
+          f"`ueta evaluate --rl-model {args.out}` evaluates it")  # fmt: skip
     return 0
 
 
@@ -351,7 +354,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     p.add_argument("--eta-model", type=Path, help="plan on this trained ETA model (a train-eta folder)")
     p.add_argument("--beta", type=float, help="risk weight β of the planned cost μ + βσ (default 0.5)")
-    p.add_argument("--rl-model", type=Path, help="add the UETA method with this model (a train-rl folder)")
+    p.add_argument("--rl-model", type=Path, help="add the UETA method with this model (a train-rl folder; of "
+                   "train-rl --seeds output, the seed selected on the validation days)")  # fmt: skip
     p.add_argument(
         "--rl-fallback",
         choices=("greedy", "eta-greedy", "wait"),

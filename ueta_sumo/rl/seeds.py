@@ -9,6 +9,13 @@ into the object store as one bundle, and each seed trains on a worker from its u
 copy; the finished model folder comes back as a bundle and is written here atomically.
 A seed interrupted on Ray starts again from its beginning (its checkpoints stay on the
 worker); one trained here resumes from its checkpoints.
+
+**Which seed is UETA.** PPO's outcome varies from seed to seed (at main one seed in three
+learned to refuse orders), so the method evaluated is a protocol, not a lucky seed: train
+several, and keep the one whose kept model did best on the validation days (seeds 2100…,
+both fleets, the same episodes for every seed). The choice never sees an evaluated day. It
+is written to ``<out>/selected.json``, and ``ueta evaluate --rl-model <out>`` evaluates the
+selected seed (:func:`resolve_model`); every seed can still be evaluated by its own folder.
 """
 
 from __future__ import annotations
@@ -22,6 +29,7 @@ from typing import Any
 from ueta_sumo.cluster import LOCAL, Backend
 
 DONE = "training.json"
+SELECTED = "selected.json"
 
 
 def seed_folder(out: Path, seed: int) -> Path:
@@ -77,9 +85,43 @@ def train_seeds(
         for seed in todo:
             summaries[seed] = train_rl(scale, seed_folder(out, seed), days_root, quick=quick, jobs=jobs,
                                        overrides={**(overrides or {}), "seed": seed})  # fmt: skip
-        return dict(sorted(summaries.items()))
-    summaries.update(_train_on_ray(scale, out, days_root, todo, quick, jobs, overrides or {}, backend))
-    return dict(sorted(summaries.items()))
+    else:
+        summaries.update(_train_on_ray(scale, out, days_root, todo, quick, jobs, overrides or {}, backend))
+    summaries = dict(sorted(summaries.items()))
+    select_seed(out, summaries)
+    return summaries
+
+
+def select_seed(out: Path, summaries: dict[int, dict[str, Any]]) -> dict[str, Any]:
+    """Write ``<out>/selected.json``: the seed whose kept model has the best validation outcome."""
+    from ueta_sumo.fileio import write_text_atomic
+
+    values = {seed: float(summary["kept"]["validation_outcome_return"]) for seed, summary in summaries.items()}
+    best = max(values, key=lambda seed: (values[seed], -seed))  # the lowest of equal seeds
+    record = {
+        "rule": "the best validation outcome of each seed's kept model (validation days, both fleets)",
+        "validation_outcome_return": {str(seed): value for seed, value in values.items()},
+        "selected": best,
+        "model": seed_folder(out, best).name,
+    }
+    write_text_atomic(out / SELECTED, json.dumps(record, indent=2) + "\n")
+    return record
+
+
+def resolve_model(folder: Path) -> Path:
+    """The model folder ``--rl-model`` names: itself, or for ``train-rl --seeds`` output its selected seed."""
+    from ueta_sumo.errors import UetaError
+
+    selected = folder / SELECTED
+    if (folder / "policy.pt").is_file() or not selected.is_file():
+        return folder  # a model folder (or not one: UetaModel.load names what is missing)
+    try:
+        name = json.loads(selected.read_text(encoding="utf-8"))["model"]
+    except (json.JSONDecodeError, KeyError, TypeError) as exc:
+        raise UetaError(f"{selected}: field 'model': expected the selected seed's folder name ({exc!r})") from None
+    if not isinstance(name, str) or not name.startswith("seed_") or not (folder / name).is_dir():
+        raise UetaError(f"{selected}: field 'model': expected a seed_<k> folder next to it, got {name!r}")
+    return folder / name
 
 
 def _train_on_ray(scale: str, out: Path, days_root: Path, seeds: Sequence[int], quick: bool, jobs: int,
