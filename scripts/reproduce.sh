@@ -48,8 +48,9 @@ step "UETA: train at main"
 "$UETA" train-rl --scale main --out runs/ueta_main --jobs "$JOBS" | tail -n 1
 step "UETA: every group at main"
 "$UETA" evaluate --experiment all --scales main --out runs/eval_ueta --rl-model runs/ueta_main --jobs "$JOBS" | tail -n 1
-step "UETA: final group at large"
-"$UETA" evaluate --experiment final --scales large --out runs/eval_ueta_large --rl-model runs/ueta_main \
+step "UETA: train at large (one seed: ~1 h here) and the final group at large"
+"$UETA" train-rl --scale large --out runs/ueta_large --seeds 0 --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final --scales large --out runs/eval_ueta_large --rl-model runs/ueta_large \
   --jobs "$JOBS" | tail -n 1
 step "UETA: the λ_η = 0 ablation and training seeds 1-2 of each arm at main (final group); where UETA differs"
 "$UETA" train-rl --scale main --out runs/ueta_main_eta0 --eta-lambda 0 --jobs "$JOBS" | tail -n 1
