@@ -4,10 +4,10 @@
         runs/ueta_eval_main_s1_best "UETA, seed 1"
 
 Each pair is an evaluation folder (``ueta evaluate --rl-model``: ``summary.csv``, ``stats.csv``) and
-the label of its ``ueta`` row. The heuristics' rows come from the first folder; every folder must
-hold the same heuristic results (the evaluations shared their episodes), or the script says which
-differs. The p values are the evaluation's own: paired on the same days against Pareto,
-Holm-corrected over that run's comparisons, per metric.
+the label of its ``ueta`` row; one folder without a label gives the heuristics alone. The heuristics'
+rows come from the first folder; every folder must hold the same heuristic results (the evaluations
+shared their episodes), or the script says which differs. The p values are the evaluation's own:
+paired on the same days against Pareto, Holm-corrected over that run's comparisons, per metric.
 """
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ def _one_row_each(summary: pd.DataFrame, scale: str) -> pd.DataFrame:
     return rows.drop_duplicates(["setting", "method"]).drop(columns="first")
 
 
-def table(scale: str, runs: list[tuple[Path, str]]) -> str:
+def table(scale: str, runs: list[tuple[Path, str]], with_ueta: bool = True) -> str:
     summaries = [_one_row_each(pd.read_csv(folder / "summary.csv"), scale) for folder, _ in runs]
     base = summaries[0][summaries[0].method.isin(HEURISTICS)].set_index(["setting", "method"]).outcome_return_mean
     for (folder, _), frame in zip(runs[1:], summaries[1:], strict=True):
@@ -64,7 +64,7 @@ def table(scale: str, runs: list[tuple[Path, str]]) -> str:
             if len(rows):
                 name = "*hindsight*" if method == "hindsight" else method
                 lines.append("| " + " | ".join(_row(label_of, name, rows.iloc[0])) + " |")
-        for (folder, label), frame in zip(runs, summaries, strict=True):
+        for (folder, label), frame in zip(runs if with_ueta else [], summaries, strict=False):
             rows = frame[(frame.setting == setting) & (frame.method == "ueta")]
             if not len(rows):
                 raise SystemExit(f"{folder}/summary.csv: no ueta row for the {setting} setting at {scale}")
@@ -82,8 +82,11 @@ def main() -> None:
     parser.add_argument("--scale", required=True)
     parser.add_argument("runs", nargs="+", help="pairs: an evaluation folder and the label of its ueta row")
     args = parser.parse_args()
+    if len(args.runs) == 1:  # one folder, no label: the heuristics alone
+        print(table(args.scale, [(Path(args.runs[0]), "")], with_ueta=False))
+        return
     if len(args.runs) % 2:
-        parser.error("expected pairs of FOLDER LABEL")
+        parser.error("expected pairs of FOLDER LABEL (or one folder, for the heuristics alone)")
     pairs = [(Path(args.runs[i]), args.runs[i + 1]) for i in range(0, len(args.runs), 2)]
     print(table(args.scale, pairs))
 
