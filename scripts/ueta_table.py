@@ -55,6 +55,8 @@ def table(scale: str, runs: list[tuple[Path, str]], with_ueta: bool = True) -> s
         other = frame[frame.method.isin(HEURISTICS)].set_index(["setting", "method"]).outcome_return_mean
         if not other.reindex(base.index).round(6).equals(base.round(6)):
             raise SystemExit(f"{folder}/summary.csv: its heuristic results differ from {runs[0][0]}'s")
+    stats = [pd.read_csv(folder / "stats.csv") for folder, _ in runs] if with_ueta else []
+    stats = [s[(s.experiment == "final") & (s.scale == scale)] for s in stats]  # the same in routing
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     first = summaries[0]
     for setting in ("final", "tight"):
@@ -64,15 +66,13 @@ def table(scale: str, runs: list[tuple[Path, str]], with_ueta: bool = True) -> s
             if len(rows):
                 name = "*hindsight*" if method == "hindsight" else method
                 lines.append("| " + " | ".join(_row(label_of, name, rows.iloc[0])) + " |")
-        for (folder, label), frame in zip(runs if with_ueta else [], summaries, strict=False):
+        for (folder, label), frame, tests in zip(runs, summaries, stats, strict=False):  # none: heuristics alone
             rows = frame[(frame.setting == setting) & (frame.method == "ueta")]
             if not len(rows):
                 raise SystemExit(f"{folder}/summary.csv: no ueta row for the {setting} setting at {scale}")
-            stats = pd.read_csv(folder / "stats.csv")
-            stats = stats[(stats.experiment == "final") & (stats.scale == scale)]  # the same in routing
             cells = _row(label_of, f"**{label}**", rows.iloc[0])
-            cells[6] = _vs_pareto(stats, setting, "outcome_return", 1)
-            cells[7] = _vs_pareto(stats, setting, "on_time_rate", 3)
+            cells[6] = _vs_pareto(tests, setting, "outcome_return", 1)
+            cells[7] = _vs_pareto(tests, setting, "on_time_rate", 3)
             lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

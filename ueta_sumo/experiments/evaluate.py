@@ -147,13 +147,13 @@ def evaluate(
         from ueta_sumo.rl import require_rl
 
         require_rl()
-        from ueta_sumo.rl.model import UetaModel
+        from ueta_sumo.rl.model import WEIGHTS, UetaModel
         from ueta_sumo.rl.seeds import resolve_model
 
         rl_model = resolve_model(rl_model)  # train-rl --seeds output: the seed chosen on validation days
         models = replace(models, rl_model=rl_model)
         UetaModel.load(rl_model)  # a clear error now, not in a worker later
-        variant = file_sha256(rl_model / "policy.pt")[:12]
+        variant = file_sha256(rl_model / WEIGHTS)[:12]
         if models.rl_fallback != "greedy":  # another fall-back, other results: their own files
             variant += "-" + models.rl_fallback
         experiments = with_ueta(experiments)

@@ -111,9 +111,10 @@ def select_seed(out: Path, summaries: dict[int, dict[str, Any]]) -> dict[str, An
 def resolve_model(folder: Path) -> Path:
     """The model folder ``--rl-model`` names: itself, or for ``train-rl --seeds`` output its selected seed."""
     from ueta_sumo.errors import UetaError
+    from ueta_sumo.rl.model import WEIGHTS
 
     selected = folder / SELECTED
-    if (folder / "policy.pt").is_file() or not selected.is_file():
+    if (folder / WEIGHTS).is_file() or not selected.is_file():
         return folder  # a model folder (or not one: UetaModel.load names what is missing)
     try:
         name = json.loads(selected.read_text(encoding="utf-8"))["model"]

@@ -56,7 +56,7 @@ from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
 from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.policies.heuristics import Pareto, Wait
 from ueta_sumo.policies.ueta import UetaPolicy
-from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, normalise_global, save_model
+from ueta_sumo.rl.model import META, WEIGHTS, ModelMeta, UetaModel, make_policy_net, normalise_global, save_model
 from ueta_sumo.rl.network import CandidatePolicy
 from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
 from ueta_sumo.sim.kpis import episode_kpis
@@ -513,9 +513,9 @@ def keep_best(out: Path) -> dict[str, Any]:
         elif steps in saved:
             candidates.append((float(value), steps, steps))
     level, steps, checkpoint = max(candidates, key=lambda c: (c[0], -c[1]))  # the earliest of equal best
-    last_meta = json.loads((out / LAST / "policy.json").read_text())
+    last_meta = json.loads((out / LAST / META).read_text())
     if checkpoint is None:
-        for name in ("policy.pt", "policy.json"):
+        for name in (WEIGHTS, META):
             shutil.copyfile(out / LAST / name, out / name)
     else:
         _, params, _ = load_from_zip_file(saved[checkpoint], device="cpu")
