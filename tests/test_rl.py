@@ -324,9 +324,13 @@ def test_rollouts_inject_the_heads_forecast_into_the_env_that_takes_the_action()
 
 @pytest.mark.sumo
 @pytest.mark.slow
-def test_the_model_kept_is_the_best_validation_point_and_plays_as_it_did(tmp_path: Path) -> None:
+def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resumes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     """A short run on the tiny grid: the model written is the learning curve's best point, and playing
-    it again on the validation days gives that point's value exactly (the checkpoint is the one evaluated)."""
+    it again on the validation days gives that point's value exactly (the checkpoint is the one evaluated).
+    Cut back to a middle checkpoint, the run resumes there without cloning again, and its curve goes on
+    with neither a repeated point nor a clock that starts over."""
     from ueta_sumo.config import load_config
     from ueta_sumo.pipeline import day_folder
     from ueta_sumo.rl.train import LAST, RL_VAL_SEED_BASE, _acting, play, rl_config, train_rl
@@ -347,6 +351,24 @@ def test_the_model_kept_is_the_best_validation_point_and_plays_as_it_did(tmp_pat
     val = [load_world(day_folder(folder, RL_VAL_SEED_BASE), planning)]
     again = play(val, rl_config(True, small).env_config(), _acting(UetaModel.load(out)))
     assert again["outcome_return"] == pytest.approx(kept["validation_outcome_return"], abs=1e-9)
+
+    # an interruption after the middle checkpoint: what a killed run leaves
+    steps = sorted(int(p.stem.split("_")[1]) for p in (out / "checkpoints").glob("ppo_*_steps.zip"))
+    middle = steps[len(steps) // 2]
+    for later in (s for s in steps if s > middle):
+        (out / "checkpoints" / f"ppo_{later}_steps.zip").unlink()
+    (out / "training.json").unlink()
+    curve[curve.timesteps <= middle].to_csv(out / "learning_curve.csv", index=False)
+    capsys.readouterr()
+    train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
+    printed = capsys.readouterr().out
+    assert f"resuming from {out / 'checkpoints' / f'ppo_{middle}_steps.zip'}" in printed
+    assert "behaviour cloning" not in printed
+    resumed = pd.read_csv(out / "learning_curve.csv")
+    # one row per evaluation, then the last policy (which may share the last evaluation's step count)
+    assert resumed.timesteps.is_monotonic_increasing and resumed.timesteps.iloc[:-1].is_unique
+    assert resumed.wall_s.is_monotonic_increasing and len(resumed) > (curve.timesteps <= middle).sum()
+    assert resumed.timesteps.iloc[-1] >= small["timesteps"]
 
 
 def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -331,21 +331,12 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     out.mkdir(parents=True, exist_ok=True)
     write_text_atomic(previous, json.dumps(settings, indent=2) + "\n")
     started = time.perf_counter()
-
-    # --- warm start: clone Pareto -------------------------------------------------------------
-    print(f"behaviour cloning: Pareto on {len(day_worlds)} training day(s) × {len(cfg.fleets)} fleet(s)")
-    demos = collect_demos(train_worlds, env_config, cfg.gamma)
-    n_days = len(day_worlds)  # the last day, in every fleet, is held out to measure the clone's agreement
-    held_out = demos.day % n_days == n_days - 1 if n_days > 1 else np.zeros(len(demos.day), bool)
-    glob_mean, glob_var = demos.globals_.mean(axis=0), demos.globals_.var(axis=0)
-    return_scale = float(np.sqrt(demos.running_returns.var() + 1e-8))
+    curve_path = out / "learning_curve.csv"
 
     def describe(mean: np.ndarray, var: np.ndarray) -> ModelMeta:
         return ModelMeta(cfg.top_k, "spread", cfg.riders_per_order, cfg.hidden,
                          tuple(map(float, mean)), tuple(map(float, var)), {}, cfg.obs_epsilon,
                          inject=cfg.eta_lambda > 0)  # fmt: skip
-
-    cloned_meta = describe(glob_mean, glob_var)
 
     norm = VecNormalize(
         SubprocVecEnv([partial(_make_env, train_days, planning, env_config, cfg.fleets, cfg.seed + i)
@@ -354,8 +345,10 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         epsilon=cfg.obs_epsilon,
     )  # fmt: skip
     checkpoints = sorted((out / "checkpoints").glob("ppo_*_steps.zip"), key=lambda p: int(p.stem.split("_")[1]))
-    if checkpoints:
+    if checkpoints:  # the clone is in the checkpoint: no demonstrations to collect again
         print(f"resuming from {checkpoints[-1]}")
+        resumed_at = int(checkpoints[-1].stem.split("_")[1])
+        started -= last_wall_s(curve_path, resumed_at)  # the curve's clock goes on from where it stopped
         stats = checkpoints[-1].with_name(checkpoints[-1].stem.replace("ppo_", "ppo_vecnormalize_") + ".pkl")
         if stats.exists():
             norm = VecNormalize.load(str(stats), norm.venv)
@@ -363,6 +356,15 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         model = MaskablePPO.load(str(checkpoints[-1]), env=venv, tensorboard_log=str(out / "tb"))
         bc_agreement = json.loads((out / "bc.json").read_text())["agreement"]
     else:
+        # --- warm start: clone Pareto ---------------------------------------------------------
+        print(f"behaviour cloning: Pareto on {len(day_worlds)} training day(s) × {len(cfg.fleets)} fleet(s)")
+        resumed_at = 0
+        demos = collect_demos(train_worlds, env_config, cfg.gamma)
+        n_days = len(day_worlds)  # the last day, in every fleet, is held out to measure the clone's agreement
+        held_out = demos.day % n_days == n_days - 1 if n_days > 1 else np.zeros(len(demos.day), bool)
+        glob_mean, glob_var = demos.globals_.mean(axis=0), demos.globals_.var(axis=0)
+        return_scale = float(np.sqrt(demos.running_returns.var() + 1e-8))
+        cloned_meta = describe(glob_mean, glob_var)
         norm.obs_rms["global"].mean, norm.obs_rms["global"].var = glob_mean.astype(np.float64), glob_var
         norm.obs_rms["global"].count = float(len(demos.actions))
         norm.ret_rms.var, norm.ret_rms.count = np.array(return_scale**2), float(len(demos.actions))
@@ -396,7 +398,6 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         )
 
     pareto_level = play(val_worlds, EnvConfig(), Pareto().act)  # the evaluation's Pareto, its own candidates
-    curve_path = out / "learning_curve.csv"
 
     def current_model() -> UetaModel:
         meta = describe(norm.obs_rms["global"].mean, norm.obs_rms["global"].var)
@@ -407,7 +408,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
 
         def __init__(self) -> None:
             super().__init__()
-            self.next_eval = 0
+            self.next_eval = resumed_at + cfg.eval_every if resumed_at else 0  # not the checkpoint's point again
 
         def _on_step(self) -> bool:
             if self.num_timesteps >= self.next_eval:
@@ -504,11 +505,12 @@ def keep_best(out: Path) -> dict[str, Any]:
     from stable_baselines3.common.save_util import load_from_zip_file
 
     curve = pd.read_csv(out / "learning_curve.csv")
-    last_steps = int(curve["timesteps"].iloc[-1])
     saved = {int(p.stem.split("_")[1]): p for p in (out / "checkpoints").glob("ppo_*_steps.zip")}
     candidates: list[tuple[float, int, int | None]] = []
-    for steps, value in zip(curve["timesteps"].astype(int).tolist(), curve["outcome_return"].tolist(), strict=True):
-        if steps == last_steps:
+    rows = list(zip(curve["timesteps"].astype(int).tolist(), curve["outcome_return"].tolist(), strict=True))
+    for row, (steps, value) in enumerate(rows):
+        # the last row is the last policy, even where an evaluation fell on the same step count
+        if row == len(rows) - 1:
             candidates.append((float(value), steps, None))
         elif steps in saved:
             candidates.append((float(value), steps, steps))
@@ -528,6 +530,15 @@ def keep_best(out: Path) -> dict[str, Any]:
         policy.load_state_dict(cast(dict[str, Any], params["policy"]))
         save_model(out, policy, meta)
     return {"timesteps": steps, "checkpoint": checkpoint, "validation_outcome_return": level}
+
+
+def last_wall_s(path: Path, timesteps: int) -> float:
+    """The wall time the learning curve recorded at ``timesteps`` (0 if it has no such point)."""
+    if not path.exists():
+        return 0.0
+    with path.open(newline="") as fh:
+        rows = [r for r in csv.DictReader(fh) if int(r["timesteps"]) == timesteps]
+    return float(rows[-1]["wall_s"]) if rows else 0.0
 
 
 def append_curve(path: Path, timesteps: int, wall_s: float, level: dict[str, float], pareto: dict[str, float]) -> None:
