@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import replace
 from pathlib import Path
 
@@ -79,6 +80,19 @@ def test_the_same_live_day_twice_gives_the_same_result(tiny_world) -> None:  # t
     timing = {k for k in first if k.endswith(("_ms_p50", "_ms_p99"))}
     assert {k: v for k, v in first.items() if k not in timing} == pytest.approx(
         {k: v for k, v in again.items() if k not in timing}, nan_ok=True
+    )
+
+
+@pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="sumo-gui needs a display (e.g. xvfb-run pytest ...)")
+@pytest.mark.parametrize("method", ["pareto", "sumo-greedyShared"])
+def test_the_day_watched_in_sumo_gui_is_the_day_run_headless(tiny_world, method: str) -> None:  # type: ignore[no-untyped-def]
+    """--gui drives sumo-gui through TraCI: the same SUMO, so the same day to the last KPI, and the window
+    closes by itself at the end (a dialog there would hang the episode)."""
+    timing = ("_ms_p50", "_ms_p99")
+    headless = play_episode(tiny_world, LIVE, method, 0)[1]
+    watched = play_episode(tiny_world, replace(LIVE, gui=True), method, 0)[1]
+    assert {k: v for k, v in watched.items() if not k.endswith(timing)} == pytest.approx(
+        {k: v for k, v in headless.items() if not k.endswith(timing)}, nan_ok=True
     )
 
 

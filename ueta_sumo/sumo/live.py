@@ -216,6 +216,11 @@ class LiveRun:
             "--no-step-log", "true",
             "--no-warnings", "true",
         ]  # fmt: skip
+        if self.gui:
+            # --start: the day runs at once (the user can still pause, slow down or step it in the window);
+            # --quit-on-end: at the end sumo-gui would otherwise ask in a dialog whether to close, and the
+            # episode's close() would wait for that answer
+            args += ["--start", "true", "--quit-on-end", "true"]
         try:
             api.start(args)
         except Exception as exc:  # libsumo raises its own exception types for bad input
