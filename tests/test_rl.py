@@ -370,6 +370,16 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     assert resumed.wall_s.is_monotonic_increasing and len(resumed) > (curve.timesteps <= middle).sum()
     assert resumed.timesteps.iloc[-1] >= small["timesteps"]
 
+    # the same run given more steps goes on from its last checkpoint; the old last point is dropped
+    last_checkpoint = max(int(p.stem.split("_")[1]) for p in (out / "checkpoints").glob("ppo_*_steps.zip"))
+    capsys.readouterr()
+    longer = train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides={**small, "timesteps": 1536})
+    assert f"ppo_{last_checkpoint}_steps.zip" in capsys.readouterr().out
+    extended = pd.read_csv(out / "learning_curve.csv")
+    assert extended.timesteps.iloc[:-1].is_unique and extended.timesteps.is_monotonic_increasing
+    assert longer["timesteps"] >= 1536 and extended.timesteps.iloc[-1] == longer["timesteps"]
+    assert not set(resumed.timesteps[resumed.timesteps > last_checkpoint]) & set(extended.timesteps.iloc[:-1])
+
 
 def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     from ueta_sumo.cli import main

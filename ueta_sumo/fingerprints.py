@@ -29,16 +29,21 @@ def first_difference(old: object, new: object, path: str = "") -> tuple[str, obj
     return None
 
 
-def refuse_if_made_otherwise(recorded: Path, current: dict[str, object], what: str, folder: Path) -> None:
+def refuse_if_made_otherwise(
+    recorded: Path, current: dict[str, object], what: str, folder: Path, may_differ: tuple[str, ...] = ()
+) -> None:
     """Raise a one-line UetaError when the inputs ``recorded`` (a JSON file) differ from ``current``.
 
-    ``what`` names the results at stake ("the episodes", "the checkpoints") in the message.
+    ``what`` names the results at stake ("the episodes", "the checkpoints") in the message. Top-level
+    fields in ``may_differ`` are not compared (a training budget that a resumed run may extend).
     """
     try:
         old = json.loads(recorded.read_text())
     except (OSError, json.JSONDecodeError) as exc:
         raise UetaError(f"{recorded}: unreadable ({exc}); delete {folder} to start over") from None
-    found = first_difference(old, current)
+    if isinstance(old, dict):
+        old = {k: v for k, v in old.items() if k not in may_differ}
+    found = first_difference(old, {k: v for k, v in current.items() if k not in may_differ})
     if found is not None:
         field, was, now = found
         raise UetaError(

@@ -75,12 +75,17 @@ def train_seeds(
     for seed in seeds:
         folder = seed_folder(out, seed)
         if (folder / DONE).is_file():
-            # a finished seed is kept only if it was trained with these settings
-            settings = {"scale": scale, **asdict(rl_config(quick, {**(overrides or {}), "seed": seed}))}
-            refuse_if_made_otherwise(folder / "rl_config.json", json.loads(json.dumps(settings)), "the model", folder)
-            summaries[seed] = json.loads((folder / DONE).read_text(encoding="utf-8"))
-        else:
-            todo.append(seed)
+            # a finished seed is kept only if it was trained with these settings; given more steps
+            # than it had, it trains on from its last checkpoint
+            cfg = rl_config(quick, {**(overrides or {}), "seed": seed})
+            settings = json.loads(json.dumps({"scale": scale, **asdict(cfg)}))
+            recorded = folder / "rl_config.json"
+            refuse_if_made_otherwise(recorded, settings, "the model", folder, may_differ=("timesteps",))
+            summary = json.loads((folder / DONE).read_text(encoding="utf-8"))
+            if int(summary["timesteps"]) >= cfg.timesteps:
+                summaries[seed] = summary
+                continue
+        todo.append(seed)
     if not backend.is_ray:
         for seed in todo:
             summaries[seed] = train_rl(scale, seed_folder(out, seed), days_root, quick=quick, jobs=jobs,

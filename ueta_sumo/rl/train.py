@@ -39,6 +39,7 @@ assignment, nearly whole.
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
 import time
@@ -312,7 +313,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     settings = json.loads(json.dumps({"scale": scale, **asdict(cfg)}))
     previous = out / "rl_config.json"
     if previous.is_file() and any((out / "checkpoints").glob("ppo_*_steps.zip")):
-        refuse_if_made_otherwise(previous, settings, "the checkpoints", out)  # they resume only their own run
+        # checkpoints resume only their own run; a run may be given more steps (its curve goes on)
+        refuse_if_made_otherwise(previous, settings, "the checkpoints", out, may_differ=("timesteps",))
     scale_config = load_config(scale)
     network = network or default_network_path(scale_config.name)
     if not network.exists():
@@ -349,6 +351,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         print(f"resuming from {checkpoints[-1]}")
         resumed_at = int(checkpoints[-1].stem.split("_")[1])
         started -= last_wall_s(curve_path, resumed_at)  # the curve's clock goes on from where it stopped
+        # points after the checkpoint (a finished run's last policy) belong to a path not taken again
+        truncate_curve(curve_path, resumed_at)
         stats = checkpoints[-1].with_name(checkpoints[-1].stem.replace("ppo_", "ppo_vecnormalize_") + ".pkl")
         if stats.exists():
             norm = VecNormalize.load(str(stats), norm.venv)
@@ -530,6 +534,28 @@ def keep_best(out: Path) -> dict[str, Any]:
         policy.load_state_dict(cast(dict[str, Any], params["policy"]))
         save_model(out, policy, meta)
     return {"timesteps": steps, "checkpoint": checkpoint, "validation_outcome_return": level}
+
+
+def truncate_curve(path: Path, timesteps: int) -> None:
+    """Keep the learning curve up to the evaluation of the checkpoint at ``timesteps`` (atomically): what
+    follows it, a finished run's last policy too (which may share its step count), is dropped."""
+    from ueta_sumo.fileio import write_text_atomic
+
+    if not path.exists():
+        return
+    with path.open(newline="") as fh:
+        rows = list(csv.reader(fh))
+    kept = [rows[0]]
+    for row in rows[1:]:
+        if int(row[0]) > timesteps:
+            break
+        kept.append(row)
+        if int(row[0]) == timesteps:
+            break
+    if len(kept) < len(rows):
+        text = io.StringIO()
+        csv.writer(text).writerows(kept)
+        write_text_atomic(path, text.getvalue())
 
 
 def last_wall_s(path: Path, timesteps: int) -> float:
