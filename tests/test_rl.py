@@ -380,6 +380,12 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     assert longer["timesteps"] >= 1536 and extended.timesteps.iloc[-1] == longer["timesteps"]
     assert not set(resumed.timesteps[resumed.timesteps > last_checkpoint]) & set(extended.timesteps.iloc[:-1])
 
+    # the finished run asked again is kept as it is; asked for fewer steps than it was made for, refused
+    assert train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides={**small, "timesteps": 1536}) == longer
+    assert pd.read_csv(out / "learning_curve.csv").equals(extended)
+    with pytest.raises(UetaError, match="field 'timesteps': the checkpoints there are of a run of 1536 steps"):
+        train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
+
 
 def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     from ueta_sumo.cli import main

@@ -2,7 +2,8 @@
 
 Seed ``k`` is a whole :func:`~ueta_sumo.rl.train.train_rl` run with ``RLConfig.seed = k``,
 written to ``<out>/seed_<k>/``. A seed whose folder holds a finished run
-(``training.json``) is kept, not trained again.
+(``training.json``) of the same settings is kept, not trained again; asked for more steps, it
+trains on from its checkpoints (here; on Ray it trains again from the start, see below).
 
 On Ray (no shared file system), the driver makes the days first (on Ray too), puts them
 into the object store as one bundle, and each seed trains on a worker from its unpacked
@@ -75,15 +76,14 @@ def train_seeds(
     for seed in seeds:
         folder = seed_folder(out, seed)
         if (folder / DONE).is_file():
-            # a finished seed is kept only if it was trained with these settings; given more steps
-            # than it had, it trains on from its last checkpoint
+            # a finished seed is kept only if it was trained with these settings; asked for more steps
+            # than it had, it trains on from its last checkpoint (train_rl refuses fewer)
             cfg = rl_config(quick, {**(overrides or {}), "seed": seed})
             settings = json.loads(json.dumps({"scale": scale, **asdict(cfg)}))
             recorded = folder / "rl_config.json"
             refuse_if_made_otherwise(recorded, settings, "the model", folder, may_differ=("timesteps",))
-            summary = json.loads((folder / DONE).read_text(encoding="utf-8"))
-            if int(summary["timesteps"]) >= cfg.timesteps:
-                summaries[seed] = summary
+            if int(json.loads(recorded.read_text())["timesteps"]) == cfg.timesteps:
+                summaries[seed] = json.loads((folder / DONE).read_text(encoding="utf-8"))
                 continue
         todo.append(seed)
     if not backend.is_ray:

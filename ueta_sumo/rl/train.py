@@ -54,6 +54,7 @@ import torch
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
+from ueta_sumo.errors import UetaError
 from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.policies.heuristics import Pareto, Wait
 from ueta_sumo.policies.ueta import UetaPolicy
@@ -315,6 +316,13 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     if previous.is_file() and any((out / "checkpoints").glob("ppo_*_steps.zip")):
         # checkpoints resume only their own run; a run may be given more steps (its curve goes on)
         refuse_if_made_otherwise(previous, settings, "the checkpoints", out, may_differ=("timesteps",))
+        made_for = int(json.loads(previous.read_text())["timesteps"])
+        if made_for > cfg.timesteps:
+            raise UetaError(f"{previous}: field 'timesteps': the checkpoints there are of a run of {made_for} steps, "
+                            f"this run asks {cfg.timesteps}; ask at least {made_for} or use another --out")  # fmt: skip
+        if made_for == cfg.timesteps and (out / "training.json").is_file():
+            print(f"{out} holds this run, finished: kept as it is")
+            return cast(dict[str, Any], json.loads((out / "training.json").read_text()))
     scale_config = load_config(scale)
     network = network or default_network_path(scale_config.name)
     if not network.exists():
@@ -425,8 +433,10 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 self.logger.record("eval/on_time_rate", level["on_time_rate"])
                 # the checkpoint of exactly the policy (and normalisation) evaluated: resumable, and a
                 # candidate for the model kept
-                model.save(out / "checkpoints" / f"ppo_{self.num_timesteps}_steps.zip")
+                # (the statistics first: a run resumes from the last zip, which must have them)
+                (out / "checkpoints").mkdir(exist_ok=True)
                 norm.save(str(out / "checkpoints" / f"ppo_vecnormalize_{self.num_timesteps}_steps.pkl"))
+                model.save(out / "checkpoints" / f"ppo_{self.num_timesteps}_steps.zip")
                 append_curve(curve_path, self.num_timesteps, time.perf_counter() - started, level, pareto_level)
             return True
 
@@ -546,7 +556,7 @@ def truncate_curve(path: Path, timesteps: int) -> None:
     with path.open(newline="") as fh:
         rows = list(csv.reader(fh))
     kept = [rows[0]]
-    for row in rows[1:]:
+    for row in filter(None, rows[1:]):  # (a blank line is no point)
         if int(row[0]) > timesteps:
             break
         kept.append(row)
@@ -559,11 +569,12 @@ def truncate_curve(path: Path, timesteps: int) -> None:
 
 
 def last_wall_s(path: Path, timesteps: int) -> float:
-    """The wall time the learning curve recorded at ``timesteps`` (0 if it has no such point)."""
+    """The wall time the learning curve recorded at ``timesteps``, or at its last point before (a run
+    killed between saving a checkpoint and writing its point); 0 if there is none."""
     if not path.exists():
         return 0.0
     with path.open(newline="") as fh:
-        rows = [r for r in csv.DictReader(fh) if int(r["timesteps"]) == timesteps]
+        rows = [r for r in csv.DictReader(fh) if r["timesteps"] and int(r["timesteps"]) <= timesteps]
     return float(rows[-1]["wall_s"]) if rows else 0.0
 
 
