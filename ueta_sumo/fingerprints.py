@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 from ueta_sumo.errors import UetaError
 
@@ -31,8 +32,9 @@ def first_difference(old: object, new: object, path: str = "") -> tuple[str, obj
 
 def refuse_if_made_otherwise(
     recorded: Path, current: dict[str, object], what: str, folder: Path, may_differ: tuple[str, ...] = ()
-) -> None:
-    """Raise a one-line UetaError when the inputs ``recorded`` (a JSON file) differ from ``current``.
+) -> Any:
+    """Raise a one-line UetaError when the inputs ``recorded`` (a JSON file) differ from ``current``;
+    return what ``recorded`` holds.
 
     ``what`` names the results at stake ("the episodes", "the checkpoints") in the message. Top-level
     fields in ``may_differ`` are not compared (a training budget that a resumed run may extend).
@@ -41,12 +43,12 @@ def refuse_if_made_otherwise(
         old = json.loads(recorded.read_text())
     except (OSError, json.JSONDecodeError) as exc:
         raise UetaError(f"{recorded}: unreadable ({exc}); delete {folder} to start over") from None
-    if isinstance(old, dict):
-        old = {k: v for k, v in old.items() if k not in may_differ}
-    found = first_difference(old, {k: v for k, v in current.items() if k not in may_differ})
+    compared = {k: v for k, v in old.items() if k not in may_differ} if isinstance(old, dict) else old
+    found = first_difference(compared, {k: v for k, v in current.items() if k not in may_differ})
     if found is not None:
         field, was, now = found
         raise UetaError(
             f"{recorded}: field '{field}': {what} there were made with {was!r}, this run has {now!r}; "
             f"use another --out or delete {folder} to start over"
         )
+    return old

@@ -80,9 +80,9 @@ def train_seeds(
             # than it had, it trains on from its last checkpoint (train_rl refuses fewer)
             cfg = rl_config(quick, {**(overrides or {}), "seed": seed})
             settings = json.loads(json.dumps({"scale": scale, **asdict(cfg)}))
-            recorded = folder / "rl_config.json"
-            refuse_if_made_otherwise(recorded, settings, "the model", folder, may_differ=("timesteps",))
-            if int(json.loads(recorded.read_text())["timesteps"]) == cfg.timesteps:
+            made = refuse_if_made_otherwise(folder / "rl_config.json", settings, "the model", folder,
+                                            may_differ=("timesteps",))  # fmt: skip
+            if int(made["timesteps"]) == cfg.timesteps:
                 summaries[seed] = json.loads((folder / DONE).read_text(encoding="utf-8"))
                 continue
         todo.append(seed)

@@ -315,8 +315,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     previous = out / "rl_config.json"
     if previous.is_file() and any((out / "checkpoints").glob("ppo_*_steps.zip")):
         # checkpoints resume only their own run; a run may be given more steps (its curve goes on)
-        refuse_if_made_otherwise(previous, settings, "the checkpoints", out, may_differ=("timesteps",))
-        made_for = int(json.loads(previous.read_text())["timesteps"])
+        made = refuse_if_made_otherwise(previous, settings, "the checkpoints", out, may_differ=("timesteps",))
+        made_for = int(made["timesteps"])
         if made_for > cfg.timesteps:
             raise UetaError(f"{previous}: field 'timesteps': the checkpoints there are of a run of {made_for} steps, "
                             f"this run asks {cfg.timesteps}; ask at least {made_for} or use another --out")  # fmt: skip
@@ -354,13 +354,11 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         norm_obs=True, norm_obs_keys=["global"], norm_reward=True, gamma=cfg.gamma, clip_obs=10.0,
         epsilon=cfg.obs_epsilon,
     )  # fmt: skip
-    checkpoints = sorted((out / "checkpoints").glob("ppo_*_steps.zip"), key=lambda p: int(p.stem.split("_")[1]))
+    checkpoints = sorted((out / "checkpoints").glob("ppo_*_steps.zip"), key=checkpoint_steps)
     if checkpoints:  # the clone is in the checkpoint: no demonstrations to collect again
         print(f"resuming from {checkpoints[-1]}")
-        resumed_at = int(checkpoints[-1].stem.split("_")[1])
-        started -= last_wall_s(curve_path, resumed_at)  # the curve's clock goes on from where it stopped
-        # points after the checkpoint (a finished run's last policy) belong to a path not taken again
-        truncate_curve(curve_path, resumed_at)
+        resumed_at = checkpoint_steps(checkpoints[-1])
+        started -= cut_curve_at(curve_path, resumed_at)  # the curve's clock goes on from where it stopped
         stats = checkpoints[-1].with_name(checkpoints[-1].stem.replace("ppo_", "ppo_vecnormalize_") + ".pkl")
         if stats.exists():
             norm = VecNormalize.load(str(stats), norm.venv)
@@ -519,7 +517,7 @@ def keep_best(out: Path) -> dict[str, Any]:
     from stable_baselines3.common.save_util import load_from_zip_file
 
     curve = pd.read_csv(out / "learning_curve.csv")
-    saved = {int(p.stem.split("_")[1]): p for p in (out / "checkpoints").glob("ppo_*_steps.zip")}
+    saved = {checkpoint_steps(p): p for p in (out / "checkpoints").glob("ppo_*_steps.zip")}
     candidates: list[tuple[float, int, int | None]] = []
     rows = list(zip(curve["timesteps"].astype(int).tolist(), curve["outcome_return"].tolist(), strict=True))
     for row, (steps, value) in enumerate(rows):
@@ -546,13 +544,22 @@ def keep_best(out: Path) -> dict[str, Any]:
     return {"timesteps": steps, "checkpoint": checkpoint, "validation_outcome_return": level}
 
 
-def truncate_curve(path: Path, timesteps: int) -> None:
-    """Keep the learning curve up to the evaluation of the checkpoint at ``timesteps`` (atomically): what
-    follows it, a finished run's last policy too (which may share its step count), is dropped."""
+def checkpoint_steps(path: Path) -> int:
+    """The step count of a checkpoint ``ppo_<steps>_steps.zip``."""
+    return int(path.stem.split("_")[1])
+
+
+def cut_curve_at(path: Path, timesteps: int) -> float:
+    """Cut the learning curve back to the evaluation of the checkpoint at ``timesteps`` (atomically) and
+    return the wall time recorded there (0 without a curve).
+
+    What follows that evaluation, a finished run's last policy too (which may share its step count),
+    belongs to a path a resumed run does not take again. A run killed between saving a checkpoint and
+    writing its point has no such row: the curve then ends at its last point before."""
     from ueta_sumo.fileio import write_text_atomic
 
     if not path.exists():
-        return
+        return 0.0
     with path.open(newline="") as fh:
         rows = list(csv.reader(fh))
     kept = [rows[0]]
@@ -566,16 +573,7 @@ def truncate_curve(path: Path, timesteps: int) -> None:
         text = io.StringIO()
         csv.writer(text).writerows(kept)
         write_text_atomic(path, text.getvalue())
-
-
-def last_wall_s(path: Path, timesteps: int) -> float:
-    """The wall time the learning curve recorded at ``timesteps``, or at its last point before (a run
-    killed between saving a checkpoint and writing its point); 0 if there is none."""
-    if not path.exists():
-        return 0.0
-    with path.open(newline="") as fh:
-        rows = [r for r in csv.DictReader(fh) if r["timesteps"] and int(r["timesteps"]) <= timesteps]
-    return float(rows[-1]["wall_s"]) if rows else 0.0
+    return float(kept[-1][rows[0].index("wall_s")]) if len(kept) > 1 else 0.0
 
 
 def append_curve(path: Path, timesteps: int, wall_s: float, level: dict[str, float], pareto: dict[str, float]) -> None:
