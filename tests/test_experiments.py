@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -13,9 +14,9 @@ from scipy import stats
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.errors import ConfigError, UetaError
 from ueta_sumo.experiments.evaluate import check_fingerprint, episode_keys, run_fingerprint
-from ueta_sumo.experiments.report import paired_test, write_report
+from ueta_sumo.experiments.report import TESTED, paired_test, paired_tests, write_report
 from ueta_sumo.experiments.runner import read_episodes, run_episode, run_episodes, setting_world
-from ueta_sumo.experiments.spec import EXPERIMENTS, FINAL, TIGHT, parse_scales, select, with_ueta
+from ueta_sumo.experiments.spec import EXPERIMENTS, FINAL, TIGHT, Experiment, parse_scales, select, with_ueta
 from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.world import World
 
@@ -43,6 +44,28 @@ def test_paired_test_matches_scipy() -> None:
     assert out["ttest_p"] == pytest.approx(stats.ttest_1samp(d, 0.0).pvalue)
     assert out["wilcoxon_p"] == pytest.approx(stats.wilcoxon(d).pvalue)
     assert out["effect_size_dz"] == pytest.approx(d.mean() / d.std(ddof=1))
+
+
+def test_a_metric_a_method_does_not_have_is_no_test_and_does_not_widen_the_holm_family() -> None:
+    # SUMO's own dispatchers have no Alg. 1 reward: their reward "tests" used to enter the family as p = 1
+    rng = np.random.default_rng(1)
+    rows = []
+    for seed in range(8):
+        for method, shift in (("greedy", 0.0), ("pareto", 2.0), ("sumo-greedy", 1.0)):
+            row = {"experiment": "final", "setting": "final", "scale": "small", "method": method, "seed": seed}
+            row.update({m: float(rng.normal(shift, 1.0)) for m in TESTED})
+            if method.startswith("sumo-"):
+                row["reward"] = float("nan")
+            rows.append(row)
+    exp = Experiment("final", (FINAL,), ("greedy", "pareto", "sumo-greedy"),
+                     (("pareto", "greedy"), ("sumo-greedy", "pareto")))  # fmt: skip
+    tests = paired_tests(pd.DataFrame(rows), [exp])
+    reward = tests[tests.metric == "reward"]
+    assert list(reward.method) == ["pareto"]  # the SUMO dispatcher's row is left out, not given p = 1
+    assert reward.wilcoxon_p_holm.iloc[0] == pytest.approx(reward.wilcoxon_p.iloc[0])  # a family of one
+    outcome = tests[tests.metric == "outcome_return"]
+    assert len(outcome) == 2 and (outcome.wilcoxon_p_holm >= outcome.wilcoxon_p).all()
+    assert math.isnan(paired_test(np.array([]))["wilcoxon_p"])
 
 
 @pytest.mark.sumo

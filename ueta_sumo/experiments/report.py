@@ -70,6 +70,8 @@ def paired_tests(episodes: pd.DataFrame, experiments: Sequence[Experiment]) -> p
                 seeds = a.index.intersection(b.index)
                 for metric in TESTED:
                     d = (a.loc[seeds, metric] - b.loc[seeds, metric]).dropna().to_numpy(dtype=float)
+                    if d.size == 0:  # e.g. Alg. 1's reward of SUMO's dispatchers: no test, and none in the family
+                        continue
                     rows.append({"experiment": exp.name, "setting": setting, "scale": scale, "method": method,
                                  "baseline": baseline, "metric": metric, **paired_test(d)})  # fmt: skip
     if exp_noise := [e for e in experiments if e.name == "noise"]:
@@ -119,7 +121,7 @@ def paired_test(d: np.ndarray) -> dict[str, float]:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         try:
-            out["wilcoxon_p"] = float(stats.wilcoxon(d).pvalue) if n > 0 and np.any(d != 0) else 1.0
+            out["wilcoxon_p"] = math.nan if n == 0 else float(stats.wilcoxon(d).pvalue) if np.any(d != 0) else 1.0
         except ValueError:
             out["wilcoxon_p"] = math.nan
         out["ttest_p"] = float(stats.ttest_rel(d, np.zeros_like(d)).pvalue) if n > 1 and sd > 0 else math.nan
