@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 from dataclasses import replace
@@ -62,6 +63,45 @@ def test_a_policy_told_at_the_ready_time_assigns_nothing_before_it(tiny_world) -
                 if not math.isnan(r.t_assigned_s)]  # fmt: skip
     assert assigned
     assert all(r.t_assigned_s >= o.t_ready_s for o, r in assigned)
+
+
+def test_a_new_plan_never_restarts_the_stop_in_progress_and_a_delivery_is_dated_at_the_door(  # type: ignore[no-untyped-def]
+    tiny_world, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """SUMO's own record of each rider's stops, read before the day closes. A plan sent while a rider
+    served a stop used to end that stop and make it again (another 60 s, and a pickup's wait for the
+    ready time lost), and a delivery was dated when SUMO let the person go: at the end of the service."""
+    from ueta_sumo.sumo.live import LiveRun
+
+    past: dict[str, list] = {}  # type: ignore[type-arg]
+    close = LiveRun.close
+
+    def close_after_reading_the_stops(run: LiveRun) -> None:
+        api = run._api
+        if api is not None:
+            for rider in set(api.vehicle.getIDList()) & {r.rider_id for r in tiny_world.riders}:
+                past[rider] = list(api.vehicle.getStops(rider, -1000))
+        close(run)
+
+    monkeypatch.setattr(LiveRun, "close", close_after_reading_the_stops)
+    env, _ = play_episode(tiny_world, replace(LIVE, dispatch_period_s=10.0), "pareto", 0)  # many plans, many stops
+    assert env is not None and env.sim is not None and past
+    served = [s for stops in past.values() for s in stops if s.actType.startswith(("pickup", "dropOff"))]
+    assert len(served) >= 4
+    for stops in past.values():
+        acts = [s.actType for s in stops if s.actType.startswith(("pickup", "dropOff"))]
+        assert all(a != b for a, b in itertools.pairwise(acts)), acts  # no stop made twice
+    ready = {o.order_id: o.t_ready_s for o in tiny_world.orders}
+    service = LIVE.sim.service_s
+    for s in served:
+        if s.actType.startswith("pickup"):  # held until ready plus the service, as the planner assumes
+            wanted = max(s.arrival, *(ready[p] for p in s.actType.split() if p in ready)) + service
+            assert s.depart >= wanted - 1.0, (s.actType, s.arrival, s.depart, wanted)
+    door = {p: s.arrival for s in served if s.actType.startswith("dropOff") for p in s.actType.split() if p in ready}
+    delivered = [(o.order_id, r.t_delivered_s) for o, r in zip(tiny_world.orders, env.sim.records, strict=True)
+                 if r.status == OrderStatus.DELIVERED and o.order_id in door]  # fmt: skip
+    assert delivered
+    assert all(t == pytest.approx(door[o]) for o, t in delivered), (delivered, door)
 
 
 @pytest.mark.parametrize("method", ["sumo-greedy", "sumo-greedyShared"])

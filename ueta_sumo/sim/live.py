@@ -141,7 +141,7 @@ class LiveSimulator(DispatchSimulator):
         had_stops = [bool(rs.stops) for rs in self.riders]
         while self.run.now < t_to_s - 1e-9:
             for event in self.run.step_to(min(t_to_s, self.run.now + _CHUNK_S)):
-                self.now = event.t_s
+                self.now = max(self.now, event.t_s)  # a delivery is dated back to the rider's arrival
                 self._reveal()  # an order SUMO's dispatcher saw and served within this advance is known first
                 self._apply(event, delivered)
             if self.run.now >= self.world.horizon_s and self._all_resolved():

@@ -51,6 +51,8 @@ REVEALS = ("placed", "ready")
 PICKED_UP = 8  # SUMO's reservation state: the person is on board
 PERSON_LEAD_S = 2.0
 _PICKUP = re.compile(r"pickup ([^()]+?) \(")
+_DROPOFF = re.compile(r"dropOff ([^()]+?) \(")
+_SERVING = re.compile(r"(pickup|dropOff) ")  # a stop of the taxi device that serves a person (not idling)
 
 
 @dataclass(frozen=True)
@@ -165,6 +167,8 @@ class LiveRun:
     _gone: set[str] = field(default_factory=set)  # orders the dispatcher gave up: their persons removed
     _arrived: set[str] = field(default_factory=set)  # persons that reached their destination and left SUMO
     _rider_ids: set[str] = field(default_factory=set)
+    # plans sent while the rider was serving a stop, held until that stop ends: dispatchTaxi would restart it
+    _held: dict[str, list[tuple[str, bool]]] = field(default_factory=dict)
     left: dict[str, float] = field(default_factory=dict)  # riders that left SUMO before the end, and when
     # the background vehicles' interior-edge traversals in this run (the riders' own left out), read when it
     # closes; None until then, or if SUMO's vehroute output could not be read
@@ -244,7 +248,7 @@ class LiveRun:
                     rider = self._on_board.pop(pid, None)
                     self._arrived.add(pid)
                     if rider is not None:
-                        events.append(LiveEvent(self._now, "delivery", pid, rider))
+                        events.append(LiveEvent(self._dropoff_arrival(rider, pid), "delivery", pid, rider))
                 for res in api.person.getTaxiReservations(PICKED_UP):
                     # a reservation whose person was removed (an order given up) lists no usable id
                     for pid in res.persons:
@@ -255,11 +259,31 @@ class LiveRun:
                             rider = api.person.getVehicle(pid)
                             self._on_board[pid] = rider
                             events.append(LiveEvent(self._now, "pickup", pid, rider))
+                for rider in [r for r in self._held if not self._serving(r)]:
+                    self._send(rider, self._held.pop(rider))
         except SimulationError:
             raise
         except Exception as exc:
             raise SimulationError(f"SUMO failed in the live day {self.folder} after t={self._now:g} s: {exc}") from None
-        return events
+        return sorted(events, key=lambda e: e.t_s)
+
+    def _dropoff_arrival(self, rider_id: str, person_id: str) -> float:
+        """When the rider reached the stop where ``person_id`` alighted.
+
+        SUMO lets the person arrive at the end of the drop-off stop (its ``dropOffDuration``,
+        the service time), but an order is delivered when the rider is at the door, as in
+        the replay; the service follows. In the step the person arrives, that stop is still the
+        taxi's current one (reached: its arrival is set); the past ones are looked at too.
+        """
+        api = self._require()
+        try:
+            for stop in [*api.vehicle.getStops(rider_id, 1), *reversed(api.vehicle.getStops(rider_id, -2))]:
+                persons = [p for group in _DROPOFF.findall(stop.actType) for p in group.split()]
+                if person_id in persons and stop.arrival >= 0:
+                    return min(self._now, float(stop.arrival))
+        except Exception:  # a taxi that left SUMO in this very step has no stops to read
+            pass
+        return self._now
 
     def riders_now(self) -> dict[str, RiderView]:
         """Each rider's current edge (its start edge before it is inserted) and whether it is busy."""
@@ -284,11 +308,39 @@ class LiveRun:
         Each pickup stop then holds the rider until the order is ready plus the service
         time, as in the replay (``max(arrival, ready) + service``).
         """
-        api = self._require()
+        self._require()
         if rider_id in self.left:
             raise SimulationError(f"dispatch: rider {rider_id!r} left SUMO at t={self.left[rider_id]:g} s")
         if self.dispatcher != "traci":
             raise SimulationError(f"dispatch: the live day is run by SUMO's {self.dispatcher!r} dispatcher")
+        if self._serving(rider_id):
+            # dispatchTaxi would end the stop in progress and make it again (60 s of service anew, or a
+            # pickup's wait for the ready time): the plan goes out when the stop is over
+            self._held[rider_id] = list(sequence)
+            return
+        self._held.pop(rider_id, None)
+        self._send(rider_id, sequence)
+
+    def _serving(self, rider_id: str) -> bool:
+        """Whether the rider is stopped at a pickup or drop-off (not idling, not in traffic)."""
+        api = self._require()
+        if rider_id not in self._rider_ids or rider_id in self.left:
+            return False
+        try:
+            if not api.vehicle.isStopped(rider_id):
+                return False
+            current = api.vehicle.getStops(rider_id, 1)
+        except Exception:  # not in the network (before its shift, or briefly after leaving a parking stop)
+            return False
+        return bool(current) and _SERVING.match(current[0].actType) is not None
+
+    def _send(self, rider_id: str, sequence: Sequence[tuple[str, bool]]) -> None:
+        api = self._require()
+        # a held plan may name persons that have since boarded (their pickup is done) or arrived
+        done = self._arrived | self._gone
+        sequence = [(o, pickup) for o, pickup in sequence if o not in done and not (pickup and o in self._on_board)]
+        if not sequence:
+            return
         ids = []
         for order_id, _ in sequence:
             if order_id not in self._reservation:
