@@ -104,6 +104,30 @@ def test_a_new_plan_never_restarts_the_stop_in_progress_and_a_delivery_is_dated_
     assert all(t == pytest.approx(door[o]) for o, t in delivered), (delivered, door)
 
 
+def test_a_rider_standing_at_its_last_stop_takes_a_new_plan_at_once(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    from ueta_sumo.sumo.live import LiveEvent, LiveOrder, LiveRider, LiveRun
+
+    net, rider = tiny_world.network, tiny_world.riders[0]
+    a, b = tiny_world.orders[0], tiny_world.orders[1]
+    orders = [LiveOrder(o.order_id, net.edge_ids[o.pickup], net.edge_ids[o.dropoff], 1.0, 1.0,
+                        max(0.0, float(net.length_m[o.pickup]) - 1.0)) for o in (a, b)]  # fmt: skip
+    run = LiveRun(tiny_world.folder, [LiveRider(rider.rider_id, net.edge_ids[rider.start_edge], rider.capacity, 0.0,
+                                                2000.0)], orders, end_s=2000.0)  # fmt: skip
+    run.start()
+    try:
+        run.step_to(10.0)
+        run.dispatch(rider.rider_id, [(a.order_id, True), (a.order_id, False)])
+        delivered: list[LiveEvent] = []
+        while not delivered and run.now < 1500.0:
+            delivered = [e for e in run.step_to(run.now + 10.0) if e.kind == "delivery"]
+        assert delivered, "order a was never delivered"
+        run.step_to(run.now + LIVE.sim.service_s + 30.0)  # the service is over; the taxi stands on its stop
+        run.dispatch(rider.rider_id, [(b.order_id, True), (b.order_id, False)])
+        assert rider.rider_id not in run._held  # sent at once, not held "until the stop ends"
+    finally:
+        run.close()
+
+
 @pytest.mark.parametrize("method", ["sumo-greedy", "sumo-greedyShared"])
 def test_sumos_own_dispatcher_runs_end_to_end(tiny_world, method: str) -> None:  # type: ignore[no-untyped-def]
     env, kpis = play_episode(tiny_world, LIVE, method, 0)

@@ -169,6 +169,7 @@ class LiveRun:
     _rider_ids: set[str] = field(default_factory=set)
     # plans sent while the rider was serving a stop, held until that stop ends: dispatchTaxi would restart it
     _held: dict[str, list[tuple[str, bool]]] = field(default_factory=dict)
+    _held_sent: set[str] = field(default_factory=set)
     left: dict[str, float] = field(default_factory=dict)  # riders that left SUMO before the end, and when
     # the background vehicles' interior-edge traversals in this run (the riders' own left out), read when it
     # closes; None until then, or if SUMO's vehroute output could not be read
@@ -260,6 +261,7 @@ class LiveRun:
                             self._on_board[pid] = rider
                             events.append(LiveEvent(self._now, "pickup", pid, rider))
                 for rider in [r for r in self._held if not self._serving(r)]:
+                    self._held_sent.add(rider)
                     self._send(rider, self._held.pop(rider))
         except SimulationError:
             raise
@@ -322,7 +324,12 @@ class LiveRun:
         self._send(rider_id, sequence)
 
     def _serving(self, rider_id: str) -> bool:
-        """Whether the rider is stopped at a pickup or drop-off (not idling, not in traffic)."""
+        """Whether the rider is in the middle of a pickup or drop-off stop: stopped there, with service
+        time left (a reached stop's ``duration`` is what remains of it) or held until a ready time.
+
+        Not serving: idling, driving, or still standing at its last stop after the service is over
+        (with no next stop the taxi device keeps the vehicle on it, and a plan must go out at once).
+        """
         api = self._require()
         if rider_id not in self._rider_ids or rider_id in self.left:
             return False
@@ -332,13 +339,21 @@ class LiveRun:
             current = api.vehicle.getStops(rider_id, 1)
         except Exception:  # not in the network (before its shift, or briefly after leaving a parking stop)
             return False
-        return bool(current) and _SERVING.match(current[0].actType) is not None
+        if not current or _SERVING.match(current[0].actType) is None:
+            return False
+        return bool(current[0].duration > 0 or current[0].until > self._now)
 
     def _send(self, rider_id: str, sequence: Sequence[tuple[str, bool]]) -> None:
         api = self._require()
         # a held plan may name persons that have since boarded (their pickup is done) or arrived
         done = self._arrived | self._gone
         sequence = [(o, pickup) for o, pickup in sequence if o not in done and not (pickup and o in self._on_board)]
+        if rider_id in self._held_sent:
+            # sent the step its stop ended: a person who alighted there may be gone from SUMO's reservations
+            # before SUMO reports the arrival
+            self._held_sent.discard(rider_id)
+            active = self._refresh_reservations()
+            sequence = [(o, pickup) for o, pickup in sequence if self._reservation.get(o) in active]
         if not sequence:
             return
         ids = []
@@ -375,10 +390,14 @@ class LiveRun:
         if order_id in set(api.person.getIDList()):
             api.person.remove(order_id)
 
-    def _refresh_reservations(self) -> None:
+    def _refresh_reservations(self) -> set[str]:
+        """Learn the reservation of every person SUMO has one for; the ids of those open now."""
+        active = set()
         for res in self._require().person.getTaxiReservations(0):
+            active.add(res.id)
             for pid in res.persons:
                 self._reservation[pid] = res.id
+        return active
 
     def _require(self) -> Any:
         if self._api is None:
