@@ -50,7 +50,7 @@ def test_riders_collect_after_the_ready_time_and_deliver_in_sumo(tiny_world) -> 
 def test_the_live_world_differs_from_the_replay_but_is_scored_the_same_way(tiny_world) -> None:  # type: ignore[no-untyped-def]
     _, live = play_episode(tiny_world, LIVE, "pareto", 0)
     _, replay = play_episode(tiny_world, EnvConfig(debug=True), "pareto", 0)
-    assert set(live) - {"riders_left_sumo", "traffic_tt_change"} == set(replay)  # the same KPI code (live extras)
+    assert set(live) - {"riders_left_sumo", "traffic_tt_change", "orders_dropped_by_sumo"} == set(replay)  # live extras
     assert live["orders"] == replay["orders"]
     # SUMO's drive (its routes, lights, no U-turns on the grid) is not the replay's drawn one
     assert live["mean_click_to_door_s"] != replay["mean_click_to_door_s"]

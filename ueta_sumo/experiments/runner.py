@@ -130,6 +130,7 @@ def _play(env: DispatchEnv, policy: Any, config: EnvConfig, seed: int) -> dict[s
     if isinstance(env.sim, LiveSimulator):
         env.sim.close()  # SUMO writes the background's traversals when it ends
         extra["riders_left_sumo"] = float(len(env.sim.run.left))
+        extra["orders_dropped_by_sumo"] = float(len(env.sim.run.dropped))
         extra["traffic_tt_change"] = env.sim.traffic_change()
     return {"reward": algorithm1, "steps": float(steps), "fallbacks": fallbacks, **kpis, **extra}
 

@@ -169,7 +169,7 @@ class LiveRun:
     _rider_ids: set[str] = field(default_factory=set)
     # plans sent while the rider was serving a stop, held until that stop ends: dispatchTaxi would restart it
     _held: dict[str, list[tuple[str, bool]]] = field(default_factory=dict)
-    _held_sent: set[str] = field(default_factory=set)
+    dropped: set[str] = field(default_factory=set)  # orders whose reservation SUMO closed unserved (see _send)
     left: dict[str, float] = field(default_factory=dict)  # riders that left SUMO before the end, and when
     # the background vehicles' interior-edge traversals in this run (the riders' own left out), read when it
     # closes; None until then, or if SUMO's vehroute output could not be read
@@ -261,7 +261,6 @@ class LiveRun:
                             self._on_board[pid] = rider
                             events.append(LiveEvent(self._now, "pickup", pid, rider))
                 for rider in [r for r in self._held if not self._serving(r)]:
-                    self._held_sent.add(rider)
                     self._send(rider, self._held.pop(rider))
         except SimulationError:
             raise
@@ -348,12 +347,15 @@ class LiveRun:
         # a held plan may name persons that have since boarded (their pickup is done) or arrived
         done = self._arrived | self._gone
         sequence = [(o, pickup) for o, pickup in sequence if o not in done and not (pickup and o in self._on_board)]
-        if rider_id in self._held_sent:
-            # sent the step its stop ended: a person who alighted there may be gone from SUMO's reservations
-            # before SUMO reports the arrival
-            self._held_sent.discard(rider_id)
-            active = self._refresh_reservations()
-            sequence = [(o, pickup) for o, pickup in sequence if self._reservation.get(o) in active]
+        # a reservation SUMO has closed cannot be sent again. A person on board has alighted (SUMO reports
+        # the arrival a step later). Any other was dropped by SUMO's taxi device: it boarded nobody at
+        # the stop (seen when a person boarded early at another stop there and the taxi was full), and
+        # closed the reservation when the taxi ran out of stops. Such an order stays with the rider
+        # and ends undelivered; the episode counts it (``dropped``).
+        active = self._refresh_reservations()
+        closed = {o for o, _ in sequence if o in self._reservation and self._reservation[o] not in active}
+        self.dropped |= closed - set(self._on_board)
+        sequence = [(o, pickup) for o, pickup in sequence if o not in closed]
         if not sequence:
             return
         ids = []
