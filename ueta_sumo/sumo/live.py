@@ -11,7 +11,8 @@ they queue at lights, add to jams and take the routes SUMO's router gives them.
   at placement, or at the ready time (``reveal="ready"``).
 * **Dispatch** is either the project's (``dispatcher="traci"``: every plan is sent with
   ``vehicle.dispatchTaxi``; a pickup stop holds the rider until the order is ready
-  plus the service time) or one of SUMO's own algorithms (``greedy``,
+  plus the service time; a plan for a rider in the middle of a stop goes out when the
+  stop's service is over) or one of SUMO's own algorithms (``greedy``,
   ``greedyClosest``, ``greedyShared``, ``routeExtension``), called every
   ``dispatch_period_s``.
 
@@ -360,8 +361,6 @@ class LiveRun:
             return
         ids = []
         for order_id, _ in sequence:
-            if order_id not in self._reservation:
-                self._refresh_reservations()
             if order_id not in self._reservation:
                 raise SimulationError(
                     f"dispatch: order {order_id!r} has no SUMO reservation at t={self._now:g} s "
