@@ -51,11 +51,12 @@ def controls(days: Path, scale: str, seeds: list[int], cache: Path) -> pd.DataFr
     training = [day_folder(folder, TRAINING_SEED_BASE + k) for k in range(PLANNING_DAYS)]
     config = EnvConfig(world="sumo")
     for seed in seeds:
-        for setting in (FINAL, TIGHT):
+        todo = [s for s in (FINAL, TIGHT) if f"{s.name}/{seed}" not in done]
+        day = load_world(day_folder(folder, seed), training) if todo else None  # one load for both fleets
+        for setting in todo:
             key = f"{setting.name}/{seed}"
-            if key in done:
-                continue
-            world = setting_world(load_world(day_folder(folder, seed), training), setting)
+            assert day is not None
+            world = setting_world(day, setting)
             done[key] = parked_change(world, config, seed)
             write_text_atomic(cache, json.dumps(done, indent=2, sort_keys=True) + "\n")
             print(f"{scale} {key}: parked riders {done[key]:+.4f}", flush=True)
