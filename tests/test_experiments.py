@@ -142,6 +142,24 @@ def test_resuming_refuses_episodes_made_with_another_planner(tmp_path: Path) -> 
         check_fingerprint(folder, made)
 
 
+def test_results_moved_to_another_checkout_resume_there_but_not_with_another_model(tmp_path: Path) -> None:
+    """Where the days and the ETA model lie is no input: the same days (checked against the config and
+    seed when made) and the same model bytes (its hash) give the same episodes."""
+    models = []
+    for name, weights in (("here", b"weights"), ("there", b"weights"), ("other", b"other weights")):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "ensemble.pt").write_bytes(weights)
+        models.append(tmp_path / name)
+    folder = tmp_path / "episodes"
+    check_fingerprint(folder, run_fingerprint(EnvConfig(), [1000], models[0], tmp_path / "a" / "days"))
+    (folder / "final__small__greedy__0.json").write_text("{}")
+    check_fingerprint(folder, run_fingerprint(EnvConfig(), [1000], models[1], tmp_path / "b" / "days"))
+    with pytest.raises(UetaError, match="field 'eta_model_sha256'"):
+        check_fingerprint(folder, run_fingerprint(EnvConfig(), [1000], models[2], tmp_path / "b" / "days"))
+    with pytest.raises(UetaError, match="field 'eta_model_sha256'"):  # the historical average instead
+        check_fingerprint(folder, run_fingerprint(EnvConfig(), [1000], None, tmp_path / "b" / "days"))
+
+
 @pytest.mark.sumo
 def test_the_tight_fleet_keeps_two_thirds_of_the_riders(tiny_world: World) -> None:
     tight = setting_world(tiny_world, TIGHT)

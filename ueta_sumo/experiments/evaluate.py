@@ -68,6 +68,10 @@ def _versions() -> dict[str, str]:
 
 
 FINGERPRINT = "fingerprint.json"
+# where the days and the ETA model lie: recorded, not compared. Any folder holding a day holds the same day
+# (make_days checks each against the scale config and seed), and the model is compared by its hash, so
+# a results folder moved to another checkout, or kept in the repository, resumes there
+_LOCATIONS = ("days_root", "planner")
 
 
 def run_fingerprint(
@@ -93,7 +97,7 @@ def check_fingerprint(folder: Path, fingerprint: dict[str, object]) -> None:
     """Refuse to resume into ``folder`` when its episodes were made otherwise; record the fingerprint."""
     path = folder / FINGERPRINT
     if path.exists():
-        refuse_if_made_otherwise(path, fingerprint, "the episodes", folder)
+        refuse_if_made_otherwise(path, fingerprint, "the episodes", folder, may_differ=_LOCATIONS)
     elif any(folder.glob("*.json")):
         raise UetaError(f"{folder}: episodes without a {FINGERPRINT}; delete {folder} to start over")
     folder.mkdir(parents=True, exist_ok=True)
