@@ -16,7 +16,16 @@ from ueta_sumo.errors import ConfigError, UetaError
 from ueta_sumo.experiments.evaluate import check_fingerprint, episode_keys, run_fingerprint
 from ueta_sumo.experiments.report import TESTED, paired_test, paired_tests, write_report
 from ueta_sumo.experiments.runner import read_episodes, run_episode, run_episodes, setting_world
-from ueta_sumo.experiments.spec import EXPERIMENTS, FINAL, TIGHT, Experiment, parse_scales, select, with_ueta
+from ueta_sumo.experiments.spec import (
+    EXPERIMENTS,
+    FINAL,
+    TIGHT,
+    Experiment,
+    only_settings,
+    parse_scales,
+    select,
+    with_ueta,
+)
 from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.world import World
 
@@ -35,6 +44,20 @@ def test_selection_errors() -> None:
         select("final,bogus")
     with pytest.raises(ConfigError, match="field 'scales'"):
         parse_scales("small,tiny")
+
+
+def test_a_run_of_some_settings_is_the_same_episodes_as_those_of_the_whole_run() -> None:
+    groups = select("final,noise,runtime")
+    normal = only_settings(groups, "final")
+    assert [(e.name, [s.name for s in e.settings]) for e in normal] == [("final", ["final"]), ("noise", ["final"])]
+    keys = set(episode_keys(groups, ["small"], [0, 1]))
+    part = set(episode_keys(normal, ["small"], [0, 1]))
+    rest = set(episode_keys(only_settings(groups, "tight,noise_low,noise_mid,noise_high,runtime"), ["small"], [0, 1]))
+    assert part and rest and not part & rest and part | rest == keys  # the two runs resume into one folder
+    with pytest.raises(ConfigError, match=r"field 'setting': expected some of final, tight, .*, got 'tihgt'"):
+        only_settings(groups, "final,tihgt")
+    with pytest.raises(ConfigError, match=r"field 'setting'.* got 'tight'"):
+        only_settings(select("runtime"), "tight")  # a setting of a group not chosen
 
 
 def test_paired_test_matches_scipy() -> None:

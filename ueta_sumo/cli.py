@@ -176,6 +176,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
         experiments = for_live_world(experiments)
         base = replace(base, world="sumo", gui=args.gui)
+    if args.settings is not None:
+        from ueta_sumo.experiments.spec import only_settings
+
+        experiments = only_settings(experiments, args.settings)
         if args.gui:
             args.jobs = 1  # one sumo-gui window at a time
     evaluate(experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, base=base, models=models,
@@ -340,6 +344,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("evaluate", help="run experiment groups A-E and write tables, tests and plots")
     p.add_argument("--experiment", default="all", help="all, or some of final,runtime,noise,ablation,random,routing")
+    p.add_argument(
+        "--settings",
+        help="only these settings of the groups (e.g. final: the final group's normal fleet, not its tight one); "
+        "the rest can follow into the same --out later (default: all)",
+    )
     p.add_argument("--scales", default="small", help="comma-separated scales (default small)")
     p.add_argument("--seeds", default="0-9", help="evaluated days (default 0-9; never train on these)")
     add_many_days(p)

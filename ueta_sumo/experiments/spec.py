@@ -137,6 +137,26 @@ def select(names: str) -> tuple[Experiment, ...]:
     return tuple(chosen)
 
 
+def only_settings(experiments: Sequence[Experiment], names: str) -> tuple[Experiment, ...]:
+    """The groups restricted to the settings named (comma-separated); a group with none of them is left out.
+
+    A long run can do one setting first (the final group's normal fleet, say) and the rest
+    later into the same folder: episodes are stored per setting, so the second run resumes.
+    """
+    wanted = [n.strip() for n in names.split(",") if n.strip()]
+    known = list(dict.fromkeys(s.name for e in experiments for s in e.settings))
+    unknown = [n for n in wanted if n not in known]
+    if not wanted or unknown:
+        raise ConfigError("--settings", "setting", f"some of {', '.join(known)} (the chosen groups' settings)",
+                          unknown[0] if unknown else names)  # fmt: skip
+    out = []
+    for exp in experiments:
+        settings = tuple(s for s in exp.settings if s.name in wanted)
+        if settings:
+            out.append(Experiment(exp.name, settings, exp.methods, exp.comparisons))
+    return tuple(out)
+
+
 def parse_scales(text: str) -> tuple[str, ...]:
     from ueta_sumo.config import SCALES
 
