@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from collections.abc import Sequence
 from pathlib import Path
 
 import pandas as pd
@@ -24,7 +25,7 @@ import pandas as pd
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.experiments.report import holm, paired_test
 from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE, setting_world
-from ueta_sumo.experiments.spec import FINAL, TIGHT
+from ueta_sumo.experiments.spec import FINAL, TIGHT, Setting
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.pipeline import day_folder, parse_seeds
 from ueta_sumo.sim.live import LiveSimulator
@@ -44,14 +45,14 @@ def parked_change(world: World, config: EnvConfig, seed: int) -> float:
     return sim.traffic_change()
 
 
-def controls(days: Path, scale: str, seeds: list[int], cache: Path) -> pd.DataFrame:
+def controls(days: Path, scale: str, seeds: list[int], cache: Path, settings: Sequence[Setting]) -> pd.DataFrame:
     """The parked run of every (fleet, day), kept in ``cache`` (JSON) so that a rerun resumes."""
     done = json.loads(cache.read_text()) if cache.exists() else {}
     folder = days / scale
     training = [day_folder(folder, TRAINING_SEED_BASE + k) for k in range(PLANNING_DAYS)]
     config = EnvConfig(world="sumo")
     for seed in seeds:
-        todo = [s for s in (FINAL, TIGHT) if f"{s.name}/{seed}" not in done]
+        todo = [s for s in settings if f"{s.name}/{seed}" not in done]
         day = load_world(day_folder(folder, seed), training) if todo else None  # one load for both fleets
         for setting in todo:
             key = f"{setting.name}/{seed}"
@@ -108,7 +109,8 @@ def main() -> None:
         raise SystemExit(f"{episodes}: field 'traffic_tt_change': expected a live-world run (--world sumo)")
     live = live[(live.scale == args.scale) & live.setting.isin([FINAL.name, TIGHT.name])]
     live = live.drop_duplicates(["setting", "method", "seed"])
-    parked = controls(args.days, args.scale, parse_seeds(args.seeds), args.live / "traffic_parked.json")
+    fleets = [s for s in (FINAL, TIGHT) if s.name in set(live.setting)]  # a run of --settings final: no tight
+    parked = controls(args.days, args.scale, parse_seeds(args.seeds), args.live / "traffic_parked.json", fleets)
     text = markdown(effect_table(live, parked), args.scale)
     if args.out:
         write_text_atomic(args.out, text)
