@@ -35,8 +35,8 @@ def test_episodes_are_shared_between_experiments() -> None:
     names = {(k.setting.name, k.method, k.seed) for k in keys}
     assert len(names) == len(keys)
     # final: 5 methods x (normal, tight fleet); runtime: 3; noise: 3 noisy settings x 3 (noise-free: final's);
-    # routing: only ortools x (normal, tight) is new (pareto and reopt are final's)
-    assert len(keys) == 2 * (2 * 5 + 3 + 3 * 3 + 2)
+    # routing: only ortools x (normal, tight) is new (pareto and reopt are final's); admission: pareto-admit x 2
+    assert len(keys) == 2 * (2 * 5 + 3 + 3 * 3 + 2 + 2)
 
 
 def test_selection_errors() -> None:

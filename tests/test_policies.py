@@ -9,7 +9,7 @@ from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.env.dispatch_env import Decision
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.policies.base import kernel_beta_of, non_dominated, reward_score
-from ueta_sumo.policies.heuristics import Ablation, EtaGreedy, Fallback, Greedy, Pareto, RandomPolicy, Wait
+from ueta_sumo.policies.heuristics import Ablation, Admission, EtaGreedy, Fallback, Greedy, Pareto, RandomPolicy, Wait
 
 
 def decision(rows: list[tuple[float, float, float, float, float, float]], beta: float = 0.5) -> Decision:
@@ -82,3 +82,29 @@ def test_every_policy_waits_when_there_is_nothing() -> None:
     empty = Decision(Candidates.empty(), 0.0, RewardConfig(), 0.5, 16)
     for policy in (Greedy(), Pareto(), Ablation(), EtaGreedy(), RandomPolicy(seed=1)):
         assert policy.act(empty) == 16
+
+
+def test_pareto_admit_refuses_what_the_yardstick_prices_below_a_refusal() -> None:
+    """Order 0 can only be delivered an hour late: −7.4 planned (1 − 0.02·70 min − 0.1·60 min late − 1
+    refunded) against −2 for refusing it. Its insertion dominates order 1's, so Pareto takes it; the
+    admission rule takes order 1's (1 − 0.02·83.3 min = −0.67) and, with order 1 gone, waits."""
+    late_weight, beta = 2.0, 0.5
+
+    def make(rows: list[tuple[int, float, float, float, float]]) -> Decision:  # (order, ΔU, Δμ, Δσ, eta_mu_s)
+        cols = np.array(rows, dtype=float).T
+        deadline = np.array([600.0, 10_000.0])
+        lateness = np.maximum(0.0, cols[4] - deadline[cols[0].astype(int)])
+        cands = Candidates.from_columns({
+            "rider": np.arange(len(rows)), "order": cols[0], "i": np.ones(len(rows)), "j": np.full(len(rows), 2),
+            "delta_cost": cols[2] + beta * cols[3] + late_weight * lateness, "delta_utility": cols[1],
+            "delta_mu": cols[2], "delta_sigma": cols[3], "eta_mu_s": cols[4], "eta_sigma_s": np.full(len(rows), 60.0),
+        })  # fmt: skip
+        return Decision(cands, 0.0, RewardConfig(), beta, 16, late_weight=late_weight, deadline_s=deadline)
+
+    hopeless, fine = (0, -4200.0, 300.0, 20.0, 4200.0), (1, -5000.0, 400.0, 30.0, 5000.0)
+    both = make([hopeless, fine])
+    np.testing.assert_allclose(both.planned_outcome(), [1 - 1.4 - 6.0 - 1.0, 1 - 0.02 * 5000 / 60])
+    assert Pareto().act(both) == 0
+    assert Admission().act(both) == 1
+    assert Admission().act(make([hopeless])) == 16  # nothing worth more than a refusal: wait
+    assert Admission().act(make([fine, hopeless])) == Pareto().act(make([fine])) == 0

@@ -11,6 +11,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 from ueta_sumo.dispatch.candidates import Candidates
+from ueta_sumo.dispatch.domain import StopKind
 from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.route_sim import simulate_route
@@ -352,3 +353,39 @@ def test_stepping_past_the_end_is_refused(tiny_world: World) -> None:
     rollout(env, "greedy", seed=0)
     with pytest.raises(gym.error.ResetNeeded, match="episode is over"):
         env.step(env.config.top_k)
+
+
+def test_the_planned_outcome_of_an_insertion_is_the_yardstick_on_the_planned_routes(tiny_world: World) -> None:
+    """Decision.planned_outcome against the outcome yardstick summed over the rider's planned drop-offs,
+    after minus before the insertion: equal, but for the refund of another order the insertion makes late
+    (which ΔC does not tell)."""
+    env = DispatchEnv(tiny_world)
+    env.reset(seed=2)
+    params = replace(env.config.kernel, service_s=env.config.sim.service_s)
+    outcome = env.config.outcome
+
+    def credit(route, plan) -> tuple[float, set[str]]:  # type: ignore[no-untyped-def]
+        drops = [(s, a, late) for s, a, late in zip(route.stops, plan.arrival_s, plan.lateness_s, strict=True)
+                 if s.kind == StopKind.DROPOFF]  # fmt: skip
+        return sum(outcome.delivered(a - s.t_placed_s, late) for s, a, late in drops), {
+            s.order_id for s, _, late in drops if late > 0
+        }
+
+    policy, done, checked = Pareto(), False, 0
+    while not done:
+        decision = env.decision()
+        if decision.n_choices:
+            assert env.sim is not None
+            planned = decision.planned_outcome()
+            c = decision.candidates
+            for x in range(decision.n_choices):
+                order = tiny_world.orders[int(c.order[x])]
+                route = env.sim.route(int(c.rider[x]))
+                before, late_before = credit(route, simulate_route(route, tiny_world.planning, params))
+                grown = route.insert(order, int(c.i[x]), int(c.j[x]))
+                after, late_after = credit(grown, simulate_route(grown, tiny_world.planning, params))
+                made_late = len(late_after - late_before - {order.order_id})
+                assert planned[x] == pytest.approx(after - before + outcome.late_order * made_late, abs=1e-6)
+                checked += 1
+        _, _, done, _, _ = env.step(policy.act(decision))
+    assert checked > 20

@@ -343,7 +343,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_simulate)
 
     p = sub.add_parser("evaluate", help="run experiment groups A-E and write tables, tests and plots")
-    p.add_argument("--experiment", default="all", help="all, or some of final,runtime,noise,ablation,random,routing")
+    p.add_argument(
+        "--experiment", default="all", help="all, or some of final,runtime,noise,ablation,random,routing,admission"
+    )
     p.add_argument(
         "--settings",
         help="only these settings of the groups (e.g. final: the final group's normal fleet, not its tight one); "

@@ -58,7 +58,7 @@ from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.sim.kpis import OPEN
 from ueta_sumo.sim.live import WORLDS, make_simulator
-from ueta_sumo.sim.outcome import OutcomeConfig
+from ueta_sumo.sim.outcome import MINUTE_S, OutcomeConfig
 from ueta_sumo.sim.realised import RealisedTimes, noise_delta
 from ueta_sumo.sim.simulator import AdvanceEvents, DispatchSimulator, SimParams
 from ueta_sumo.sim.world import World, load_world, shortened
@@ -141,6 +141,11 @@ class Decision:
     wait_action: int
     observe: Callable[[], Obs] | None = None
     inject: Callable[[int, float, float], None] | None = None  # DispatchEnv.inject, for a policy with an ETA head
+    # to price a candidate in the outcome yardstick (planned_outcome): its weights, the kernel's lateness
+    # weight Ψ and every order's deadline
+    outcome: OutcomeConfig = field(default_factory=OutcomeConfig)
+    late_weight: float = 0.0
+    deadline_s: npt.NDArray[np.float64] | None = None
 
     @property
     def n_choices(self) -> int:
@@ -153,6 +158,26 @@ class Decision:
         mask[: self.n_choices] = True
         mask[-1] = True
         return mask
+
+    def planned_outcome(self) -> npt.NDArray[np.float64]:
+        """Each candidate's planned change of the outcome return if it is chosen, on the planner's μ.
+
+        The order's own credit (delivery, click-to-door, lateness and the refund if late) plus
+        what the insertion costs the rider's other orders in click-to-door (from ΔU) and in
+        lateness (from ΔC = Δμ + β Δσ + Ψ Δlateness). Not counted: the refund of another order
+        that the insertion makes late, which ΔC does not tell (the figure is then too high).
+        """
+        c, n, w = self.candidates, self.n_choices, self.outcome
+        if self.deadline_s is None or self.late_weight <= 0:
+            raise ValueError("planned_outcome needs the orders' deadlines and a kernel lateness weight > 0")
+        added_late_s = (c.delta_cost[:n] - c.delta_mu[:n] - self.kernel_beta * c.delta_sigma[:n]) / self.late_weight
+        own_late = c.eta_mu_s[:n] > self.deadline_s[c.order[:n]]
+        return (
+            w.delivery
+            + w.click_to_door_per_min * c.delta_utility[:n] / MINUTE_S  # ΔU: minus the added click-to-door
+            - w.lateness_per_min * np.maximum(0.0, added_late_s) / MINUTE_S
+            - w.late_order * own_late
+        )
 
     @functools.cached_property
     def observation(self) -> Obs | None:
@@ -283,7 +308,7 @@ class DispatchEnv(gym.Env[Obs, int]):
     def decision(self) -> Decision:
         sim = self._require_sim()
         return Decision(self._top, sim.now, self.config.reward, self._kernel.beta, self.config.top_k, self._obs,
-                        self.inject)  # fmt: skip
+                        self.inject, self.config.outcome, self._kernel.late_weight, self._deadline)  # fmt: skip
 
     # --- internals ----------------------------------------------------------------------------
 

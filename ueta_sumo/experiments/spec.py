@@ -15,6 +15,8 @@ final setting's Greedy run serves A, D and E), which are computed once.
 * ``random`` (E): Random against Greedy.
 * ``routing`` (F): Pareto, ``reopt`` (re-optimisation every epoch) and ``ortools``
   (OR-Tools' routing solver every epoch), normal and tight fleet.
+* ``admission`` (G): Pareto against ``pareto-admit``, Pareto that never takes an insertion
+  the outcome yardstick prices below refusing the order; normal and tight fleet.
 * ``bound`` (``ueta bound``, not in ``all``): the ``hindsight`` reference in the final and
   tight settings — the day routed at once with every order and the day's travel times
   known (:mod:`ueta_sumo.dispatch.hindsight`). With ``--with-bound`` it joins the final
@@ -64,6 +66,7 @@ EXPERIMENTS: tuple[Experiment, ...] = (
     Experiment("random", (FINAL,), ("greedy", "random"), (("random", "greedy"),)),
     Experiment("routing", (FINAL, TIGHT), ("pareto", "reopt", "ortools"),
                (("reopt", "pareto"), ("ortools", "pareto"), ("reopt", "ortools"))),
+    Experiment("admission", (FINAL, TIGHT), ("pareto", "pareto-admit"), (("pareto-admit", "pareto"),)),
 )  # fmt: skip
 
 
@@ -94,7 +97,7 @@ def with_ueta(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:
 
 
 SUMO_DISPATCHERS = ("sumo-greedy", "sumo-greedyClosest", "sumo-greedyShared", "sumo-routeExtension")
-LIVE_GROUPS = ("final", "runtime", "ablation", "random")
+LIVE_GROUPS = ("final", "runtime", "ablation", "random", "admission")
 
 
 def for_live_world(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:

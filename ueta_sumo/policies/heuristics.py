@@ -6,6 +6,8 @@
   top-K by ΔC without β σ (``kernel_beta = 0``), its filter drops Δσ and its score
   drops the β σ term; the mean-ETA term α μ stays. Only its *decision* changes; it is
   judged by the same yardsticks as the others (the thesis changed the yardstick instead).
+* :class:`Admission` — Pareto among the candidates the outcome yardstick prices above refusing
+  the order (``pareto-admit``); none left: wait.
 * :func:`Reopt` — Pareto's insertions, and at every epoch a relocate local search that
   moves planned, not-yet-picked-up orders between riders while the planned cost falls
   (``dispatch/reopt.py``; the environment runs it, ``EnvConfig.reopt``).
@@ -23,6 +25,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 
 from ueta_sumo.dispatch.ortools_plan import OrtoolsConfig
 from ueta_sumo.dispatch.pareto import best_on_front
@@ -56,16 +59,36 @@ class Pareto:
     reopt: ReoptConfig | None = None  # re-optimise the plans every epoch (the ``reopt`` method)
 
     def act(self, decision: Decision) -> int:
-        n = decision.n_choices
-        if n == 0:
+        return self.choose(decision, np.arange(decision.n_choices))
+
+    def choose(self, decision: Decision, among: npt.NDArray[np.int64]) -> int:
+        """Pareto's choice among the candidates ``among`` (indices into the valid ones); wait if none."""
+        if among.size == 0:
             return decision.wait_action
         c = decision.candidates
-        columns = [-c.delta_utility[:n], c.delta_mu[:n]] + ([c.delta_sigma[:n]] if self.risk_terms else [])
+        columns = [-c.delta_utility[among], c.delta_mu[among]] + ([c.delta_sigma[among]] if self.risk_terms else [])
         front = non_dominated(np.stack(columns, axis=1))
         beta = decision.reward.beta if self.risk_terms else 0.0
-        return best_on_front(
-            front, reward_score(decision, decision.reward.alpha, beta, risk_in_cost=self.risk_terms)[:n]
-        )
+        score = reward_score(decision, decision.reward.alpha, beta, risk_in_cost=self.risk_terms)[among]
+        return int(among[best_on_front(front, score)])
+
+
+@dataclass
+class Admission:
+    """Pareto that refuses what the outcome yardstick says to refuse: it never takes an insertion whose
+    planned change of the outcome return (:meth:`Decision.planned_outcome`) is below that of refusing
+    the order (−rejection). Such an order waits: a later epoch may offer it a better insertion, or it
+    expires and is rejected. With no weight of its own to tune, it is the heuristic answer to what
+    UETA learned in the tight fleet (to refuse), and to SUMO's dispatchers, which leave hopeless orders
+    undelivered instead of delivering them an hour late.
+    """
+
+    name: str = "pareto-admit"
+    pareto: Pareto = field(default_factory=Pareto)
+
+    def act(self, decision: Decision) -> int:
+        worth = decision.planned_outcome() > -decision.outcome.rejection
+        return self.pareto.choose(decision, np.flatnonzero(worth))
 
 
 def Reopt(config: ReoptConfig | None = None) -> Pareto:
@@ -142,7 +165,7 @@ class Fallback:
         return self.fallback.act(decision)
 
 
-METHODS = ("greedy", "pareto", "reopt", "ortools", "ueta", "random", "ablation")
+METHODS = ("greedy", "pareto", "pareto-admit", "reopt", "ortools", "ueta", "random", "ablation")
 
 
 def make_policy(name: str, seed: int, rl_model: Path | None = None, rl_fallback: str = "greedy") -> Policy:
@@ -156,6 +179,8 @@ def make_policy(name: str, seed: int, rl_model: Path | None = None, rl_fallback:
         return Pareto()
     if name == "ablation":
         return Ablation()
+    if name == "pareto-admit":
+        return Admission()
     if name == "reopt":
         return Reopt()
     if name == "ortools":
