@@ -18,6 +18,7 @@ Expected wall time on a 2-core machine: about 7 h in all —
   days (small, main, large; evaluated 0-9, planning 1000-1011)   ~75 min (main: 47 s a varied day)
   experiment groups A-E at every scale (660 episodes)             ~55 min
   group F (Pareto, reopt, OR-Tools) at small and main             ~20 min
+  group G (Pareto, pareto-admit) at small and main                ~3 min
   Table I with the hindsight reference, main and small            ~25 min (60 s a main day)
   live world at small, replay vs live                             ~10 min
   UETA training at main (clone Pareto, 200k PPO steps)            ~20 min
@@ -39,6 +40,9 @@ step "experiment groups A-E, small, main, large (reopt included)"
   --jobs "$JOBS" | tail -n 1
 step "group F: Pareto, reopt and the OR-Tools baseline, small and main (ortools at large: ~1 h more)"
 "$UETA" evaluate --experiment routing --scales small,main --out runs/eval_routing --jobs "$JOBS" | tail -n 1
+step "group G: Pareto against pareto-admit (the yardstick's refusal rule), small and main"
+"$UETA" evaluate --experiment admission --scales small --out runs/admission_small --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment admission --scales main --out runs/admission_main --jobs "$JOBS" | tail -n 1
 step "issue 13: Table I at main with the hindsight reference (gap column)"
 "$UETA" evaluate --experiment final,routing --scales main --with-bound --out runs/table1_main --jobs "$JOBS" \
   | tail -n 1
