@@ -176,12 +176,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
         experiments = for_live_world(experiments)
         base = replace(base, world="sumo", gui=args.gui)
+        if args.gui:
+            args.jobs = 1  # one sumo-gui window at a time
     if args.settings is not None:
         from ueta_sumo.experiments.spec import only_settings
 
         experiments = only_settings(experiments, args.settings)
-        if args.gui:
-            args.jobs = 1  # one sumo-gui window at a time
     evaluate(experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, base=base, models=models,
              scenarios=scenarios, backend=_backend(args))  # fmt: skip
     print((args.out / "tables.md").read_text())
