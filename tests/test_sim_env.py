@@ -44,7 +44,7 @@ def rollout(env: DispatchEnv, policy_name: str, seed: int) -> tuple[list[float],
     return rewards, observations
 
 
-@pytest.mark.parametrize("policy", ["greedy", "pareto", "random", "ablation"])
+@pytest.mark.parametrize("policy", ["greedy", "pareto", "random", "ablation", "pareto-admit"])
 def test_every_order_ends_in_exactly_one_state(tiny_world: World, policy: str) -> None:
     env = DispatchEnv(tiny_world, EnvConfig(debug=True))  # debug: the invariant is checked after every step
     rollout(env, policy, seed=3)
