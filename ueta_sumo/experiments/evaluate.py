@@ -217,6 +217,7 @@ def evaluate(
         "started_utc": started,
         "finished_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
         "experiments": [e.name for e in experiments],
+        "settings": {e.name: [s.name for s in e.settings] for e in experiments},  # all, or those of --settings
         "scales": list(scales),
         "seeds": list(seeds),
         "scenarios": [str(p) for p in scenarios],
