@@ -3,11 +3,12 @@
     python scripts/compare_worlds.py --replay runs/replay_small --live runs/live_small \
         --out docs/results/worlds_small.md
 
-Both folders are ``ueta evaluate`` runs of the same experiment, scale and seeds, one with
-``--world sumo``. For every method in both (and every setting), a day's two episodes are a
-pair: live − replay of on-time rate, click-to-door, the leg ETA error and the outcome
-return, tested as in the evaluation report (paired t-test and Wilcoxon), Holm-corrected
-per metric over the rows of the table.
+The folders are ``ueta evaluate`` runs of the same scale and seeds, the live one with
+``--world sumo``; several replay folders (one per group, say) count as one. For every
+method in both (and every setting), a day's two episodes are a pair: live − replay of
+on-time rate, click-to-door, the leg ETA error and the outcome return, tested as in the
+evaluation report (paired t-test and Wilcoxon), Holm-corrected per metric over the rows
+of the table.
 """
 
 from __future__ import annotations
@@ -61,13 +62,15 @@ def markdown(table: pd.DataFrame) -> str:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--replay", type=Path, required=True, help="an evaluation in the replay world")
+    parser.add_argument("--replay", type=Path, nargs="+", required=True,
+                        help="evaluations in the replay world (several: their episodes together)")  # fmt: skip
     parser.add_argument("--live", type=Path, required=True, help="the same evaluation with --world sumo")
     parser.add_argument("--out", type=Path, help="write the table here (markdown)")
     args = parser.parse_args()
-    table = gap_table(pd.read_csv(args.replay / "episodes.csv"), pd.read_csv(args.live / "episodes.csv"))
+    replay = pd.concat([pd.read_csv(folder / "episodes.csv") for folder in args.replay], ignore_index=True)
+    table = gap_table(replay, pd.read_csv(args.live / "episodes.csv"))
     if table.empty:
-        raise SystemExit(f"{args.replay} and {args.live} share no (setting, scale, method, seed)")
+        raise SystemExit(f"{', '.join(map(str, args.replay))} and {args.live} share no (setting, scale, method, seed)")
     text = markdown(table)
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
