@@ -166,3 +166,28 @@ def test_evaluate_given_scenario_folders(tmp_path: Path, capsys: pytest.CaptureF
     capsys.readouterr()
     assert main([*argv[:-1], str(tmp_path / "eval2"), "--scenario", folders[0], folders[0]]) == 2
     assert "expected one folder per scale and seed" in one_line_error(capsys)
+
+
+def test_evaluate_hands_the_live_groups_their_settings_and_sumo_gui_one_job(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """What `ueta evaluate` asks of the evaluation: the live final group with SUMO's dispatchers, only the
+    settings named, and with --gui one job (one sumo-gui window at a time)."""
+    import ueta_sumo.experiments.evaluate as evaluation
+
+    asked: dict[str, object] = {}
+
+    def record(experiments, scales, seeds, out, days, train_days, jobs, **kwargs):  # type: ignore[no-untyped-def]
+        asked.update(experiments=experiments, jobs=jobs, base=kwargs["base"])
+        (out / "tables.md").parent.mkdir(parents=True, exist_ok=True)
+        (out / "tables.md").write_text("")
+
+    monkeypatch.setattr(evaluation, "evaluate", record)
+    common = ["evaluate", "--world", "sumo", "--experiment", "final,admission", "--out", str(tmp_path / "x")]
+    assert main([*common, "--settings", "final", "--jobs", "2"]) == 0
+    groups = asked["experiments"]
+    assert [(e.name, [s.name for s in e.settings]) for e in groups] == [("final", ["final"]), ("admission", ["final"])]  # type: ignore[attr-defined]
+    assert "sumo-greedyShared" in groups[0].methods and asked["jobs"] == 2  # type: ignore[index]
+    assert main([*common, "--gui", "--jobs", "2"]) == 0
+    assert asked["jobs"] == 1 and asked["base"].gui  # type: ignore[attr-defined]
+    assert [[s.name for s in e.settings] for e in asked["experiments"]] == [["final", "tight"]] * 2  # type: ignore[attr-defined]
