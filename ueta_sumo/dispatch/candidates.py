@@ -41,6 +41,13 @@ class Candidates:
     def __len__(self) -> int:
         return int(self.rider.shape[0])
 
+    def added_lateness_s(self, kernel_beta: float, late_weight: float) -> FloatArray:
+        """The planned lateness each insertion adds, the order's own included, recovered exactly from
+        ΔC = Δμ + β Δσ + Ψ Δlateness (zero when the kernel gives lateness no weight: it cannot be told)."""
+        if not late_weight:
+            return np.zeros(len(self))
+        return (self.delta_cost - self.delta_mu - kernel_beta * self.delta_sigma) / late_weight
+
     @classmethod
     def empty(cls) -> Candidates:
         ints = np.zeros(0, dtype=np.int64)

@@ -170,7 +170,7 @@ class Decision:
         c, n, w = self.candidates, self.n_choices, self.outcome
         if self.deadline_s is None or self.late_weight <= 0:
             raise ValueError("planned_outcome needs the orders' deadlines and a kernel lateness weight > 0")
-        added_late_s = (c.delta_cost[:n] - c.delta_mu[:n] - self.kernel_beta * c.delta_sigma[:n]) / self.late_weight
+        added_late_s = c.added_lateness_s(self.kernel_beta, self.late_weight)[:n]
         own_late = c.eta_mu_s[:n] > self.deadline_s[c.order[:n]]
         return (
             w.delivery

@@ -72,10 +72,7 @@ def encode_candidates(cands: Candidates, k: int, ctx: ObsContext) -> npt.NDArray
         return out
     c = cands.take(np.arange(n))
     own_late = np.maximum(0.0, c.eta_mu_s - ctx.deadline_s[c.order])
-    # ΔC = Δμ + β Δσ + Ψ Δlateness, so the lateness the insertion adds is recovered exactly
-    added_late = (
-        (c.delta_cost - c.delta_mu - ctx.kernel_beta * c.delta_sigma) / ctx.late_weight if ctx.late_weight else 0
-    )
+    added_late = c.added_lateness_s(ctx.kernel_beta, ctx.late_weight)
     # Pareto's view of the set; its choice is that of the Pareto policy (on the ΔC top-K, see candidate_rules)
     front = non_dominated(np.stack([-c.delta_utility, c.delta_mu, c.delta_sigma], axis=1))
     score = reward_scores(c, ctx.reward, ctx.now_s)
