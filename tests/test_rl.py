@@ -21,7 +21,7 @@ from ueta_sumo.policies.heuristics import make_policy
 from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, save_model, spaces
 from ueta_sumo.rl.train import agreement, clone, collect_demos
 from ueta_sumo.rl.training_env import DayPoolEnv
-from ueta_sumo.sim.world import World
+from ueta_sumo.sim.world import World, with_fleet
 
 K = 16
 F, G = len(CANDIDATE_FEATURES), len(GLOBAL_FEATURES)
@@ -99,12 +99,20 @@ def test_the_training_env_draws_days_and_labels_deliveries(simulated_day: Path, 
 
 @pytest.mark.sumo
 @pytest.mark.slow
-def test_cloning_agrees_with_pareto_on_a_held_out_day(tiny_world: World) -> None:
-    """Cloned on Pareto's play of the tiny day under several random-number keys, tested on keys never seen."""
+@pytest.mark.parametrize(("teacher", "fleet"), [("pareto", 1.0), ("pareto-admit", 0.25)])
+def test_cloning_agrees_with_the_teacher_on_a_held_out_day(tiny_world: World, teacher: str, fleet: float) -> None:
+    """Cloned on the teacher's play of the tiny day under several random-number keys, tested on keys never seen.
+
+    pareto-admit plays a quarter of the riders: with all of them it never refuses here (it is Pareto), with
+    a quarter it waits on most steps, and the clone must learn when."""
     config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
-    train = collect_demos([tiny_world] * 6, config, gamma=0.999)  # keys 0-5 (collect_demos seeds by position)
-    test = collect_demos([tiny_world] * 12, config, gamma=0.999)
+    world = with_fleet(tiny_world, fleet)
+    train = collect_demos([world] * 6, config, 0.999, teacher)  # keys 0-5 (collect_demos seeds by position)
+    test = collect_demos([world] * 12, config, 0.999, teacher)
     held_out = test.day >= 6  # keys 6 to 11
+    waits = test.actions[held_out] == K
+    if teacher == "pareto-admit":  # neither always nor never waiting: agreement is not won by one answer
+        assert 0.2 < waits.mean() < 0.9, waits.mean()
     torch.manual_seed(0)
     policy = make_policy_net(K, 64)
     m = ModelMeta(K, "spread", 3, 64, tuple(train.globals_.mean(0)), tuple(train.globals_.var(0) + 1e-6), {})
@@ -112,6 +120,17 @@ def test_cloning_agrees_with_pareto_on_a_held_out_day(tiny_world: World) -> None
     share = agreement(UetaModel(policy, m), test, held_out)
     assert int(held_out.sum()) >= 40
     assert share >= 0.9, share
+
+
+def test_the_teacher_is_one_of_the_heuristics_offered() -> None:
+    from ueta_sumo.errors import ConfigError
+    from ueta_sumo.rl.train import rl_config
+
+    assert rl_config(True, {"teacher": "pareto-admit"}).teacher == "pareto-admit"
+    with pytest.raises(
+        ConfigError, match=r"--teacher: field 'teacher': expected one of pareto, pareto-admit, got 'greedy'"
+    ):
+        rl_config(True, {"teacher": "greedy"})
 
 
 def test_the_training_env_draws_the_fleet_too(simulated_day: Path, training_day: Path) -> None:

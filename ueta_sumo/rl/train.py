@@ -1,14 +1,17 @@
-"""Training UETA: behaviour cloning of Pareto, then MaskablePPO on the outcome reward.
+"""Training UETA: behaviour cloning of a heuristic (Pareto), then MaskablePPO on the outcome reward.
 
 ``ueta train-rl --scale S --out DIR [--quick]``:
 
 1. **Days.** Training days are seeds 2000… (never the planning days 1000–1009 behind
    the planner's tables, never the evaluated days 0–9), validation days 2100…. Each
    episode draws a day and a fleet (``fleets``: the normal and the tight fleet).
-2. **Warm start.** Pareto (on the same *spread* candidates) plays every training day;
-   the actor is cloned from its choices (cross-entropy) and the critic fitted to the
+2. **Warm start.** The teacher (on the same *spread* candidates) plays every training
+   day; the actor is cloned from its choices (cross-entropy) and the critic fitted to the
    discounted outcome returns (in the units of the reward normalisation that PPO then
-   uses). The agreement with Pareto on a held-out day is reported.
+   uses). The agreement with the teacher on a held-out day is reported. The teacher is
+   Pareto (Algorithm 2), or ``--teacher pareto-admit``: Pareto that refuses what the
+   yardstick prices below a rejection, so that PPO starts from the better heuristic
+   instead of having to find refusals by exploration.
 3. **PPO.** sb3-contrib's MaskablePPO over ``n_envs`` processes (SubprocVecEnv, seeded),
    a small learning rate and a target KL, rewards and the global features normalised
    (VecNormalize; candidate rows are O(1) by construction and keep their ``valid``
@@ -43,7 +46,7 @@ import io
 import json
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, replace
 from functools import partial
 from pathlib import Path
@@ -54,9 +57,9 @@ import torch
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
-from ueta_sumo.errors import UetaError
+from ueta_sumo.errors import ConfigError, UetaError
 from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
-from ueta_sumo.policies.heuristics import Pareto, Wait
+from ueta_sumo.policies.heuristics import Admission, Pareto, Wait
 from ueta_sumo.policies.ueta import UetaPolicy
 from ueta_sumo.rl.model import META, WEIGHTS, ModelMeta, UetaModel, make_policy_net, normalise_global, save_model
 from ueta_sumo.rl.network import CandidatePolicy
@@ -101,6 +104,7 @@ class RLConfig:
     # to ±10 when it first moves: the variance is floored by this epsilon (std >= 0.1)
     obs_epsilon: float = 1e-2
     fleets: tuple[float, ...] = (1.0, 2 / 3)  # fractions of the riders an episode may draw (the evaluation's)
+    teacher: str = "pareto"  # the heuristic cloned (TEACHERS)
 
     @classmethod
     def quick(cls) -> RLConfig:
@@ -134,8 +138,16 @@ def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
     return int(valid[np.argmax(obs["candidates"][valid, CANDIDATE_FEATURES.index("pareto_choice")])])
 
 
-def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float) -> Demos:
-    """One episode of the Pareto policy per world (its choice is always among the candidates), step by step."""
+# the heuristics UETA may be cloned from, each acting on the env's own candidates (so on the action space)
+TEACHERS: dict[str, Callable[[DispatchEnv, dict[str, np.ndarray]], int]] = {
+    "pareto": lambda env, obs: pareto_action(obs, env.action_masks()),
+    "pareto-admit": lambda env, obs: Admission().act(env.decision()),
+}
+
+
+def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float, teacher: str = "pareto") -> Demos:
+    """One episode of the teacher per world (its choice is always among the candidates), step by step."""
+    act = TEACHERS[teacher]
     rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day", "eta")}
     for d, world in enumerate(worlds):
         env = DispatchEnv(world, config)
@@ -143,7 +155,7 @@ def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float) -> D
         done = False
         chosen: list[tuple[int, int, float]] = []  # (row, order, decision time): labelled when the day is over
         while not done:
-            action = pareto_action(obs, env.action_masks())
+            action = act(env, obs)
             decision = env.decision()
             if action < decision.n_choices:
                 chosen.append((len(rows["a"]), int(decision.candidates.order[action]), decision.now_s))
@@ -278,7 +290,10 @@ def _make_env(days: list[Path], planning: list[Path], config: EnvConfig, fleets:
 
 
 def rl_config(quick: bool, overrides: dict[str, Any] | None) -> RLConfig:
-    return replace(RLConfig.quick() if quick else RLConfig(), **(overrides or {}))
+    cfg = replace(RLConfig.quick() if quick else RLConfig(), **(overrides or {}))
+    if cfg.teacher not in TEACHERS:
+        raise ConfigError("--teacher", "teacher", f"one of {', '.join(TEACHERS)}", cfg.teacher)
+    return cfg
 
 
 def day_seeds(cfg: RLConfig) -> list[int]:
@@ -366,10 +381,10 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         model = MaskablePPO.load(str(checkpoints[-1]), env=venv, tensorboard_log=str(out / "tb"))
         bc_agreement = json.loads((out / "bc.json").read_text())["agreement"]
     else:
-        # --- warm start: clone Pareto ---------------------------------------------------------
-        print(f"behaviour cloning: Pareto on {len(day_worlds)} training day(s) × {len(cfg.fleets)} fleet(s)")
+        # --- warm start: clone the teacher ----------------------------------------------------
+        print(f"behaviour cloning: {cfg.teacher} on {len(day_worlds)} training day(s) × {len(cfg.fleets)} fleet(s)")
         resumed_at = 0
-        demos = collect_demos(train_worlds, env_config, cfg.gamma)
+        demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher)
         n_days = len(day_worlds)  # the last day, in every fleet, is held out to measure the clone's agreement
         held_out = demos.day % n_days == n_days - 1 if n_days > 1 else np.zeros(len(demos.day), bool)
         glob_mean, glob_var = demos.globals_.mean(axis=0), demos.globals_.var(axis=0)
@@ -403,11 +418,13 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         write_text_atomic(out / "bc.json", json.dumps({"agreement": bc_agreement, "decisions": int(held_out.sum()),
                                                        **head}) + "\n")  # fmt: skip
         print(
-            f"cloned: agrees with Pareto on {bc_agreement:.1%} of {int(held_out.sum())} held-out decisions; "
+            f"cloned: agrees with {cfg.teacher} on {bc_agreement:.1%} of {int(held_out.sum())} held-out decisions; "
             f"ETA head MAE {head['head_mae_min']:.2f} min against the planner's {head['planner_mae_min']:.2f} min"
         )
 
     pareto_level = play(val_worlds, EnvConfig(), Pareto().act)  # the evaluation's Pareto, its own candidates
+    # the teacher's level too, where it is not Pareto (a line on the curve: has PPO added to the clone?)
+    teacher_level = None if cfg.teacher == "pareto" else play(val_worlds, EnvConfig(), Admission().act)
 
     def current_model() -> UetaModel:
         meta = describe(norm.obs_rms["global"].mean, norm.obs_rms["global"].var)
@@ -491,14 +508,15 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     summary: dict[str, Any] = {
         "scale": scale, "wall_s": round(wall_s, 1), "timesteps": int(model.num_timesteps),
         "fleets": list(cfg.fleets), "injected_in_rollouts": venv.injected, "bc_agreement": bc_agreement,
-        "pareto_validation": pareto_level,
+        "pareto_validation": pareto_level, "teacher": cfg.teacher, "teacher_validation": teacher_level,
         "ueta_validation": play(val_worlds, env_config, _acting(UetaModel.load(out / LAST))),
     }  # fmt: skip
     # the last point is the last policy (PPO updates once more after the last evaluation)
     append_curve(curve_path, int(model.num_timesteps), wall_s, summary["ueta_validation"], pareto_level)
     summary["kept"] = keep_best(out)
     write_text_atomic(out / "training.json", json.dumps(summary, indent=2) + "\n")
-    plot_curve(curve_path, out / "learning_curve.png")
+    plot_curve(curve_path, out / "learning_curve.png", {} if teacher_level is None else
+               {cfg.teacher: teacher_level["outcome_return"]})  # fmt: skip
     return summary
 
 
@@ -593,8 +611,8 @@ def _acting(model: UetaModel) -> Any:
     return UetaPolicy(model, fallback=Wait()).act
 
 
-def plot_curve(csv_path: Path, png: Path) -> None:
-    """The learning curve: UETA's validation outcome return against Pareto's level."""
+def plot_curve(csv_path: Path, png: Path, levels: dict[str, float] | None = None) -> None:
+    """The learning curve: UETA's validation outcome return against Pareto's level (and other ``levels``)."""
     if not csv_path.exists():
         return
     import matplotlib
@@ -609,6 +627,8 @@ def plot_curve(csv_path: Path, png: Path) -> None:
     fig, ax = plt.subplots(figsize=(6, 3.6))
     ax.plot(curve.timesteps, curve.outcome_return, marker="o", label="UETA (greedy action)")
     ax.axhline(float(curve.pareto_outcome_return.iloc[0]), color="k", ls="--", label="Pareto")
+    for (name, level), colour in zip((levels or {}).items(), ("tab:green", "tab:red"), strict=False):
+        ax.axhline(level, color=colour, ls=":", label=name)
     ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:.0f}k")
     ax.set_xlabel("PPO timesteps (after cloning)")
     ax.set_ylabel("outcome return, validation days")
