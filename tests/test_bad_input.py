@@ -304,7 +304,9 @@ def test_manifest_counts_must_be_those_of_the_tables(fresh_scenario: Path) -> No
 
 
 @pytest.mark.sumo
-def test_days_made_with_another_config_or_grid_are_refused(tmp_path: Path, tiny_config: ScaleConfig) -> None:
+def test_days_made_with_another_config_or_network_are_refused_and_a_copy_of_the_network_is_the_same(
+    tmp_path: Path, tiny_config: ScaleConfig
+) -> None:
     from dataclasses import replace
 
     from ueta_sumo.pipeline import make_days
@@ -316,6 +318,17 @@ def test_days_made_with_another_config_or_grid_are_refused(tmp_path: Path, tiny_
     bigger = replace(tiny_config, network=replace(tiny_config.network, grid_x=4))
     with pytest.raises(ScenarioError, match=r"expected the 4x3 grid of the scale config"):
         make_scenario(bigger, GRID3, 0, tmp_path / "other")
+    # the network is compared by content: an identical copy elsewhere (another checkout) is the same network
+    manifest = tmp_path / "days" / "day_000" / "scenario.toml"
+    made = manifest.stat().st_mtime_ns
+    copy = tmp_path / "checkout" / "grid3.net.xml"
+    copy.parent.mkdir()
+    copy.write_bytes(GRID3.read_bytes())
+    make_days(tiny_config, copy, [0], tmp_path / "days", jobs=1, show_progress=False)
+    assert manifest.stat().st_mtime_ns == made  # kept, not made again
+    copy.write_bytes(GRID3.read_bytes() + b"<!-- edited -->\n")
+    with pytest.raises(ScenarioError, match=r"day_000/scenario.toml: field 'network': the day was made on another "):
+        make_days(tiny_config, copy, [0], tmp_path / "days", jobs=1, show_progress=False)
 
 
 def test_a_mismatched_ensemble_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -27,7 +27,7 @@ from ueta_sumo.report.congestion import (
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.scenario.build import make_scenario
 from ueta_sumo.scenario.conditions import DayConditions, read_conditions
-from ueta_sumo.scenario.manifest import MANIFEST, TRACES, load_scenario
+from ueta_sumo.scenario.manifest import MANIFEST, TRACES, file_sha256, load_scenario
 from ueta_sumo.sumo.run import EDGES_FILE, DaySummary, read_summary, simulate_scenario, traces_complete
 from ueta_sumo.workers import run_parallel
 
@@ -76,10 +76,13 @@ def check_day_matches(folder: Path, config: ScaleConfig, network_path: Path, see
             f"{folder / MANIFEST}: field 'config.{field}': the day was made with {was!r}, this run's scale config "
             f"has {now!r}; use another folder of days or delete {folder}"
         )
-    if scenario.network_path != network_path.resolve():
+    # the network is compared by content, not by path: days made in one checkout serve another's
+    # identical network (a copy of the repository, a Ray worker's unpacked file)
+    if scenario.manifest.network_sha256 != file_sha256(network_path):
         raise ScenarioError(
-            f"{folder / MANIFEST}: field 'network': the day was made on {scenario.network_path}, this run uses "
-            f"{network_path.resolve()}; use another folder of days or delete {folder}"
+            f"{folder / MANIFEST}: field 'network': the day was made on another network than this run's "
+            f"{network_path.resolve()} (sha256 {scenario.manifest.network_sha256[:12]}… against "
+            f"{file_sha256(network_path)[:12]}…); use another folder of days or delete {folder}"
         )
 
 
