@@ -192,11 +192,14 @@ def test_the_tight_fleet_keeps_two_thirds_of_the_riders(tiny_world: World) -> No
     assert row["delivered"] > 0
 
 
-def test_ueta_joins_every_group_and_is_tested_against_pareto() -> None:
+def test_ueta_joins_every_group_and_is_tested_against_pareto_and_pareto_admit_where_it_runs() -> None:
     groups = with_ueta(EXPERIMENTS)
     assert all("ueta" in g.methods and ("ueta", "pareto") in g.comparisons for g in groups)
     final = next(g for g in groups if g.name == "final")
     assert ("ueta", "greedy") in final.comparisons
     random = next(g for g in groups if g.name == "random")
     assert "pareto" in random.methods  # the baseline it is tested against must run too
+    admission = next(g for g in groups if g.name == "admission")
+    assert ("ueta", "pareto-admit") in admission.comparisons
+    assert ("ueta", "pareto-admit") not in final.comparisons  # not where pareto-admit does not run
     assert with_ueta(groups) == groups  # idempotent

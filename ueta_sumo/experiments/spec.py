@@ -84,10 +84,12 @@ def with_bound(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:
 
 
 def with_ueta(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:
-    """Every group with the learned dispatcher added, tested against Pareto (and Greedy in the final group)."""
+    """Every group with the learned dispatcher added, tested against Pareto (and Greedy in the final group,
+    and pareto-admit where it runs: the heuristic that refuses as UETA learned to)."""
     out = []
     for exp in experiments:
         tests = [("ueta", "pareto")] + ([("ueta", "greedy")] if exp.name == "final" else [])
+        tests += [("ueta", "pareto-admit")] if "pareto-admit" in exp.methods else []
         methods = exp.methods if "ueta" in exp.methods else (*exp.methods, "ueta")
         if "pareto" not in methods:
             methods = (*methods, "pareto")
