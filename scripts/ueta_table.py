@@ -7,7 +7,8 @@ Each pair is an evaluation folder (``ueta evaluate --rl-model``: ``summary.csv``
 the label of its ``ueta`` row; one folder without a label gives the heuristics alone. The heuristics'
 rows come from the first folder; every folder must hold the same heuristic results (the evaluations
 shared their episodes), or the script says which differs. The p values are the evaluation's own:
-paired on the same days against Pareto, Holm-corrected over that run's comparisons, per metric.
+paired on the same days against Pareto (the final group's family) and against pareto-admit (the
+admission group's, where it ran), Holm-corrected over that group's comparisons, per metric.
 """
 
 from __future__ import annotations
@@ -18,9 +19,10 @@ from pathlib import Path
 
 import pandas as pd
 
-HEURISTICS = ("greedy", "pareto", "ablation", "reopt", "ortools", "random", "hindsight")
+HEURISTICS = ("greedy", "pareto", "ablation", "reopt", "pareto-admit", "ortools", "random", "hindsight")
 COLUMNS = ("fleet", "method", "outcome", "on-time", "click-to-door s", "rejected", "vs Pareto: outcome (Holm p W / t)",
-           "vs Pareto: on-time (Holm p W / t)", "decision ms p50 / p99")  # fmt: skip
+           "vs Pareto: on-time (Holm p W / t)", "vs pareto-admit: outcome (Holm p W / t)",
+           "vs pareto-admit: on-time (Holm p W / t)", "decision ms p50 / p99")  # fmt: skip
 
 
 def _p(value: float) -> str:
@@ -32,18 +34,23 @@ def _row(setting: str, label: str, s: pd.Series) -> list[str]:
     if s.method == "hindsight":
         decision = f"({s.decision_ms_p50_mean / 1000:.1f} s a day)"
     return [setting, label, f"{s.outcome_return_mean:.1f}", f"{s.on_time_rate_mean:.3f}",
-            f"{s.mean_click_to_door_s_mean:.0f}", f"{s.rejected_mean:.1f}", "—", "—", decision]  # fmt: skip
+            f"{s.mean_click_to_door_s_mean:.0f}", f"{s.rejected_mean:.1f}", "—", "—", "—", "—", decision]  # fmt: skip
 
 
-def _vs_pareto(stats: pd.DataFrame, setting: str, metric: str, digits: int) -> str:
-    row = stats[(stats.setting == setting) & (stats.method == "ueta") & (stats.baseline == "pareto")
-                & (stats.metric == metric)].iloc[0]  # fmt: skip
+def _vs(stats: pd.DataFrame, setting: str, baseline: str, metric: str, digits: int) -> str:
+    """UETA minus ``baseline``: the mean paired difference and its Holm p values, or n/a where not run."""
+    rows = stats[(stats.setting == setting) & (stats.method == "ueta") & (stats.baseline == baseline)
+                 & (stats.metric == metric)]  # fmt: skip
+    if not len(rows):
+        return "n/a"
+    row = rows.iloc[0]
     return f"{row.mean_diff:+.{digits}f} ({_p(row.wilcoxon_p_holm)} / {_p(row.ttest_p_holm)})"
 
 
 def _one_row_each(summary: pd.DataFrame, scale: str) -> pd.DataFrame:
-    """One row per setting and method: the final group's, else the routing group's (ortools)."""
-    rows = summary[(summary.scale == scale) & summary.experiment.isin(("final", "routing"))]
+    """One row per setting and method: the final group's, else the routing group's (ortools) or the
+    admission group's (pareto-admit)."""
+    rows = summary[(summary.scale == scale) & summary.experiment.isin(("final", "routing", "admission"))]
     rows = rows.assign(first=(rows.experiment != "final").astype(int)).sort_values("first", kind="stable")
     return rows.drop_duplicates(["setting", "method"]).drop(columns="first")
 
@@ -56,7 +63,8 @@ def table(scale: str, runs: list[tuple[Path, str]], with_ueta: bool = True) -> s
         if not other.reindex(base.index).round(6).equals(base.round(6)):
             raise SystemExit(f"{folder}/summary.csv: its heuristic results differ from {runs[0][0]}'s")
     stats = [pd.read_csv(folder / "stats.csv") for folder, _ in runs] if with_ueta else []
-    stats = [s[(s.experiment == "final") & (s.scale == scale)] for s in stats]  # the same in routing
+    # against Pareto: the final group's tests (the same in routing); against pareto-admit: the admission group's
+    stats = [s[s.experiment.isin(("final", "admission")) & (s.scale == scale)] for s in stats]
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     first = summaries[0]
     for setting in ("final", "tight"):
@@ -71,8 +79,11 @@ def table(scale: str, runs: list[tuple[Path, str]], with_ueta: bool = True) -> s
             if not len(rows):
                 raise SystemExit(f"{folder}/summary.csv: no ueta row for the {setting} setting at {scale}")
             cells = _row(label_of, f"**{label}**", rows.iloc[0])
-            cells[6] = _vs_pareto(tests, setting, "outcome_return", 1)
-            cells[7] = _vs_pareto(tests, setting, "on_time_rate", 3)
+            final, admission = tests[tests.experiment == "final"], tests[tests.experiment == "admission"]
+            cells[6] = _vs(final, setting, "pareto", "outcome_return", 1)
+            cells[7] = _vs(final, setting, "pareto", "on_time_rate", 3)
+            cells[8] = _vs(admission, setting, "pareto-admit", "outcome_return", 1)
+            cells[9] = _vs(admission, setting, "pareto-admit", "on_time_rate", 3)
             lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
