@@ -31,17 +31,26 @@ def main() -> None:
 
     fig, ax = plt.subplots(figsize=(7, 4))
     levels = set()
+    teachers: dict[str, float] = {}  # a teacher other than Pareto: its validation level, dotted
     for run in args.runs:
         curve = pd.read_csv(run / "learning_curve.csv")
         config = json.loads((run / "rl_config.json").read_text())
-        label = f"seed {config['seed']}, λ_η = {config['eta_lambda']:g}"
+        teacher = config.get("teacher", "pareto")
+        label = f"seed {config['seed']}, λ_η = {config['eta_lambda']:g}" + (
+            "" if teacher == "pareto" else f", cloned from {teacher}"
+        )
         (line,) = ax.plot(curve.timesteps, curve.outcome_return, marker="o", ms=3, label=label)
-        kept = json.loads((run / "training.json").read_text()).get("kept") if (run / "training.json").exists() else None
+        summary = json.loads((run / "training.json").read_text()) if (run / "training.json").exists() else {}
+        kept = summary.get("kept")
         if kept:  # the model kept (the best validation point), starred
             ax.plot([kept["timesteps"]], [kept["validation_outcome_return"]], marker="*", ms=12, color=line.get_color())
+        if summary.get("teacher_validation"):
+            teachers[teacher] = float(summary["teacher_validation"]["outcome_return"])
         levels.add(round(float(curve.pareto_outcome_return.iloc[0]), 6))
     for level in sorted(levels):
         ax.axhline(level, color="k", ls="--", lw=1)
+    for teacher, level in teachers.items():
+        ax.axhline(level, color="tab:gray", ls=":", lw=1.5, label=f"{teacher} (the teacher)")
     title = "Pareto: dashed" if len(levels) == 1 else "runs with different validation days (one dashed line each)"
     ax.set_title(title, fontsize=9)
     ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:.0f}k")
