@@ -7,8 +7,8 @@ Each pair is an evaluation folder (``ueta evaluate --rl-model``: ``summary.csv``
 the label of its ``ueta`` row; one folder without a label gives the heuristics alone. The heuristics'
 rows come from the first folder; every folder must hold the same heuristic results (the evaluations
 shared their episodes), or the script says which differs. The p values are the evaluation's own:
-paired on the same days against Pareto (the final group's family) and against pareto-admit (the
-admission group's, where it ran), Holm-corrected over that group's comparisons, per metric.
+paired on the same days against Pareto (the final group's test) and against pareto-admit (the
+admission group's, where it ran), Holm-corrected over the run's comparisons, per metric.
 """
 
 from __future__ import annotations
