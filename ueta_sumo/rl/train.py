@@ -118,7 +118,7 @@ class RLConfig:
 
 @dataclass
 class Demos:
-    """Pareto's play: observations, masks, actions, and discounted outcome returns."""
+    """The teacher's play: observations, masks, actions, and discounted outcome returns."""
 
     candidates: np.ndarray
     globals_: np.ndarray
@@ -138,16 +138,21 @@ def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
     return int(valid[np.argmax(obs["candidates"][valid, CANDIDATE_FEATURES.index("pareto_choice")])])
 
 
-# the heuristics UETA may be cloned from, each acting on the env's own candidates (so on the action space)
-TEACHERS: dict[str, Callable[[DispatchEnv, dict[str, np.ndarray]], int]] = {
-    "pareto": lambda env, obs: pareto_action(obs, env.action_masks()),
-    "pareto-admit": lambda env, obs: Admission().act(env.decision()),
-}
+TEACHERS: dict[str, Callable[[], Pareto | Admission]] = {"pareto": Pareto, "pareto-admit": Admission}  # to clone
+
+
+def teacher_act(teacher: str) -> Callable[[DispatchEnv, dict[str, np.ndarray]], int]:
+    """The teacher acting in the training env, on the env's own candidates (so within its action space).
+    Pareto's choice is read off the observation, which marks it."""
+    if teacher == "pareto":
+        return lambda env, obs: pareto_action(obs, env.action_masks())
+    policy = TEACHERS[teacher]()
+    return lambda env, obs: policy.act(env.decision())
 
 
 def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float, teacher: str = "pareto") -> Demos:
     """One episode of the teacher per world (its choice is always among the candidates), step by step."""
-    act = TEACHERS[teacher]
+    act = teacher_act(teacher)
     rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day", "eta")}
     for d, world in enumerate(worlds):
         env = DispatchEnv(world, config)
@@ -424,7 +429,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
 
     pareto_level = play(val_worlds, EnvConfig(), Pareto().act)  # the evaluation's Pareto, its own candidates
     # the teacher's level too, where it is not Pareto (a line on the curve: has PPO added to the clone?)
-    teacher_level = None if cfg.teacher == "pareto" else play(val_worlds, EnvConfig(), Admission().act)
+    teacher_level = None if cfg.teacher == "pareto" else play(val_worlds, EnvConfig(), TEACHERS[cfg.teacher]().act)
 
     def current_model() -> UetaModel:
         meta = describe(norm.obs_rms["global"].mean, norm.obs_rms["global"].var)
