@@ -14,7 +14,7 @@ PY=${PY:-.venv/bin/python}
 JOBS=${JOBS:-2}
 
 cat <<'PLAN'
-Expected wall time on a 2-core machine: about 7 h in all —
+Expected wall time on a 2-core machine: about 9 h in all (the live main run, 4-6 h more, is not here) —
   days (small, main, large; evaluated 0-9, planning 1000-1011)   ~75 min (main: 47 s a varied day)
   experiment groups A-E at every scale (660 episodes)             ~55 min
   group F (Pareto, reopt, OR-Tools) at small and main             ~20 min
@@ -24,6 +24,7 @@ Expected wall time on a 2-core machine: about 7 h in all —
   UETA training at main (clone Pareto, 200k PPO steps)            ~20 min
   UETA in every group at main, and the final group at large       ~45 min
   UETA: the λ_η = 0 ablation, seeds 1-2 of each, where it differs ~90 min
+  UETA cloned from pareto-admit, both λ_η arms, evaluated          ~100 min
   GNN ETA ensemble at main (train on varied days, score)          ~15 min
   dispatch on varied days: history vs GNN planner, β sweep       ~25 min
   benchmarks (kernel, paths, environment, CRN, reopt, Ray, live)  ~35 min
@@ -69,6 +70,16 @@ done
   | tail -n 1
 "$PY" scripts/learning_curves.py runs/ueta_main runs/ueta_seeds/seed_{1,2} runs/ueta_main_eta0 \
   runs/ueta_seeds_eta0/seed_{1,2} --out docs/results/ueta_learning_curves_main.png
+step "UETA cloned from pareto-admit at main (λ_η = 0.1 and 0), in the final and admission groups"
+"$UETA" train-rl --scale main --teacher pareto-admit --out runs/ueta_admit --jobs "$JOBS" | tail -n 1
+"$UETA" train-rl --scale main --teacher pareto-admit --eta-lambda 0 --out runs/ueta_admit_eta0 --jobs "$JOBS" \
+  | tail -n 1
+for arm in ueta_admit ueta_admit_eta0; do
+  "$UETA" evaluate --experiment final,admission --scales main --out "runs/eval_$arm" --rl-model "runs/$arm" \
+    --jobs "$JOBS" | tail -n 1
+done
+"$PY" scripts/learning_curves.py runs/ueta_admit runs/ueta_admit_eta0 \
+  --out docs/results/ueta_learning_curves_admit_main.png
 step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
 "$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else
