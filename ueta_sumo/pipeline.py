@@ -78,11 +78,12 @@ def check_day_matches(folder: Path, config: ScaleConfig, network_path: Path, see
         )
     # the network is compared by content, not by path: days made in one checkout serve another's
     # identical network (a copy of the repository, a Ray worker's unpacked file)
-    if scenario.manifest.network_sha256 != file_sha256(network_path):
+    ours = file_sha256(network_path)
+    if scenario.manifest.network_sha256 != ours:
         raise ScenarioError(
             f"{folder / MANIFEST}: field 'network': the day was made on another network than this run's "
             f"{network_path.resolve()} (sha256 {scenario.manifest.network_sha256[:12]}… against "
-            f"{file_sha256(network_path)[:12]}…); use another folder of days or delete {folder}"
+            f"{ours[:12]}…); use another folder of days or delete {folder}"
         )
 
 

@@ -632,8 +632,8 @@ def plot_curve(csv_path: Path, png: Path, levels: dict[str, float] | None = None
     fig, ax = plt.subplots(figsize=(6, 3.6))
     ax.plot(curve.timesteps, curve.outcome_return, marker="o", label="UETA (greedy action)")
     ax.axhline(float(curve.pareto_outcome_return.iloc[0]), color="k", ls="--", label="Pareto")
-    for (name, level), colour in zip((levels or {}).items(), ("tab:green", "tab:red"), strict=False):
-        ax.axhline(level, color=colour, ls=":", label=name)
+    for name, level in (levels or {}).items():
+        ax.axhline(level, ls=":", label=name)
     ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:.0f}k")
     ax.set_xlabel("PPO timesteps (after cloning)")
     ax.set_ylabel("outcome return, validation days")
