@@ -202,3 +202,36 @@ def test_pruning_keeps_the_nearest_riders(paths: SlotPaths) -> None:
     assert all(mask[r, o] for r, o, _, _ in pruned.rows())
     everyone = insertion_candidates(w.routes, w.orders, paths, KernelParams(top_k=0, nearest_riders=6))
     assert_same(everyone, fast_candidates(w.routes, w.orders, paths, KernelParams(top_k=0)))
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    rows=st.lists(
+        st.tuples(st.integers(0, 4), st.integers(0, 5), st.integers(1, 3), st.integers(0, 3)), min_size=1, max_size=60
+    ),
+    k=st.integers(0, 8),
+    riders_per_order=st.integers(1, 3),
+)
+def test_spread_is_each_orders_best_insertion_for_its_best_riders(
+    rows: list[tuple[int, int, int, int]], k: int, riders_per_order: int
+) -> None:
+    """Candidates.spread against its definition, written out over sorted tuples; ΔC drawn from few values
+    so that ties (within a pair, across pairs) are common and the total order must break them."""
+    cands = Candidates.from_columns({
+        "rider": [r for r, _, _, _ in rows], "order": [o for _, o, _, _ in rows],
+        "i": [i for _, _, i, _ in rows], "j": [i + 1 + d for _, _, i, d in rows],
+        **{name: [float((r * 7 + o * 3 + i + d) % 4) for r, o, i, d in rows] for name in VALUES},
+    })  # fmt: skip
+    columns = (cands.delta_cost, cands.rider, cands.order, cands.i, cands.j)
+    total = sorted(zip(*(c.tolist() for c in columns), strict=True))  # (ΔC, rider, order, i, j): the total order
+    best_of_pair: dict[tuple[int, int], tuple[float, int, int, int, int]] = {}
+    for row in total:
+        best_of_pair.setdefault((row[2], row[1]), row)  # (order, rider) -> its first row in the total order
+    riders_taken: dict[int, int] = {}
+    expected = []
+    for row in sorted(best_of_pair.values()):
+        riders_taken[row[2]] = riders_taken.get(row[2], 0) + 1
+        if riders_taken[row[2]] <= riders_per_order:
+            expected.append((row[1], row[2], row[3], row[4]))
+    got = cands.spread(k, riders_per_order)
+    assert got.rows() == (expected[:k] if k else expected)

@@ -87,10 +87,15 @@ class Candidates:
         """
         if len(self) == 0:
             return self
-        ranked = self.best(0)
-        # best insertion per (order, rider): the first row of each pair in the ΔC order
+        # best insertion per (order, rider): only rows at their pair's cheapest ΔC can be one, so the
+        # total order is sorted over those alone (a few per pair), not over every row (tens of thousands
+        # at main when many orders wait: the full sort was most of a spread decision's time)
+        pair = self.order * (int(self.rider.max()) + 1) + self.rider
+        cheapest = np.full(int(pair.max()) + 1, np.inf)
+        np.minimum.at(cheapest, pair, self.delta_cost)
+        ranked = self.take(np.flatnonzero(self.delta_cost <= cheapest[pair])).best(0)
         pair = ranked.order * (int(ranked.rider.max()) + 1) + ranked.rider
-        _, first = np.unique(pair, return_index=True)
+        _, first = np.unique(pair, return_index=True)  # each pair's first row in the total order: its best
         per_pair = ranked.take(np.sort(first))
         # rank of each rider within its order, in ΔC order
         order_sorted = np.argsort(per_pair.order, kind="stable")
