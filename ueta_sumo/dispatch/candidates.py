@@ -87,22 +87,29 @@ class Candidates:
         """
         if len(self) == 0:
             return self
-        # best insertion per (order, rider): only rows at their pair's cheapest ΔC can be one, so the
-        # total order is sorted over those alone (a few per pair), not over every row (tens of thousands
-        # at main when many orders wait: the full sort was most of a spread decision's time)
-        pair = self.order * (int(self.rider.max()) + 1) + self.rider
+        # Only a row at its (order, rider) pair's cheapest ΔC can be that pair's best insertion, and only a
+        # pair no dearer than its order's riders_per_order-th cheapest pair can be among the order's best
+        # riders: the total order is sorted over those rows alone (a few per order), not over every row
+        # (tens of thousands at main when many orders wait: the full sort was most of a decision's time).
+        n_riders = int(self.rider.max()) + 1
+        pair = self.order * n_riders + self.rider
         cheapest = np.full(int(pair.max()) + 1, np.inf)
         np.minimum.at(cheapest, pair, self.delta_cost)
-        ranked = self.take(np.flatnonzero(self.delta_cost <= cheapest[pair])).best(0)
+        pairs = np.flatnonzero(np.isfinite(cheapest))
+        pair_order, pair_cost = pairs // n_riders, cheapest[pairs]
+        by_order = np.lexsort((pair_cost, pair_order))
+        # each order's riders_per_order-th cheapest pair bounds the order's rows
+        last = by_order[_rank_in_runs(pair_order[by_order]) == riders_per_order - 1]
+        bound = np.full(int(self.order.max()) + 1, np.inf)  # orders with fewer pairs keep them all
+        bound[pair_order[last]] = pair_cost[last]
+        contenders = (self.delta_cost <= cheapest[pair]) & (self.delta_cost <= bound[self.order])
+        ranked = self.take(np.flatnonzero(contenders)).best(0)
         pair = ranked.order * (int(ranked.rider.max()) + 1) + ranked.rider
         _, first = np.unique(pair, return_index=True)  # each pair's first row in the total order: its best
         per_pair = ranked.take(np.sort(first))
         # rank of each rider within its order, in ΔC order
         order_sorted = np.argsort(per_pair.order, kind="stable")
-        orders = per_pair.order[order_sorted]
-        starts = np.flatnonzero(np.r_[True, orders[1:] != orders[:-1]])
-        rank = np.arange(len(orders)) - np.repeat(starts, np.diff(np.r_[starts, len(orders)]))
-        keep = np.sort(order_sorted[rank < riders_per_order])
+        keep = np.sort(order_sorted[_rank_in_runs(per_pair.order[order_sorted]) < riders_per_order])
         chosen = per_pair.take(keep)
         return chosen.take(np.arange(min(k, len(chosen)))) if k else chosen
 
@@ -113,3 +120,9 @@ class Candidates:
     def rows(self) -> list[tuple[int, int, int, int]]:
         """``(rider, order, i, j)`` of each candidate, in order."""
         return list(zip(self.rider.tolist(), self.order.tolist(), self.i.tolist(), self.j.tolist(), strict=True))
+
+
+def _rank_in_runs(keys: IntArray) -> IntArray:
+    """Each element's position within its run of equal ``keys`` (sorted keys: its rank within its group)."""
+    starts = np.flatnonzero(np.r_[True, keys[1:] != keys[:-1]])
+    return np.arange(len(keys)) - np.repeat(starts, np.diff(np.r_[starts, len(keys)]))

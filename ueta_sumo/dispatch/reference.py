@@ -58,3 +58,21 @@ def reference_candidates(
     if not cols["rider"]:
         return Candidates.empty()
     return Candidates.from_columns(cols).best(params.top_k)  # type: ignore[arg-type]
+
+
+def reference_spread(cands: Candidates, riders_per_order: int) -> Candidates:
+    """:meth:`Candidates.spread` (``k = 0``) the plain way: every row sorted in the total order, then each
+    (order, rider) pair's first row, then each order's first ``riders_per_order`` pairs. The yardstick of
+    ``scripts/benchmarks/spread.py``."""
+    ranked = cands.best(0)
+    best_of_pair: dict[tuple[int, int], int] = {}
+    for row, pair in enumerate(zip(ranked.order.tolist(), ranked.rider.tolist(), strict=True)):
+        best_of_pair.setdefault(pair, row)
+    taken: dict[int, int] = {}
+    keep = []
+    for row in sorted(best_of_pair.values()):
+        order = int(ranked.order[row])
+        taken[order] = taken.get(order, 0) + 1
+        if taken[order] <= riders_per_order:
+            keep.append(row)
+    return ranked.take(np.array(keep, dtype=np.int64))
