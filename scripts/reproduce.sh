@@ -41,9 +41,10 @@ step "experiment groups A-E, small, main, large (reopt included)"
   --jobs "$JOBS" | tail -n 1
 step "group F: Pareto, reopt and the OR-Tools baseline, small and main (ortools at large: ~1 h more)"
 "$UETA" evaluate --experiment routing --scales small,main --out runs/eval_routing --jobs "$JOBS" | tail -n 1
-step "group G: Pareto against pareto-admit (the yardstick's refusal rule), small and main"
+step "group G: Pareto against pareto-admit (the yardstick's refusal rule), small, main and large"
 "$UETA" evaluate --experiment admission --scales small --out runs/admission_small --jobs "$JOBS" | tail -n 1
 "$UETA" evaluate --experiment admission --scales main --out runs/admission_main --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment admission --scales large --out runs/admission_large --jobs "$JOBS" | tail -n 1
 step "issue 13: Table I at main with the hindsight reference (gap column)"
 "$UETA" evaluate --experiment final,routing --scales main --with-bound --out runs/table1_main --jobs "$JOBS" \
   | tail -n 1
