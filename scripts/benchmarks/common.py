@@ -12,6 +12,7 @@ import numpy as np
 from ueta_sumo.config import ScaleConfig, load_config
 from ueta_sumo.roadnet import RoadNetwork, load_network
 from ueta_sumo.sumo.network import build_network, default_network_path
+from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths
 from ueta_sumo.traffic.travel_times import TravelTimes, enforce_fifo
 
 
@@ -37,6 +38,12 @@ def synthetic_table(config: ScaleConfig, network: RoadNetwork, seed: int = 0) ->
     noise = rng.lognormal(0.0, 0.2, (network.n_edges, n_slots))
     mean = enforce_fifo(network.free_flow_s[:, None] * shape[None, :] * noise, slot_s)
     return TravelTimes(mean, 0.25 * mean, np.ones(mean.shape, np.int64), slot_s, network.free_flow_s)
+
+
+def synthetic_paths(scale: str, seed: int) -> tuple[RoadNetwork, SlotPaths]:
+    """The scale's network and path tables on its :func:`synthetic_table` (no SUMO run)."""
+    config, network = scale_network(scale)
+    return network, SlotPaths.build(EdgeGraph.from_network(network), synthetic_table(config, network, seed))
 
 
 def timed(fn: Callable[[], object]) -> float:

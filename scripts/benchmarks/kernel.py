@@ -17,13 +17,13 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import emit, scale_network, synthetic_table, timed
+from common import emit, synthetic_paths, timed
 
 from ueta_sumo.dispatch.kernel import fast_candidates, insertion_candidates
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.reference import reference_candidates
 from ueta_sumo.dispatch.workload import Workload, random_workload
-from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths
+from ueta_sumo.traffic.paths import SlotPaths
 
 WORKLOADS = {"small": (5, 5, 4), "main": (20, 10, 6), "large": (80, 30, 6)}  # riders, pending orders, max stops
 
@@ -70,8 +70,7 @@ def main() -> None:
     parser.add_argument("--out", type=Path, help="also write the JSON line to this file")
     args = parser.parse_args()
 
-    config, network = scale_network(args.scale)
-    paths = SlotPaths.build(EdgeGraph.from_network(network), synthetic_table(config, network, args.seed))
+    network, paths = synthetic_paths(args.scale, args.seed)
     riders, orders, stops = WORKLOADS[args.scale]
     rng = np.random.default_rng(args.seed)
     loads = [

@@ -19,13 +19,12 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import emit, scale_network, synthetic_table, timed
+from common import emit, synthetic_paths, timed
 
 from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.reference import reference_spread
 from ueta_sumo.dispatch.workload import random_workload
-from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths
 
 WORKLOADS = {"small": (8, 20, 4), "main": (30, 80, 6), "large": (160, 150, 6)}  # riders, pending orders, max stops
 RIDERS_PER_ORDER = 3  # the training default (RLConfig.riders_per_order)
@@ -39,8 +38,7 @@ def main() -> None:
     parser.add_argument("--out", type=Path, help="also write the JSON line to this file")
     args = parser.parse_args()
 
-    config, network = scale_network(args.scale)
-    paths = SlotPaths.build(EdgeGraph.from_network(network), synthetic_table(config, network, args.seed))
+    network, paths = synthetic_paths(args.scale, args.seed)
     riders, orders, stops = WORKLOADS[args.scale]
     rng = np.random.default_rng(args.seed)
     everything = KernelParams(top_k=0)
