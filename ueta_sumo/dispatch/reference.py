@@ -1,8 +1,9 @@
-"""The reference insertion kernel: plain loops over riders, orders and positions.
+"""The reference insertion kernel: plain loops over riders, orders and positions; and the spread set, plainly.
 
 Slow and obviously right — every insertion is built with :meth:`Route.insert`,
 re-simulated from scratch and checked by :func:`insertion_feasible`. Kept for
-tests and as the yardstick of ``scripts/benchmarks/kernel.py``.
+tests and as the yardstick of ``scripts/benchmarks/kernel.py`` (and of ``spread.py``
+for :func:`reference_spread`).
 """
 
 from __future__ import annotations
