@@ -15,7 +15,7 @@ from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.domain import Order, Route
 from ueta_sumo.dispatch.kernel import fast_candidates, insertion_candidates, nearest_rider_mask
 from ueta_sumo.dispatch.params import KernelParams
-from ueta_sumo.dispatch.reference import reference_candidates
+from ueta_sumo.dispatch.reference import reference_candidates, reference_spread
 from ueta_sumo.dispatch.route_sim import insertion_feasible, route_cost, route_utility, simulate_route
 from ueta_sumo.dispatch.workload import Workload, random_workload
 from ueta_sumo.errors import ConfigError, ScenarioError
@@ -215,23 +215,12 @@ def test_pruning_keeps_the_nearest_riders(paths: SlotPaths) -> None:
 def test_spread_is_each_orders_best_insertion_for_its_best_riders(
     rows: list[tuple[int, int, int, int]], k: int, riders_per_order: int
 ) -> None:
-    """Candidates.spread against its definition, written out over sorted tuples; ΔC drawn from few values
+    """Candidates.spread against its definition (reference_spread, over sorted tuples); ΔC drawn from few values
     so that ties (within a pair, across pairs) are common and the total order must break them."""
     cands = Candidates.from_columns({
         "rider": [r for r, _, _, _ in rows], "order": [o for _, o, _, _ in rows],
         "i": [i for _, _, i, _ in rows], "j": [i + 1 + d for _, _, i, d in rows],
         **{name: [float((r * 7 + o * 3 + i + d) % 4) for r, o, i, d in rows] for name in VALUES},
     })  # fmt: skip
-    columns = (cands.delta_cost, cands.rider, cands.order, cands.i, cands.j)
-    total = sorted(zip(*(c.tolist() for c in columns), strict=True))  # (ΔC, rider, order, i, j): the total order
-    best_of_pair: dict[tuple[int, int], tuple[float, int, int, int, int]] = {}
-    for row in total:
-        best_of_pair.setdefault((row[2], row[1]), row)  # (order, rider) -> its first row in the total order
-    riders_taken: dict[int, int] = {}
-    expected = []
-    for row in sorted(best_of_pair.values()):
-        riders_taken[row[2]] = riders_taken.get(row[2], 0) + 1
-        if riders_taken[row[2]] <= riders_per_order:
-            expected.append((row[1], row[2], row[3], row[4]))
-    got = cands.spread(k, riders_per_order)
-    assert got.rows() == (expected[:k] if k else expected)
+    expected = reference_spread(cands, riders_per_order).rows()
+    assert cands.spread(k, riders_per_order).rows() == (expected[:k] if k else expected)

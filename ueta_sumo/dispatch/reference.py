@@ -62,18 +62,21 @@ def reference_candidates(
 
 
 def reference_spread(cands: Candidates, riders_per_order: int) -> Candidates:
-    """:meth:`Candidates.spread` (``k = 0``) the plain way: every row sorted in the total order, then each
-    (order, rider) pair's first row, then each order's first ``riders_per_order`` pairs. The yardstick of
-    ``scripts/benchmarks/spread.py``."""
-    ranked = cands.best(0)
-    best_of_pair: dict[tuple[int, int], int] = {}
-    for row, pair in enumerate(zip(ranked.order.tolist(), ranked.rider.tolist(), strict=True)):
-        best_of_pair.setdefault(pair, row)
+    """:meth:`Candidates.spread` (``k = 0``) by its definition: the rows in the total order (ΔC, rider,
+    order, i, j) as plain tuples; each (order, rider) pair's first row is its best, and an order keeps the
+    first ``riders_per_order`` of its pairs. The yardstick of ``scripts/benchmarks/spread.py`` and of the
+    property test."""
+    columns = [c.tolist() for c in (cands.delta_cost, cands.rider, cands.order, cands.i, cands.j)]
+    total = sorted(range(len(cands)), key=lambda n: tuple(c[n] for c in columns))
+    seen: set[tuple[int, int]] = set()
     taken: dict[int, int] = {}
     keep = []
-    for row in sorted(best_of_pair.values()):
-        order = int(ranked.order[row])
+    for n in total:
+        order, rider = columns[2][n], columns[1][n]
+        if (order, rider) in seen:
+            continue  # not the pair's first row
+        seen.add((order, rider))
         taken[order] = taken.get(order, 0) + 1
         if taken[order] <= riders_per_order:
-            keep.append(row)
-    return ranked.take(np.array(keep, dtype=np.int64))
+            keep.append(n)
+    return cands.take(np.array(keep, dtype=np.int64))
