@@ -248,6 +248,8 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
         overrides["eta_lambda"] = args.eta_lambda
     if args.teacher is not None:
         overrides["teacher"] = args.teacher
+    if args.train_days is not None:
+        overrides["train_days"] = args.train_days
     backend = _backend(args)
     if args.seeds is None:
         if backend.is_ray:
@@ -436,6 +438,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--timesteps", type=int, help="PPO steps after cloning (default 200000)")
     p.add_argument("--eta-lambda", type=float, help="weight of the joint ETA head's loss (default 0.1; 0: ablation)")
     p.add_argument("--teacher", help="the heuristic cloned before PPO: pareto (default) or pareto-admit")
+    p.add_argument("--train-days", type=int, help="training days an episode draws from, seeds 2000… (default 12; "
+                   "the validation days stay 2100-2101)")  # fmt: skip
     p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel when days are made (default 2)")
     p.add_argument("--seeds", help="train one model per seed into OUT/seed_<k>/ (e.g. 0-2; with --backend ray "
                    "side by side)")  # fmt: skip
