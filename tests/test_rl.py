@@ -65,6 +65,32 @@ def test_scores_are_permutation_equivariant_in_the_candidates() -> None:
     assert b[K] == pytest.approx(a[K], abs=1e-6)  # wait reads the pooled context only
 
 
+def test_the_numpy_forward_pass_is_the_torch_networks() -> None:
+    """UetaModel acts with FrozenPolicy (numpy); its logits and ETA head equal the torch network's, for any
+    number of valid candidates, with weights far from their small initial values."""
+    from ueta_sumo.rl.network import FrozenPolicy
+
+    rng = np.random.default_rng(4)
+    policy = make_policy_net(K, 32).eval()
+    with torch.no_grad():
+        for p in policy.parameters():
+            p.copy_(torch.as_tensor(rng.normal(scale=0.5, size=tuple(p.shape)), dtype=torch.float32))
+    frozen = FrozenPolicy(policy)
+    for n in (0, 1, 7, K):
+        obs = random_obs(rng, n)
+        batch = {key: torch.as_tensor(value[None]) for key, value in obs.items()}
+        with torch.no_grad():
+            features = policy.features_extractor(batch)
+            logits = policy.mlp_extractor.forward_actor(features)[0].numpy()
+            mu, log_sigma = (x[0].numpy() for x in policy.eta_from(batch, features))
+        got, eta = frozen(obs["candidates"], obs["global"], with_eta=True)
+        assert eta is not None and np.ptp(logits) > 0.1  # the weights make the scores differ
+        np.testing.assert_allclose(got, logits, rtol=1e-4, atol=1e-5)
+        np.testing.assert_allclose(eta[0], mu, rtol=1e-4, atol=1e-5)
+        np.testing.assert_allclose(eta[1], log_sigma, rtol=1e-4, atol=1e-5)
+        assert frozen(obs["candidates"], obs["global"], with_eta=False)[1] is None
+
+
 def test_a_saved_model_loads_with_weights_only_and_a_corrupt_one_is_a_clear_error(tmp_path: Path) -> None:
     rng = np.random.default_rng(2)
     model = UetaModel(make_policy_net(K, 32), meta())

@@ -92,8 +92,45 @@ def main() -> None:
         print(f"{args.scale} {name}: {steps / wall:.0f} steps/s, decision (candidates + choice) p50 "
               f"{np.percentile(decision, 50):.2f} ms, p99 {np.percentile(decision, 99):.2f} ms; the choice alone "
               f"p50 {np.percentile(choice, 50):.2f} ms, p99 {np.percentile(choice, 99):.2f} ms")  # fmt: skip
+    if args.rl_model:
+        result["ueta_forward"] = forward_ratio(DispatchEnv(world, env_config_for(policies[-1][1], EnvConfig())),
+                                               policies[-1][1], args.scale)  # fmt: skip
     result["steps_per_s"] = result["random"]["steps_per_s"]  # type: ignore[index]
     emit(result, args.out)
+
+
+def forward_ratio(env: DispatchEnv, policy: Policy, scale: str) -> dict[str, float]:
+    """UETA's forward pass in numpy (what it acts with) against the torch network's (the reference), on the
+    observations of one episode, timed alternately in this process."""
+    import torch
+
+    from ueta_sumo.rl.model import normalise_global
+
+    model = policy.model  # type: ignore[attr-defined]
+    env.reset(seed=0)
+    observations, done = [], False
+    while not done:
+        decision = env.decision()
+        if decision.observation is not None:
+            observations.append(decision.observation)
+        _, _, done, _, _ = env.step(policy.act(decision))
+    times: dict[str, list[float]] = {"numpy": [], "torch": []}
+    for obs in observations:
+        t = time.perf_counter()
+        model.evaluate(obs, with_eta=False)
+        times["numpy"].append(1e3 * (time.perf_counter() - t))
+        t = time.perf_counter()
+        batch = {"candidates": torch.as_tensor(obs["candidates"][None]),
+                 "global": torch.as_tensor(normalise_global(obs["global"], model.meta)[None])}  # fmt: skip
+        with torch.inference_mode():
+            model.policy.mlp_extractor.forward_actor(model.policy.features_extractor(batch))[0].double().numpy()
+        times["torch"].append(1e3 * (time.perf_counter() - t))
+    out = {f"{k}_ms_{q}": float(np.percentile(v, q)) for k, v in times.items() for q in (50, 99)}
+    out["ratio_p50"] = out["torch_ms_50"] / out["numpy_ms_50"]
+    print(f"{scale} ueta forward pass on {len(observations)} observations: numpy p50 {out['numpy_ms_50']:.3f} / "
+          f"p99 {out['numpy_ms_99']:.3f} ms, torch p50 {out['torch_ms_50']:.3f} / p99 {out['torch_ms_99']:.3f} ms "
+          f"({out['ratio_p50']:.1f}x at p50)")  # fmt: skip
+    return out
 
 
 if __name__ == "__main__":

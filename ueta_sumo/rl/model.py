@@ -20,7 +20,7 @@ import torch
 
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, FEATURE_BOUND, GLOBAL_FEATURES, TIME_SCALE_S
 from ueta_sumo.errors import UetaError
-from ueta_sumo.rl.network import CandidatePolicy
+from ueta_sumo.rl.network import CandidatePolicy, FrozenPolicy
 
 WEIGHTS, META = "policy.pt", "policy.json"
 CLIP_OBS = 10.0
@@ -71,11 +71,16 @@ def save_model(folder: Path, policy: CandidatePolicy, meta: ModelMeta) -> None:
 
 
 class UetaModel:
-    """A loaded model: ``act(observation, mask)`` is the masked argmax of its logits."""
+    """A loaded model: ``act(observation, mask)`` is the masked argmax of its logits.
+
+    It acts with a numpy snapshot of the policy's weights taken here (:class:`FrozenPolicy`);
+    ``policy`` stays the torch network, for training and for its distribution.
+    """
 
     def __init__(self, policy: CandidatePolicy, meta: ModelMeta) -> None:
         self.policy = policy.eval()
         self.meta = meta
+        self._frozen = FrozenPolicy(self.policy)
 
     @classmethod
     def load(cls, folder: Path) -> UetaModel:
@@ -109,19 +114,11 @@ class UetaModel:
                 f"UETA model: field 'observation': expected {self.meta.top_k} candidates of "
                 f"{len(CANDIDATE_FEATURES)} features, got {obs['candidates'].shape}"
             )
-        batch = {
-            "candidates": torch.as_tensor(obs["candidates"][None]),
-            "global": torch.as_tensor(normalise_global(obs["global"], self.meta)[None]),
-        }
-        with torch.inference_mode():
-            # the encoder directly: sb3's preprocessing of a Box observation is the identity
-            features = self.policy.features_extractor(batch)
-            logits = self.policy.mlp_extractor.forward_actor(features)  # type: ignore[arg-type]
-            eta = self.policy.eta_from(batch, features) if with_eta else None
-        out: npt.NDArray[np.float64] = logits[0].double().numpy()
+        logits, eta = self._frozen(obs["candidates"], normalise_global(obs["global"], self.meta), with_eta)
+        out: npt.NDArray[np.float64] = logits.astype(np.float64)
         if eta is None:
             return out, None, None
-        mu, log_sigma = (x[0].double().numpy() for x in eta)
+        mu, log_sigma = (x.astype(np.float64) for x in eta)
         return out, mu * TIME_SCALE_S, np.exp(log_sigma) * TIME_SCALE_S
 
     def act(self, obs: dict[str, npt.NDArray[np.float32]], mask: npt.NDArray[np.bool_]) -> int | None:

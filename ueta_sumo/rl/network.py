@@ -20,6 +20,7 @@ from __future__ import annotations
 from typing import Any
 
 import gymnasium as gym
+import numpy as np
 import torch
 from sb3_contrib.common.maskable.policies import MaskableActorCriticPolicy
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
@@ -128,3 +129,54 @@ class CandidatePolicy(MaskableActorCriticPolicy):
         """:meth:`eta` from the encoder's output already computed (one forward pass for acting and forecasting)."""
         correction, log_sigma = self.mlp_extractor.forward_eta(features)  # type: ignore[operator]
         return obs["candidates"][..., PLANNER_ETA] + correction, log_sigma
+
+
+class FrozenPolicy:
+    """The trained network's inference in numpy, for acting one decision at a time.
+
+    A forward pass of :class:`CandidatePolicy` for one observation is ~15 small matrix
+    products; torch spends most of its time there in per-call overhead, numpy a fraction of it
+    (``scripts/benchmarks/env.py`` measures both). The weights are a snapshot taken at
+    construction: build a new one after training further. ``tests/test_rl.py`` checks it
+    against the torch forward pass, so a change to the network above must be made here too.
+    """
+
+    def __init__(self, policy: CandidatePolicy) -> None:
+        encoder, heads = policy.features_extractor, policy.mlp_extractor
+        self._embed, self._context = _frozen(encoder.embed), _frozen(encoder.context)  # type: ignore[arg-type]
+        self._score, self._wait, self._eta = (_frozen(m) for m in (heads.score, heads.wait, heads.eta))  # type: ignore[union-attr,arg-type]
+
+    def __call__(self, cands: np.ndarray, glob: np.ndarray, with_eta: bool) -> tuple[
+            np.ndarray, tuple[np.ndarray, np.ndarray] | None]:  # fmt: skip
+        """(K, F) candidates and (G,) normalised globals → K + 1 logits, and the ETA head's (μ, log σ)."""
+        valid = cands[:, :1]
+        h = _run(self._embed, cands) * valid
+        pooled = h.sum(axis=0) / max(float(valid.sum()), 1.0)
+        c = _run(self._context, np.concatenate([pooled, glob]))
+        pairs = np.concatenate([h, np.broadcast_to(c, h.shape)], axis=1)
+        logits = np.concatenate([_run(self._score, pairs)[:, 0], _run(self._wait, c)])
+        if not with_eta:
+            return logits, None
+        eta = _run(self._eta, pairs)
+        return logits, (cands[:, PLANNER_ETA] + eta[:, 0], np.clip(eta[:, 1], -5.0, 3.0))
+
+
+Layers = list[tuple[np.ndarray, np.ndarray] | None]  # (Wᵀ, b) of a Linear, None for a Tanh
+
+
+def _frozen(mlp: nn.Sequential) -> Layers:
+    layers: Layers = []
+    for module in mlp:
+        if isinstance(module, nn.Linear):
+            layers.append((module.weight.detach().numpy().T.copy(), module.bias.detach().numpy().copy()))
+        elif isinstance(module, nn.Tanh):
+            layers.append(None)
+        else:
+            raise TypeError(f"FrozenPolicy: no numpy version of {type(module).__name__}")
+    return layers
+
+
+def _run(layers: Layers, x: np.ndarray) -> np.ndarray:
+    for layer in layers:
+        x = np.tanh(x) if layer is None else x @ layer[0] + layer[1]
+    return x
