@@ -93,7 +93,7 @@ class UetaModel:
             meta = ModelMeta(**json.loads(meta_path.read_text()))
         except (json.JSONDecodeError, TypeError) as exc:
             raise UetaError(f"{meta_path}: not a UETA model description ({exc})") from None
-        torch.set_num_threads(1)  # one decision at a time: threads only add overhead
+        torch.set_num_threads(1)  # it acts in numpy (FrozenPolicy); torch threads would only crowd the workers
         try:
             state = torch.load(weights_path, map_location="cpu", weights_only=True)
             policy = make_policy_net(meta.top_k, meta.hidden)

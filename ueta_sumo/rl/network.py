@@ -29,6 +29,7 @@ from torch import nn
 from ueta_sumo.env.observation import CANDIDATE_FEATURES
 
 PLANNER_ETA = CANDIDATE_FEATURES.index("eta_to_delivery")  # the planner's delivery forecast, 10-min units
+LOG_SIGMA_RANGE = (-5.0, 3.0)  # the ETA head's log σ is clamped to this (σ from 4 s to 3.3 h)
 
 
 def _mlp(n_in: int, hidden: int, n_out: int) -> nn.Sequential:
@@ -94,7 +95,7 @@ class CandidateHeads(nn.Module):
     def forward_eta(self, features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """(B, K) correction to the planner's mean, and log-std, of each candidate's delivery time (10-min units)."""
         out = self.eta(self._pairs(features)[0])
-        return out[..., 0], out[..., 1].clamp(-5.0, 3.0)
+        return out[..., 0], out[..., 1].clamp(*LOG_SIGMA_RANGE)
 
 
 class CandidatePolicy(MaskableActorCriticPolicy):
@@ -158,7 +159,7 @@ class FrozenPolicy:
         if not with_eta:
             return logits, None
         eta = _run(self._eta, pairs)
-        return logits, (cands[:, PLANNER_ETA] + eta[:, 0], np.clip(eta[:, 1], -5.0, 3.0))
+        return logits, (cands[:, PLANNER_ETA] + eta[:, 0], np.clip(eta[:, 1], *LOG_SIGMA_RANGE))
 
 
 Layers = list[tuple[np.ndarray, np.ndarray] | None]  # (Wᵀ, b) of a Linear, None for a Tanh
