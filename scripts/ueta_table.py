@@ -63,7 +63,8 @@ def table(scale: str, runs: list[tuple[Path, str]], with_ueta: bool = True) -> s
         if not other.reindex(base.index).round(6).equals(base.round(6)):
             raise SystemExit(f"{folder}/summary.csv: its heuristic results differ from {runs[0][0]}'s")
     stats = [pd.read_csv(folder / "stats.csv") for folder, _ in runs] if with_ueta else []
-    # against Pareto: the final group's tests (the same in routing); against pareto-admit: the admission group's
+    # against Pareto: the final group's tests (the same in routing; the admission group's where only it ran);
+    # against pareto-admit: the admission group's
     stats = [s[s.experiment.isin(("final", "admission")) & (s.scale == scale)] for s in stats]
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     first = summaries[0]
@@ -80,8 +81,9 @@ def table(scale: str, runs: list[tuple[Path, str]], with_ueta: bool = True) -> s
                 raise SystemExit(f"{folder}/summary.csv: no ueta row for the {setting} setting at {scale}")
             cells = _row(label_of, f"**{label}**", rows.iloc[0])
             final, admission = tests[tests.experiment == "final"], tests[tests.experiment == "admission"]
-            cells[6] = _vs(final, setting, "pareto", "outcome_return", 1)
-            cells[7] = _vs(final, setting, "pareto", "on_time_rate", 3)
+            against_pareto = final if (final.method == "ueta").any() else admission  # admission alone: its test
+            cells[6] = _vs(against_pareto, setting, "pareto", "outcome_return", 1)
+            cells[7] = _vs(against_pareto, setting, "pareto", "on_time_rate", 3)
             cells[8] = _vs(admission, setting, "pareto-admit", "outcome_return", 1)
             cells[9] = _vs(admission, setting, "pareto-admit", "on_time_rate", 3)
             lines.append("| " + " | ".join(cells) + " |")
