@@ -91,6 +91,24 @@ def test_the_numpy_forward_pass_is_the_torch_networks() -> None:
         assert frozen(obs["candidates"], obs["global"], with_eta=False)[1] is None
 
 
+def test_demonstrations_survive_a_round_trip_and_hold_out_the_last_day_in_every_fleet(tmp_path: Path) -> None:
+    from ueta_sumo.rl.train import Demos
+
+    rng = np.random.default_rng(5)
+    n = 12  # 3 days × 2 fleets, 2 decisions each: world index = fleet × 3 + day
+    demos = Demos(rng.normal(size=(n, K, F)).astype(np.float32), rng.normal(size=(n, G)).astype(np.float32),
+                  rng.random((n, K + 1)) < 0.5, rng.integers(0, K + 1, n), rng.normal(size=n), rng.normal(size=n),
+                  np.repeat(np.arange(6), 2), np.where(rng.random(n) < 0.5, np.nan, rng.normal(size=n)))  # fmt: skip
+    demos.save(tmp_path / "demos.npz")
+    again = Demos.load(tmp_path / "demos.npz")
+    for name in ("candidates", "globals_", "masks", "actions", "returns", "running_returns", "day", "eta_targets"):
+        np.testing.assert_array_equal(getattr(again, name), getattr(demos, name))
+    assert np.flatnonzero(demos.held_out(3)).tolist() == [4, 5, 10, 11]  # day 2 of each fleet
+    assert not demos.held_out(1).any()
+    with pytest.raises(UetaError, match=r"missing\.npz: the teacher's demonstrations are missing"):
+        Demos.load(tmp_path / "missing.npz")
+
+
 def test_a_saved_model_loads_with_weights_only_and_a_corrupt_one_is_a_clear_error(tmp_path: Path) -> None:
     rng = np.random.default_rng(2)
     model = UetaModel(make_policy_net(K, 32), meta())
@@ -383,10 +401,13 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
 
     from .conftest import TINY_TOML
 
+    # the teacher anchor on: its demonstrations must survive the resume
     small = {"planning_days": 1, "train_days": 1, "val_days": 1, "timesteps": 1024, "n_steps": 128,
-             "batch_size": 64, "bc_epochs": 2, "eval_every": 256, "n_envs": 1, "learning_rate": 3e-3}  # fmt: skip
+             "batch_size": 64, "bc_epochs": 2, "eval_every": 256, "n_envs": 1, "learning_rate": 3e-3,
+             "anchor": 1.0}  # fmt: skip
     out, days = tmp_path / "ueta", tmp_path / "days"
     summary = train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
+    assert (out / "demos.npz").is_file()
     curve = pd.read_csv(out / "learning_curve.csv")
     kept = summary["kept"]
     assert kept["validation_outcome_return"] == pytest.approx(curve.outcome_return.max())

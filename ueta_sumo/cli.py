@@ -250,6 +250,8 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
         overrides["teacher"] = args.teacher
     if args.train_days is not None:
         overrides["train_days"] = args.train_days
+    if args.anchor is not None:
+        overrides["anchor"] = args.anchor
     backend = _backend(args)
     if args.seeds is None:
         if backend.is_ray:
@@ -440,6 +442,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--teacher", help="the heuristic cloned before PPO: pareto (default) or pareto-admit")
     p.add_argument("--train-days", type=int, help="training days an episode draws from, seeds 2000… (default 12; "
                    "the validation days stay 2100-2101)")  # fmt: skip
+    p.add_argument("--anchor", type=float, help="weight of the teacher anchor during PPO: steps of the cloning "
+                   "loss on the teacher's play after each rollout (default 0: off)")  # fmt: skip
     p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel when days are made (default 2)")
     p.add_argument("--seeds", help="train one model per seed into OUT/seed_<k>/ (e.g. 0-2; with --backend ray "
                    "side by side)")  # fmt: skip
@@ -470,7 +474,7 @@ def check_common(args: argparse.Namespace) -> None:
         value = getattr(args, name, None)
         if value is not None and value < 1:
             raise ConfigError(f"--{name.replace('_', '-')}", name, "an integer >= 1", value)
-    for name in ("eta_lambda", "beta"):
+    for name in ("eta_lambda", "beta", "anchor"):
         value = getattr(args, name, None)
         if value is not None and not (math.isfinite(value) and value >= 0):
             raise ConfigError(f"--{name.replace('_', '-')}", name, "a finite number >= 0", value)

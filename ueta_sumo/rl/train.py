@@ -69,6 +69,7 @@ from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, load_world, with_fleet
 
 RL_TRAIN_SEED_BASE = 2000
+DEMOS = "demos.npz"  # the teacher's play, kept for the anchor
 RL_VAL_SEED_BASE = 2100
 
 
@@ -98,6 +99,10 @@ class RLConfig:
     ent_coef: float = 0.005
     eta_lambda: float = 0.1
     eta_steps: int = 20
+    # the teacher anchor (kickstarting): after each rollout, anchor_steps steps of anchor × the cloning
+    # cross-entropy on the teacher's demonstrations, so that PPO moves from the clone without forgetting it
+    anchor: float = 0.0
+    anchor_steps: int = 20
     eval_every: int = 20_000
     seed: int = 0
     # a global feature that never varied in the demonstrations (rejections, at a normal fleet) must not jump
@@ -128,6 +133,24 @@ class Demos:
     running_returns: np.ndarray  # VecNormalize's running discounted return, to seed its scale
     day: np.ndarray
     eta_targets: np.ndarray  # the chosen order's delivery after the decision [10 min]; NaN: none (wait, undelivered)
+
+    def save(self, path: Path) -> None:
+        from ueta_sumo.fileio import atomic_path
+
+        with atomic_path(path) as tmp, tmp.open("wb") as f:
+            np.savez(f, **asdict(self))
+
+    @classmethod
+    def load(cls, path: Path) -> Demos:
+        if not path.is_file():
+            raise UetaError(f"{path}: the teacher's demonstrations are missing (a run with --anchor resumes from them)")
+        with np.load(path) as data:
+            return cls(**{name: data[name] for name in data.files})
+
+    def held_out(self, n_days: int) -> np.ndarray:
+        """The last of ``n_days`` training days, in every fleet (row ``day`` is a world index: fleet by fleet,
+        day by day): the rows that measure the clone's agreement, never cloned."""
+        return self.day % n_days == n_days - 1 if n_days > 1 else np.zeros(len(self.day), bool)
 
 
 def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
@@ -206,6 +229,17 @@ def chosen_eta(policy: CandidatePolicy, obs: dict[str, torch.Tensor], action: to
     return mu.gather(1, action[:, None]).squeeze(1), log_sigma.gather(1, action[:, None]).squeeze(1)
 
 
+def teacher_cross_entropy(policy: CandidatePolicy, features: torch.Tensor, mask: torch.Tensor, action: torch.Tensor,
+                          smoothing: float) -> torch.Tensor:  # fmt: skip
+    """The actor's mean cross-entropy to the teacher's action, smoothed: the target is 1 − ε on it and ε
+    spread over the valid actions (masked actions get none)."""
+    logits = policy.mlp_extractor.forward_actor(features)  # type: ignore[operator]
+    log_p = torch.log_softmax(logits.masked_fill(~mask, -1e8), dim=1).masked_fill(~mask, 0.0)
+    target = smoothing * mask / mask.sum(dim=1, keepdim=True)
+    target = target + (1.0 - smoothing) * torch.nn.functional.one_hot(action, mask.shape[1])
+    return -(target * log_p).sum(dim=1).mean()
+
+
 def clone(policy: CandidatePolicy, demos: Demos, train: np.ndarray, meta: ModelMeta, return_scale: float,
           epochs: int, lr: float, seed: int, smoothing: float = 0.0, eta_weight: float = 0.0) -> None:  # fmt: skip
     """Behaviour cloning of the actor (cross-entropy to Pareto's action, smoothed over the valid actions so that
@@ -224,14 +258,10 @@ def clone(policy: CandidatePolicy, demos: Demos, train: np.ndarray, meta: ModelM
     for _ in range(epochs):
         for batch in torch.randperm(len(idx), generator=gen).split(256):  # type: ignore[no-untyped-call]
             obs = {"candidates": cands[batch], "global": globs[batch]}
-            features = policy.extract_features(obs, policy.features_extractor)
-            logits = policy.mlp_extractor.forward_actor(features)  # type: ignore[arg-type]
-            mask = masks[batch]
-            log_p = torch.log_softmax(logits.masked_fill(~mask, -1e8), dim=1).masked_fill(~mask, 0.0)
-            target = smoothing * mask / mask.sum(dim=1, keepdim=True)
-            target = target + (1.0 - smoothing) * torch.nn.functional.one_hot(actions[batch], mask.shape[1])
+            features = cast(torch.Tensor, policy.extract_features(obs, policy.features_extractor))
+            imitation = teacher_cross_entropy(policy, features, masks[batch], actions[batch], smoothing)
             values = policy.value_net(policy.mlp_extractor.forward_critic(features)).squeeze(-1)  # type: ignore[arg-type]
-            loss = -(target * log_p).sum(dim=1).mean() + torch.nn.functional.mse_loss(values, targets[batch])
+            loss = imitation + torch.nn.functional.mse_loss(values, targets[batch])
             labelled = batch[torch.isfinite(eta_targets[batch])]
             if eta_weight > 0 and labelled.numel():
                 mu, log_sigma = chosen_eta(policy, {"candidates": cands[labelled], "global": globs[labelled]},
@@ -385,13 +415,16 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         venv = InjectVecEnv(norm)
         model = MaskablePPO.load(str(checkpoints[-1]), env=venv, tensorboard_log=str(out / "tb"))
         bc_agreement = json.loads((out / "bc.json").read_text())["agreement"]
+        anchor_demos = Demos.load(out / DEMOS) if cfg.anchor > 0 else None
     else:
         # --- warm start: clone the teacher ----------------------------------------------------
         print(f"behaviour cloning: {cfg.teacher} on {len(day_worlds)} training day(s) × {len(cfg.fleets)} fleet(s)")
         resumed_at = 0
         demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher)
-        n_days = len(day_worlds)  # the last day, in every fleet, is held out to measure the clone's agreement
-        held_out = demos.day % n_days == n_days - 1 if n_days > 1 else np.zeros(len(demos.day), bool)
+        held_out = demos.held_out(len(day_worlds))
+        anchor_demos = demos if cfg.anchor > 0 else None
+        if anchor_demos is not None:
+            anchor_demos.save(out / DEMOS)  # what the anchor reads, again when the run resumes
         glob_mean, glob_var = demos.globals_.mean(axis=0), demos.globals_.var(axis=0)
         return_scale = float(np.sqrt(demos.running_returns.var() + 1e-8))
         cloned_meta = describe(glob_mean, glob_var)
@@ -498,9 +531,39 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 losses.append(float(nll.detach()))
             self.logger.record("eta/nll", float(np.mean(losses)))
 
+    class TeacherAnchor(BaseCallback):  # type: ignore[misc]
+        """After each rollout, ``anchor_steps`` steps of ``anchor`` × the cloning cross-entropy on the teacher's
+        demonstrations (kickstarting): PPO's steps move the policy, these pull it back towards the teacher."""
+
+        def __init__(self, demos: Demos) -> None:
+            super().__init__()
+            rows = np.flatnonzero(~demos.held_out(len(day_worlds)))
+            self.cands = torch.as_tensor(demos.candidates[rows])
+            self.globs = demos.globals_[rows]
+            self.masks, self.actions = torch.as_tensor(demos.masks[rows]), torch.as_tensor(demos.actions[rows])
+            self.rng = np.random.default_rng(cfg.seed + 1)
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:
+            policy = cast(CandidatePolicy, model.policy)
+            losses = []
+            for _ in range(cfg.anchor_steps):
+                pick = self.rng.choice(len(self.actions), min(cfg.batch_size, len(self.actions)), replace=False)
+                glob = norm.normalize_obs({"global": self.globs[pick]})["global"]  # as the policy sees them now
+                obs = {"candidates": self.cands[pick], "global": torch.as_tensor(glob, dtype=torch.float32)}
+                features = policy.features_extractor(obs)  # sb3's preprocessing of a Box is the identity
+                loss = teacher_cross_entropy(policy, features, self.masks[pick], self.actions[pick], cfg.bc_smoothing)
+                policy.optimizer.zero_grad()
+                (cfg.anchor * loss).backward()  # type: ignore[no-untyped-call]
+                policy.optimizer.step()
+                losses.append(float(loss.detach()))
+            self.logger.record("anchor/cross_entropy", float(np.mean(losses)))
+
     if cfg.eta_lambda > 0:
         venv.policy = cast(CandidatePolicy, model.policy)  # Algorithm 2, line 12, during the rollouts
-    callbacks = CallbackList([Curve(), EtaHead()])
+    callbacks = CallbackList([Curve(), EtaHead(), *([TeacherAnchor(anchor_demos)] if anchor_demos is not None else [])])
     remaining = max(0, cfg.timesteps - model.num_timesteps)
     print(f"PPO: {remaining} steps on {cfg.n_envs} processes (TensorBoard: tensorboard --logdir {out / 'tb'})")
     model.learn(remaining, callback=callbacks, progress_bar=True, reset_num_timesteps=not checkpoints)
