@@ -26,6 +26,10 @@
    for each chosen candidate is injected into the environment (line 12;
    :mod:`ueta_sumo.rl.inject`), where later observations read it. ``--eta-lambda 0`` is
    the ablation: no ETA steps and no injection.
+   ``--anchor W`` adds the teacher anchor (kickstarting): after each rollout, ``anchor_steps``
+   steps of ``W ×`` the cloning cross-entropy on the teacher's demonstrations (kept in
+   ``demos.npz``), in alternation with PPO's as the ETA head's are, so that PPO departs from
+   the clone where its advantage points and is pulled back elsewhere.
 5. **Learning curve.** Every evaluation, the greedy policy plays the validation days in
    every fleet; its outcome return is plotted against Pareto's on the same days.
 6. **The model kept** is the evaluation with the best validation return (the clone, a
