@@ -3,8 +3,9 @@
     python scripts/learning_curves.py runs/ueta_main_v2 runs/ueta_seeds/seed_1 runs/ueta_main_eta0 \
         --out docs/results/ueta_learning_curves_main.png
 
-Each folder is a ``ueta train-rl`` output (``learning_curve.csv``, ``rl_config.json``); a run is labelled
-with its seed and λ_η. Runs must share their validation days (the same Pareto level), or the plot says so.
+Each folder is a ``ueta train-rl`` output (``learning_curve.csv``, ``rl_config.json``); a run is
+labelled with its seed, λ_η, teacher and anchor. Runs must share their validation days (the same Pareto
+level), or the plot says so.
 """
 
 from __future__ import annotations
@@ -39,6 +40,8 @@ def main() -> None:
         label = f"seed {config['seed']}, λ_η = {config['eta_lambda']:g}" + (
             "" if teacher == "pareto" else f", cloned from {teacher}"
         )
+        if config.get("anchor", 0.0) > 0:
+            label += f", anchor {config['anchor']:g}"
         (line,) = ax.plot(curve.timesteps, curve.outcome_return, marker="o", ms=3, label=label)
         summary = json.loads((run / "training.json").read_text()) if (run / "training.json").exists() else {}
         kept = summary.get("kept")
@@ -51,7 +54,9 @@ def main() -> None:
         ax.axhline(level, color="k", ls="--", lw=1)
     for teacher, level in teachers.items():
         ax.axhline(level, color="tab:gray", ls=":", lw=1.5, label=f"{teacher} (the teacher)")
-    title = "Pareto: dashed" if len(levels) == 1 else "runs with different validation days (one dashed line each)"
+    title = "Pareto's level on the same days: dashed"
+    if len(levels) > 1:
+        title = "runs with different validation days (one dashed line each)"
     ax.set_title(title, fontsize=9)
     ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:.0f}k")
     ax.set_xlabel("PPO timesteps (after cloning); the last point is the last policy, ★ the model kept")
