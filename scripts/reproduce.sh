@@ -81,6 +81,17 @@ for arm in ueta_admit ueta_admit_eta0; do
 done
 "$PY" scripts/learning_curves.py runs/ueta_admit runs/ueta_admit_eta0 \
   --out docs/results/ueta_learning_curves_admit_main.png
+step "the teacher anchor at main (--anchor 1, 300k steps in one go; the README's run stopped at 100k and trained on)"
+"$UETA" train-rl --scale main --teacher pareto-admit --eta-lambda 0 --anchor 1 --timesteps 300000 \
+  --out runs/ueta_admit_anchor --jobs "$JOBS" | tail -n 1
+"$PY" scripts/learning_curves.py runs/ueta_admit_eta0 runs/ueta_admit_anchor \
+  --out docs/results/ueta_learning_curves_anchor_main.png
+step "UETA cloned from pareto-admit at large (6 training days, 60k steps), final and admission groups"
+"$UETA" train-rl --scale large --teacher pareto-admit --train-days 6 --timesteps 60000 \
+  --out runs/ueta_admit_large --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final,admission --scales large --out runs/eval_ueta_admit_large \
+  --rl-model runs/ueta_admit_large --jobs "$JOBS" | tail -n 1
+"$PY" scripts/learning_curves.py runs/ueta_admit_large --out docs/results/ueta_learning_curve_admit_large.png
 step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
 "$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else
