@@ -73,8 +73,8 @@ from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, load_world, with_fleet
 
 RL_TRAIN_SEED_BASE = 2000
-DEMOS = "demos.npz"  # the teacher's play, kept for the anchor
 RL_VAL_SEED_BASE = 2100
+DEMOS = "demos.npz"  # the teacher's play, kept for the anchor (a run with --anchor resumes with it)
 
 
 @dataclass(frozen=True)
