@@ -84,7 +84,12 @@ done
 step "the teacher anchor at main (--anchor 1, 300k steps in one go; the README's run stopped at 100k and trained on)"
 "$UETA" train-rl --scale main --teacher pareto-admit --eta-lambda 0 --anchor 1 --timesteps 300000 \
   --out runs/ueta_admit_anchor --jobs "$JOBS" | tail -n 1
-"$PY" scripts/learning_curves.py runs/ueta_admit_eta0 runs/ueta_admit_anchor \
+step "a second training seed of the pareto-admit clone at main (λ_η = 0), final and admission groups"
+"$UETA" train-rl --scale main --teacher pareto-admit --eta-lambda 0 --seeds 1 --out runs/ueta_admit_eta0_seeds \
+  --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_admit_eta0_s1 \
+  --rl-model runs/ueta_admit_eta0_seeds --jobs "$JOBS" | tail -n 1
+"$PY" scripts/learning_curves.py runs/ueta_admit_eta0 runs/ueta_admit_eta0_seeds/seed_1 runs/ueta_admit_anchor \
   --out docs/results/ueta_learning_curves_anchor_main.png
 step "UETA cloned from pareto-admit at large (6 training days, 60k steps), final and admission groups"
 "$UETA" train-rl --scale large --teacher pareto-admit --train-days 6 --timesteps 60000 \
