@@ -146,17 +146,18 @@ def test_bad_ranges_are_one_line_errors(
 
 
 def test_train_rl_hands_its_options_to_the_training(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """--train-days, --teacher, --anchor and --timesteps reach the training's configuration; left out, they
-    are not set."""
+    """--train-days, --teacher, --anchor, --contested-only and --timesteps reach the training's configuration;
+    left out, they are not set."""
     import ueta_sumo.rl.train as training
 
     asked: list[dict[str, object]] = []
     monkeypatch.setattr(training, "train_rl", lambda *args, overrides, **kwargs: asked.append(overrides) or {})
     common = ["train-rl", "--scale", "small", "--out", str(tmp_path / "m")]
     assert main([*common, "--train-days", "6", "--teacher", "pareto-admit", "--timesteps", "40000",
-                 "--anchor", "0.5"]) == 0  # fmt: skip
+                 "--anchor", "0.5", "--contested-only"]) == 0  # fmt: skip
     assert main(common) == 0
-    assert asked == [{"train_days": 6, "teacher": "pareto-admit", "timesteps": 40000, "anchor": 0.5}, {}]
+    assert asked == [{"train_days": 6, "teacher": "pareto-admit", "timesteps": 40000, "anchor": 0.5,
+                      "contested_only": True}, {}]  # fmt: skip
 
 
 def test_out_naming_a_file_is_a_one_line_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -17,10 +17,12 @@ from gymnasium.utils.env_checker import check_env
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, GLOBAL_FEATURES
 from ueta_sumo.errors import UetaError
-from ueta_sumo.policies.heuristics import make_policy
+from ueta_sumo.policies.heuristics import Admission, make_policy
+from ueta_sumo.rl.gate import Gate
 from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, save_model, spaces
 from ueta_sumo.rl.train import agreement, clone, collect_demos
 from ueta_sumo.rl.training_env import DayPoolEnv
+from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.world import World, with_fleet
 
 K = 16
@@ -188,6 +190,80 @@ def test_the_training_env_draws_the_fleet_too(simulated_day: Path, training_day:
     assert seen == {1.0: full, 0.5: max(1, -(-full // 2))}
     with pytest.raises(ValueError, match="fractions of the riders"):
         DayPoolEnv([simulated_day], [training_day], config, fleets=(0.0,))
+
+
+class CountingGate(Gate):
+    """The gate, counting the decisions it is asked about and those it finds contested."""
+
+    asked = contested = 0
+
+    def agreed(self, decision):  # type: ignore[no-untyped-def]
+        choice = super().agreed(decision)
+        self.asked += 1
+        self.contested += choice is None
+        return choice
+
+
+@pytest.mark.sumo
+def test_contested_only_asks_the_policy_only_where_pareto_and_pareto_admit_differ(
+    simulated_day: Path, training_day: Path
+) -> None:
+    """A quarter of the riders (one), so that pareto-admit refuses some insertions and takes others. It asks only
+    contested decisions, skips agreed ones, and pays every step's reward: the day's rewards still sum to its
+    outcome return."""
+    config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
+    env = DayPoolEnv([simulated_day], [training_day], config, fleets=(0.25,), contested_only=True)
+    env.gate = gate = CountingGate()
+    _, info = env.reset(seed=0)
+    total, done, asked, admit = info["skipped_reward"], False, 0, Admission()
+    while not done:
+        decision = env.decision()
+        assert Gate().agreed(decision) is None  # a contested decision
+        asked += 1
+        _, reward, done, _, _ = env.step(admit.act(decision))
+        total += reward
+    assert asked > 0 and gate.asked - gate.contested > 0  # some decisions were asked, some skipped
+    assert total == pytest.approx(episode_kpis(env.env.sim)["outcome_return"])  # type: ignore[arg-type]
+
+
+@pytest.mark.sumo
+def test_the_contested_demonstrations_are_the_teachers_refusals(tiny_world: World) -> None:
+    """The teacher's play of the same day, with and without the gate: the contested rows are fewer, and
+    more of them are waits (where the two heuristics differ, pareto-admit most often refuses)."""
+    config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
+    world = with_fleet(tiny_world, 0.25)  # one rider: with more, the two never differ on this day
+    every = collect_demos([world], config, 0.999, "pareto-admit")
+    contested = collect_demos([world], config, 0.999, "pareto-admit", contested_only=True)
+    assert 0 < len(contested.actions) < len(every.actions)
+    assert (contested.actions == K).mean() > (every.actions == K).mean()
+
+
+@pytest.mark.sumo
+def test_a_contested_only_model_is_asked_only_the_contested_decisions(tiny_world: World) -> None:
+    from ueta_sumo.env.dispatch_env import DispatchEnv
+    from ueta_sumo.policies.ueta import UetaPolicy
+
+    calls = []
+
+    class Counted(UetaModel):
+        def evaluate(self, obs, with_eta=True):  # type: ignore[no-untyped-def,override]
+            calls.append(1)
+            return super().evaluate(obs, with_eta)
+
+    m = ModelMeta(K, "spread", 3, 32, (0.0,) * G, (1.0,) * G, {}, contested_only=True)
+    policy = UetaPolicy(Counted(make_policy_net(K, 32), m))
+    env = DispatchEnv(with_fleet(tiny_world, 0.25), EnvConfig(candidate_rule="spread", reward_mode="outcome"))
+    env.reset(seed=0)
+    done, contested, agreed_taken = False, 0, True
+    while not done:
+        decision = env.decision()
+        agreed = Gate().agreed(decision)
+        action = policy.act(decision)
+        contested += agreed is None and len(decision.candidates) > 0
+        agreed_taken &= agreed is None or action == agreed
+        _, _, done, _, _ = env.step(action)
+    assert contested > 0 and len(calls) == contested
+    assert agreed_taken
 
 
 def _rider_head_slack(obs: dict[str, np.ndarray], row: int) -> float:

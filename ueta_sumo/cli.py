@@ -252,6 +252,8 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
         overrides["train_days"] = args.train_days
     if args.anchor is not None:
         overrides["anchor"] = args.anchor
+    if args.contested_only:
+        overrides["contested_only"] = True
     backend = _backend(args)
     if args.seeds is None:
         if backend.is_ray:
@@ -444,6 +446,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "the validation days stay 2100-2101)")  # fmt: skip
     p.add_argument("--anchor", type=float, help="weight of the teacher anchor during PPO: steps of the cloning "
                    "loss on the teacher's play after each rollout (default 0: off)")  # fmt: skip
+    p.add_argument("--contested-only", action="store_true", help="decide only where Pareto and pareto-admit "
+                   "differ; take their shared choice elsewhere (in training and evaluation)")  # fmt: skip
     p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel when days are made (default 2)")
     p.add_argument("--seeds", help="train one model per seed into OUT/seed_<k>/ (e.g. 0-2; with --backend ray "
                    "side by side)")  # fmt: skip

@@ -10,6 +10,9 @@ When the model cannot act (no observation, non-finite scores) the fall-back of
 Algorithm 2, line 19, decides and ``fallbacks`` counts it (a column of
 ``episodes.csv``): ``greedy`` (the default), ``eta-greedy`` (the soonest delivery by
 the head's Ê where it is finite, else by the planner's) or ``wait``.
+
+A model trained on the contested decisions only (:mod:`ueta_sumo.rl.gate`) takes
+Pareto's and pareto-admit's shared choice wherever they agree, as in its training.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from ueta_sumo.env.dispatch_env import Decision
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.policies.base import Policy
 from ueta_sumo.policies.heuristics import EtaGreedy, Greedy, Wait
+from ueta_sumo.rl.gate import Gate
 from ueta_sumo.rl.model import UetaModel, best_valid
 
 FALLBACKS = ("greedy", "eta-greedy", "wait")
@@ -58,6 +62,11 @@ class UetaPolicy:
     fallback: Policy = field(default_factory=Greedy)
     name: str = "ueta"
     fallbacks: int = 0
+    gate: Gate | None = field(init=False, default=None)
+
+    def __post_init__(self) -> None:
+        if self.model.meta.contested_only:
+            self.gate = Gate()
 
     @classmethod
     def from_folder(cls, folder: Path, fallback: str = "greedy") -> UetaPolicy:
@@ -78,6 +87,9 @@ class UetaPolicy:
     def act(self, decision: Decision) -> int:
         if len(decision.candidates) == 0:
             return decision.wait_action
+        agreed = self.gate.agreed(decision) if self.gate is not None else None
+        if agreed is not None:
+            return agreed
         mask = decision.action_mask()
         obs = decision.observation
         if obs is None:

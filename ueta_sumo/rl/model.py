@@ -37,6 +37,7 @@ class ModelMeta:
     extra: dict[str, Any]
     epsilon: float = 1e-8  # added to the variance before dividing (VecNormalize's epsilon at training)
     inject: bool = False  # the ETA head's predictions feed the next observations (trained with λ_η > 0)
+    contested_only: bool = False  # it decides where Pareto and pareto-admit differ, and follows them elsewhere
 
 
 def spaces(top_k: int) -> tuple[gym.spaces.Dict, gym.spaces.Discrete]:

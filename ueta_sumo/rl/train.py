@@ -65,6 +65,7 @@ from ueta_sumo.errors import ConfigError, UetaError
 from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.policies.heuristics import Admission, Pareto, Wait
 from ueta_sumo.policies.ueta import UetaPolicy
+from ueta_sumo.rl.gate import Gate, skip_agreed
 from ueta_sumo.rl.model import META, WEIGHTS, ModelMeta, UetaModel, make_policy_net, normalise_global, save_model
 from ueta_sumo.rl.network import CandidatePolicy
 from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
@@ -114,6 +115,8 @@ class RLConfig:
     obs_epsilon: float = 1e-2
     fleets: tuple[float, ...] = (1.0, 2 / 3)  # fractions of the riders an episode may draw (the evaluation's)
     teacher: str = "pareto"  # the heuristic cloned (TEACHERS)
+    # decide only where Pareto and pareto-admit differ, take their shared choice elsewhere (rl/gate.py)
+    contested_only: bool = False
 
     @classmethod
     def quick(cls) -> RLConfig:
@@ -177,14 +180,18 @@ def teacher_act(teacher: str) -> Callable[[DispatchEnv, dict[str, np.ndarray]], 
     return lambda env, obs: policy.act(env.decision())
 
 
-def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float, teacher: str = "pareto") -> Demos:
-    """One episode of the teacher per world (its choice is always among the candidates), step by step."""
+def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float, teacher: str = "pareto",
+                  contested_only: bool = False) -> Demos:  # fmt: skip
+    """One episode of the teacher per world (its choice is always among the candidates), step by step; with
+    ``contested_only``, the contested decisions only, as the training environment asks them (the agreed
+    steps between them are taken, and their rewards added to the step before)."""
     act = teacher_act(teacher)
+    gate = Gate() if contested_only else None
     rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day", "eta")}
     for d, world in enumerate(worlds):
         env = DispatchEnv(world, config)
         obs, _ = env.reset(seed=d)
-        done = False
+        obs, _, done = skip_agreed(env, gate, obs) if gate else (obs, 0.0, False)
         chosen: list[tuple[int, int, float]] = []  # (row, order, decision time): labelled when the day is over
         while not done:
             action = act(env, obs)
@@ -197,6 +204,9 @@ def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float, teac
             rows["a"].append(action)
             rows["eta"].append(math.nan)
             obs, r, done, _, _ = env.step(action)
+            if gate is not None:
+                obs, skipped, done = skip_agreed(env, gate, obs, done)
+                r += skipped
             rows["r"].append(r)
             rows["d"].append(done)
             rows["day"].append(d)
@@ -322,8 +332,8 @@ def play(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) ->
 
 
 def _make_env(days: list[Path], planning: list[Path], config: EnvConfig, fleets: tuple[float, ...],
-              seed: int) -> DayPoolEnv:  # fmt: skip
-    env = DayPoolEnv(days, planning, config, fleets)
+              seed: int, contested_only: bool = False) -> DayPoolEnv:  # fmt: skip
+    env = DayPoolEnv(days, planning, config, fleets, contested_only)
     env.reset(seed=seed)
     return env
 
@@ -400,11 +410,11 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     def describe(mean: np.ndarray, var: np.ndarray) -> ModelMeta:
         return ModelMeta(cfg.top_k, "spread", cfg.riders_per_order, cfg.hidden,
                          tuple(map(float, mean)), tuple(map(float, var)), {}, cfg.obs_epsilon,
-                         inject=cfg.eta_lambda > 0)  # fmt: skip
+                         inject=cfg.eta_lambda > 0, contested_only=cfg.contested_only)  # fmt: skip
 
     norm = VecNormalize(
-        SubprocVecEnv([partial(_make_env, train_days, planning, env_config, cfg.fleets, cfg.seed + i)
-                       for i in range(cfg.n_envs)]),
+        SubprocVecEnv([partial(_make_env, train_days, planning, env_config, cfg.fleets, cfg.seed + i,
+                               cfg.contested_only) for i in range(cfg.n_envs)]),
         norm_obs=True, norm_obs_keys=["global"], norm_reward=True, gamma=cfg.gamma, clip_obs=10.0,
         epsilon=cfg.obs_epsilon,
     )  # fmt: skip
@@ -424,7 +434,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         # --- warm start: clone the teacher ----------------------------------------------------
         print(f"behaviour cloning: {cfg.teacher} on {len(day_worlds)} training day(s) × {len(cfg.fleets)} fleet(s)")
         resumed_at = 0
-        demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher)
+        demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher, cfg.contested_only)
         held_out = demos.held_out(len(day_worlds))
         anchor_demos = demos if cfg.anchor > 0 else None
         if anchor_demos is not None:

@@ -11,6 +11,11 @@ It also collects the labels of the joint ETA head: when a candidate is chosen, t
 observation and action are kept until the order is delivered; then ``info["eta_labels"]``
 carries ``(observation, action, delivery time after the decision in 10-minute units)``.
 Labels of orders never delivered are dropped with the episode.
+
+With ``contested_only`` it asks the policy only the contested decisions
+(:mod:`ueta_sumo.rl.gate`): the heuristics' shared choice is taken at the others, and
+their rewards are paid with the next step the policy takes (those before the first
+contested decision of a day, in ``info["skipped_reward"]`` of the reset).
 """
 
 from __future__ import annotations
@@ -24,6 +29,8 @@ import numpy as np
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig, Obs
 from ueta_sumo.env.observation import TIME_SCALE_S
+from ueta_sumo.errors import UetaError
+from ueta_sumo.rl.gate import Gate, skip_agreed
 from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, load_world, with_fleet
 
@@ -34,7 +41,7 @@ class DayPoolEnv(gym.Env[Obs, int]):
     metadata = {"render_modes": []}  # noqa: RUF012 — gymnasium's convention
 
     def __init__(self, days: Sequence[Path], planning_days: Sequence[Path], config: EnvConfig,
-                 fleets: Sequence[float] = (1.0,)) -> None:  # fmt: skip
+                 fleets: Sequence[float] = (1.0,), contested_only: bool = False) -> None:  # fmt: skip
         if not days:
             raise ValueError("DayPoolEnv needs at least one training day")
         if not fleets or not all(0.0 < f <= 1.0 for f in fleets):
@@ -43,6 +50,7 @@ class DayPoolEnv(gym.Env[Obs, int]):
         self.days = [Path(d) for d in days]
         self.planning_days = [Path(d) for d in planning_days]
         self.config = config
+        self.gate = Gate() if contested_only else None
         self._worlds: dict[Path, World] = {}
         self.env = DispatchEnv(self._world(self.days[0]), config)
         self.observation_space = self.env.observation_space
@@ -57,13 +65,21 @@ class DayPoolEnv(gym.Env[Obs, int]):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Obs, dict[str, Any]]:
         super().reset(seed=seed)
-        day = self.days[int(self.np_random.integers(len(self.days)))]
-        fleet = self.fleets[int(self.np_random.integers(len(self.fleets)))]
-        self.env = DispatchEnv(with_fleet(self._world(day), fleet), self.config)
-        obs, info = self.env.reset(seed=int(self.np_random.integers(0, 2**31 - 1)))
+        tries = 4 * len(self.days) * len(self.fleets)
+        for _ in range(tries):  # (a day may hold no contested decision: another one is drawn)
+            day = self.days[int(self.np_random.integers(len(self.days)))]
+            fleet = self.fleets[int(self.np_random.integers(len(self.fleets)))]
+            self.env = DispatchEnv(with_fleet(self._world(day), fleet), self.config)
+            obs, info = self.env.reset(seed=int(self.np_random.integers(0, 2**31 - 1)))
+            obs, skipped, done = skip_agreed(self.env, self.gate, obs) if self.gate else (obs, 0.0, False)
+            if not done:
+                break
+        else:
+            raise UetaError(f"--contested-only: no contested decision on {tries} draws of the training days "
+                            f"{', '.join(d.name for d in self.days)}")  # fmt: skip
         self._waiting = {}
         self._obs = obs
-        return obs, {**info, "day": day.name, "fleet": fleet}
+        return obs, {**info, "day": day.name, "fleet": fleet, "skipped_reward": skipped}
 
     def step(self, action: int) -> tuple[Obs, float, bool, bool, dict[str, Any]]:
         sim = self.env.sim
@@ -73,6 +89,9 @@ class DayPoolEnv(gym.Env[Obs, int]):
         if 0 <= action < decision.n_choices:
             self._waiting[int(decision.candidates.order[action])] = (self._obs, action, sim.now)
         obs, reward, done, truncated, info = self.env.step(action)
+        if self.gate is not None:
+            obs, skipped, done = skip_agreed(self.env, self.gate, obs, done)
+            reward += skipped
         labels: list[EtaLabel] = []
         for order in [o for o in self._waiting if sim.records[o].status == OrderStatus.DELIVERED]:
             seen, chosen, t_decided = self._waiting.pop(order)
