@@ -4,8 +4,8 @@
         --out docs/results/ueta_learning_curves_main.png
 
 Each folder is a ``ueta train-rl`` output (``learning_curve.csv``, ``rl_config.json``); a run is
-labelled with its seed, λ_η, teacher and anchor. Runs must share their validation days (the same Pareto
-level), or the plot says so.
+labelled with its seed, λ_η, teacher, anchor and whether it decides only the contested decisions.
+Runs must share their validation days (the same Pareto level), or the plot says so.
 """
 
 from __future__ import annotations
@@ -42,6 +42,8 @@ def main() -> None:
         )
         if config.get("anchor", 0.0) > 0:
             label += f", anchor {config['anchor']:g}"
+        if config.get("contested_only"):  # its steps are contested decisions: about 4 decisions each at main
+            label += ", contested decisions only"
         (line,) = ax.plot(curve.timesteps, curve.outcome_return, marker="o", ms=3, label=label)
         summary = json.loads((run / "training.json").read_text()) if (run / "training.json").exists() else {}
         kept = summary.get("kept")

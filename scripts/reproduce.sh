@@ -97,6 +97,21 @@ step "UETA cloned from pareto-admit at large (6 training days, 60k steps), final
 "$UETA" evaluate --experiment final,admission --scales large --out runs/eval_ueta_admit_large \
   --rl-model runs/ueta_admit_large --jobs "$JOBS" | tail -n 1
 "$PY" scripts/learning_curves.py runs/ueta_admit_large --out docs/results/ueta_learning_curve_admit_large.png
+step "the teacher anchor at large (the same clone, --anchor 1), final and admission groups"
+"$UETA" train-rl --scale large --teacher pareto-admit --train-days 6 --timesteps 60000 --anchor 1 \
+  --out runs/ueta_admit_anchor_large --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final,admission --scales large --out runs/eval_ueta_anchor_large \
+  --rl-model runs/ueta_admit_anchor_large --jobs "$JOBS" | tail -n 1
+step "UETA on the contested decisions only (main, λ_η = 0, 100k steps), final and admission groups"
+"$UETA" train-rl --scale main --teacher pareto-admit --contested-only --eta-lambda 0 --timesteps 100000 \
+  --out runs/ueta_contested_main --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_contested_main \
+  --rl-model runs/ueta_contested_main --jobs "$JOBS" | tail -n 1
+"$PY" scripts/learning_curves.py runs/ueta_admit_eta0 runs/ueta_admit_anchor runs/ueta_contested_main \
+  --out docs/results/ueta_learning_curves_contested_main.png
+"$PY" scripts/learning_curves.py runs/ueta_admit_large runs/ueta_admit_anchor_large \
+  --out docs/results/ueta_learning_curves_anchor_large.png
+"$PY" scripts/deviation_probe.py --scale main --seeds 2100-2101 --out runs/deviation_main | tail -n 8
 step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
 "$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else

@@ -1,0 +1,111 @@
+"""Is there anything to learn where Pareto and pareto-admit differ? One-step deviations, measured.
+
+    python scripts/deviation_probe.py --scale main --seeds 2100-2101 --out runs/deviation_main
+
+On each day and fleet, ``pareto-admit`` plays the day on UETA's spread candidates. At
+every contested decision (``rl/gate.py``: Pareto's pick is an insertion the yardstick
+prices below a rejection, so pareto-admit takes another or holds the orders back) the
+day is played again from the start with the same random numbers, taking Pareto's pick
+at that one decision and pareto-admit's everywhere else. The difference of the two
+outcome returns is the value of *accepting* there (a one-step deviation: positive where
+the refusal rule was wrong). A learned policy that decides the contested decisions can
+gain at most about what these deviations are worth, and only as far as their sign can
+be told from what it sees; so the probe also reports how the sign goes with the
+planned margin (the pick's planned outcome change plus a rejection), the planner's σ,
+the fleet and the hour.
+
+The days should be training or validation days (seeds 2000…, 2100…), never the
+evaluated days 0–9. Writes ``deviations.csv`` (one row per contested decision) and
+prints a summary.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import pandas as pd
+from tqdm import tqdm
+
+from ueta_sumo.config import load_config
+from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
+from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
+from ueta_sumo.fileio import write_text_atomic
+from ueta_sumo.pipeline import day_folder, parse_seeds
+from ueta_sumo.policies.heuristics import Admission, Pareto
+from ueta_sumo.rl.gate import Gate
+from ueta_sumo.rl.train import RLConfig
+from ueta_sumo.sim.kpis import episode_kpis
+from ueta_sumo.sim.world import World, load_world, with_fleet
+
+FLEETS = {"normal": 1.0, "tight": 2 / 3}
+
+
+def play(world: World, config: EnvConfig, key: int, accept_at: int | None = None) -> tuple[float, list[dict]]:
+    """pareto-admit's day; at contested decision number ``accept_at``, Pareto's pick instead. Returns the
+    outcome return and, on the base day (``accept_at`` None), what each contested decision looked like."""
+    env = DispatchEnv(world, config)
+    env.reset(seed=key)
+    pareto, admit, gate = Pareto(), Admission(), Gate()
+    contested: list[dict] = []
+    seen, done = 0, False
+    while not done:
+        decision = env.decision()
+        action = admit.act(decision)
+        if gate.agreed(decision) is None:
+            pick = pareto.act(decision)
+            if seen == accept_at:
+                action = pick
+            elif accept_at is None:
+                margin = decision.planned_outcome()[pick] + decision.outcome.rejection
+                contested.append({"t_h": decision.now_s / 3600, "margin": float(margin),
+                                  "sigma_min": float(decision.candidates.eta_sigma_s[pick]) / 60,
+                                  "admit_waits": action == decision.wait_action})  # fmt: skip
+            seen += 1
+        _, _, done, _, _ = env.step(action)
+    assert env.sim is not None
+    return float(episode_kpis(env.sim)["outcome_return"]), contested
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--scale", default="main")
+    ap.add_argument("--seeds", default="2100-2101", help="training or validation days (never 0-9)")
+    ap.add_argument("--days", type=Path, default=Path("runs/days"))
+    ap.add_argument("--out", type=Path, required=True)
+    args = ap.parse_args()
+    seeds = parse_seeds(args.seeds)
+    if any(s < 1000 for s in seeds):
+        ap.error("--seeds: the evaluated days (below 1000) are not probed")
+    folder = args.days / load_config(args.scale).name
+    planning = [day_folder(folder, TRAINING_SEED_BASE + k) for k in range(PLANNING_DAYS)]
+    config = RLConfig().env_config()
+    rows = []
+    for seed in seeds:
+        day = load_world(day_folder(folder, seed), planning)
+        for fleet, share in FLEETS.items():
+            world = with_fleet(day, share)
+            base, contested = play(world, config, key=0)
+            for k, info in enumerate(tqdm(contested, desc=f"day {seed} {fleet}", leave=False)):
+                accepted, _ = play(world, config, key=0, accept_at=k)
+                rows.append({"seed": seed, "fleet": fleet, "decision": k, **info, "gain_of_accepting": accepted - base})
+    frame = pd.DataFrame(rows)
+    args.out.mkdir(parents=True, exist_ok=True)
+    write_text_atomic(args.out / "deviations.csv", frame.to_csv(index=False))
+    lines = ["fleet | contested decisions | accepting helps | mean gain | positive gains summed, per day"]
+    for fleet, part in frame.groupby("fleet"):
+        g = part["gain_of_accepting"]
+        lines.append(f"{fleet} | {len(part)} | {(g > 0).mean():.1%} | {g.mean():+.2f} | "
+                     f"{g.clip(lower=0).sum() / part['seed'].nunique():+.1f}")  # fmt: skip
+    g = frame["gain_of_accepting"]
+    for column in ("margin", "sigma_min", "t_h"):
+        terciles = frame.groupby(pd.qcut(frame[column], 3, duplicates="drop"), observed=True)["gain_of_accepting"]
+        cells = [f"{k}: {(x > 0).mean():.0%} / {x.mean():+.2f}" for k, x in terciles]
+        lines.append(f"by {column} terciles (share helped / mean gain): " + "; ".join(cells))
+    lines.append(f"Spearman(margin, gain) = {frame['margin'].corr(g, method='spearman'):+.3f}; "
+                 f"Spearman(sigma, gain) = {frame['sigma_min'].corr(g, method='spearman'):+.3f}")  # fmt: skip
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
