@@ -50,12 +50,12 @@ def main() -> None:
         if kept:  # the model kept (the best validation point), starred
             ax.plot([kept["timesteps"]], [kept["validation_outcome_return"]], marker="*", ms=12, color=line.get_color())
         if summary.get("teacher_validation"):
-            teachers[teacher] = float(summary["teacher_validation"]["outcome_return"])
+            teachers[summary.get("teacher_level_of", teacher)] = float(summary["teacher_validation"]["outcome_return"])
         levels.add(round(float(curve.pareto_outcome_return.iloc[0]), 6))
     for level in sorted(levels):
         ax.axhline(level, color="k", ls="--", lw=1)
     for teacher, level in teachers.items():
-        ax.axhline(level, color="tab:gray", ls=":", lw=1.5, label=f"{teacher} (the teacher)")
+        ax.axhline(level, color="tab:gray", ls=":", lw=1.5, label=f"{teacher}, its validation level")
     title = "Pareto's level on the same days: dashed"
     if len(levels) > 1:
         title = "runs with different validation days (one dashed line each)"

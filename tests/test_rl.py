@@ -17,7 +17,7 @@ from gymnasium.utils.env_checker import check_env
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, GLOBAL_FEATURES
 from ueta_sumo.errors import UetaError
-from ueta_sumo.policies.heuristics import Admission, make_policy
+from ueta_sumo.policies.heuristics import Admission, Pareto, make_policy
 from ueta_sumo.rl.gate import Gate
 from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, save_model, spaces
 from ueta_sumo.rl.train import agreement, clone, collect_demos
@@ -174,7 +174,7 @@ def test_the_teacher_is_one_of_the_heuristics_offered() -> None:
 
     assert rl_config(True, {"teacher": "pareto-admit"}).teacher == "pareto-admit"
     with pytest.raises(
-        ConfigError, match=r"--teacher: field 'teacher': expected one of pareto, pareto-admit, got 'greedy'"
+        ConfigError, match=r"field 'teacher': expected one of pareto, pareto-admit, pareto-admit-rollout, got 'greedy'"
     ):
         rl_config(True, {"teacher": "greedy"})
 
@@ -264,6 +264,45 @@ def test_a_contested_only_model_is_asked_only_the_contested_decisions(tiny_world
         _, _, done, _, _ = env.step(action)
     assert contested > 0 and len(calls) == contested
     assert agreed_taken
+
+
+@pytest.mark.sumo
+def test_the_rollout_teacher_takes_the_better_played_out_answer_and_leaves_the_day_as_it_was(
+    tiny_world: World,
+) -> None:
+    """At each contested decision of the one-rider day, both answers are played out again here, on copies:
+    the teacher's is the better one (pareto-admit's on a tie), and asking it does not move the day on."""
+    import copy
+
+    from ueta_sumo.env.dispatch_env import DispatchEnv
+    from ueta_sumo.rl.rollout import RolloutTeacher
+
+    env = DispatchEnv(with_fleet(tiny_world, 0.25), EnvConfig(candidate_rule="spread", reward_mode="outcome"))
+    env.reset(seed=0)
+    teacher, pareto, admit = RolloutTeacher(), Pareto(), Admission()
+    done = False
+    while not done:
+        decision = env.decision()
+        before = copy.deepcopy(env)
+        action = teacher.act(env)
+        if Gate().agreed(decision) is None:
+            values = {a: RolloutTeacher().played_out(before, a) for a in (pareto.act(decision), admit.act(decision))}
+            assert values[action] == max(values.values())
+            assert action == admit.act(decision) or values[action] > values[admit.act(decision)]
+        assert teacher.played_out(env, action) == teacher.played_out(before, action)  # env untouched by asking
+        _, _, done, _, _ = env.step(action)
+    assert teacher.rollouts > 0
+
+
+@pytest.mark.sumo
+def test_the_teachers_play_is_the_same_in_parallel(tiny_world: World) -> None:
+    config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
+    worlds = [with_fleet(tiny_world, f) for f in (1.0, 0.25, 0.25)]
+    one = collect_demos(worlds, config, 0.999, "pareto-admit-rollout", contested_only=True)
+    two = collect_demos(worlds, config, 0.999, "pareto-admit-rollout", contested_only=True, jobs=2)
+    assert set(one.day) == {1, 2}  # the full fleet never contests this day: its world adds no rows
+    for name in ("candidates", "globals_", "masks", "actions", "returns", "running_returns", "day"):
+        assert np.array_equal(getattr(one, name), getattr(two, name)), name
 
 
 def _rider_head_slack(obs: dict[str, np.ndarray], row: int) -> float:

@@ -441,7 +441,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="a small, fast configuration (2 days, 2k steps)")
     p.add_argument("--timesteps", type=int, help="PPO steps after cloning (default 200000)")
     p.add_argument("--eta-lambda", type=float, help="weight of the joint ETA head's loss (default 0.1; 0: ablation)")
-    p.add_argument("--teacher", help="the heuristic cloned before PPO: pareto (default) or pareto-admit")
+    p.add_argument("--teacher", help="the heuristic cloned before PPO: pareto (default), pareto-admit, or "
+                   "pareto-admit-rollout (pareto-admit improved by one step of rollout, with hindsight)")  # fmt: skip
     p.add_argument("--train-days", type=int, help="training days an episode draws from, seeds 2000… (default 12; "
                    "the validation days stay 2100-2101)")  # fmt: skip
     p.add_argument("--anchor", type=float, help="weight of the teacher anchor during PPO: steps of the cloning "

@@ -68,6 +68,7 @@ from ueta_sumo.policies.ueta import UetaPolicy
 from ueta_sumo.rl.gate import Gate, skip_agreed
 from ueta_sumo.rl.model import META, WEIGHTS, ModelMeta, UetaModel, make_policy_net, normalise_global, save_model
 from ueta_sumo.rl.network import CandidatePolicy
+from ueta_sumo.rl.rollout import RolloutTeacher
 from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.simulator import OrderStatus
@@ -168,7 +169,10 @@ def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
     return int(valid[np.argmax(obs["candidates"][valid, CANDIDATE_FEATURES.index("pareto_choice")])])
 
 
-TEACHERS: dict[str, Callable[[], Pareto | Admission]] = {"pareto": Pareto, "pareto-admit": Admission}  # to clone
+# the heuristics cloned, by name: each teacher's heuristic, whose validation level goes on the learning curve
+# (the rollout teacher's is its base, pareto-admit: its own, played with hindsight, would be a clairvoyant's)
+TEACHERS: dict[str, Callable[[], Pareto | Admission]] = {
+    "pareto": Pareto, "pareto-admit": Admission, "pareto-admit-rollout": Admission}  # fmt: skip
 
 
 def teacher_act(teacher: str) -> Callable[[DispatchEnv, dict[str, np.ndarray]], int]:
@@ -176,45 +180,63 @@ def teacher_act(teacher: str) -> Callable[[DispatchEnv, dict[str, np.ndarray]], 
     Pareto's choice is read off the observation, which marks it."""
     if teacher == "pareto":
         return lambda env, obs: pareto_action(obs, env.action_masks())
+    if teacher == "pareto-admit-rollout":
+        return RolloutTeacher().act
     policy = TEACHERS[teacher]()
     return lambda env, obs: policy.act(env.decision())
 
 
 def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float, teacher: str = "pareto",
-                  contested_only: bool = False) -> Demos:  # fmt: skip
+                  contested_only: bool = False, jobs: int = 1) -> Demos:  # fmt: skip
     """One episode of the teacher per world (its choice is always among the candidates), step by step; with
     ``contested_only``, the contested decisions only, as the training environment asks them (the agreed
-    steps between them are taken, and their rewards added to the step before)."""
+    steps between them are taken, and their rewards added to the step before). World ``d`` is played with
+    key ``d``; ``jobs`` > 1 plays the worlds in that many processes, with the same result."""
+    tasks = [(d, world, config, gamma, teacher, contested_only) for d, world in enumerate(worlds)]
+    if jobs <= 1 or len(worlds) <= 1:
+        parts = [_teacher_day(*task) for task in tasks]
+    else:
+        from ueta_sumo.workers import run_parallel
+
+        parts = list(run_parallel(_teacher_day, tasks, jobs))
+    parts = sorted((p for p in parts if len(p.day)), key=lambda p: int(p.day[0]))  # (a day may ask nothing)
+    if not parts:
+        raise UetaError(f"the teacher {teacher} made no decision on the {len(worlds)} training world(s)")
+    return Demos(**{name: np.concatenate([getattr(p, name) for p in parts]) for name in Demos.__dataclass_fields__})
+
+
+def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher: str,
+                 contested_only: bool) -> Demos:  # fmt: skip
+    """The teacher's play of one world (key ``d``), as :func:`collect_demos` returns it."""
     act = teacher_act(teacher)
     gate = Gate() if contested_only else None
     rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day", "eta")}
-    for d, world in enumerate(worlds):
-        env = DispatchEnv(world, config)
-        obs, _ = env.reset(seed=d)
-        obs, _, done = skip_agreed(env, gate, obs) if gate else (obs, 0.0, False)
-        chosen: list[tuple[int, int, float]] = []  # (row, order, decision time): labelled when the day is over
-        while not done:
-            action = act(env, obs)
-            decision = env.decision()
-            if action < decision.n_choices:
-                chosen.append((len(rows["a"]), int(decision.candidates.order[action]), decision.now_s))
-            rows["c"].append(obs["candidates"])
-            rows["g"].append(obs["global"])
-            rows["m"].append(env.action_masks())
-            rows["a"].append(action)
-            rows["eta"].append(math.nan)
-            obs, r, done, _, _ = env.step(action)
-            if gate is not None:
-                obs, skipped, done = skip_agreed(env, gate, obs, done)
-                r += skipped
-            rows["r"].append(r)
-            rows["d"].append(done)
-            rows["day"].append(d)
-        assert env.sim is not None
-        for row, order, t_decided in chosen:
-            record = env.sim.records[order]
-            if record.status == OrderStatus.DELIVERED:
-                rows["eta"][row] = (record.t_delivered_s - t_decided) / TIME_SCALE_S
+    env = DispatchEnv(world, config)
+    obs, _ = env.reset(seed=d)
+    obs, _, done = skip_agreed(env, gate, obs) if gate else (obs, 0.0, False)
+    chosen: list[tuple[int, int, float]] = []  # (row, order, decision time): labelled when the day is over
+    while not done:
+        action = act(env, obs)
+        decision = env.decision()
+        if action < decision.n_choices:
+            chosen.append((len(rows["a"]), int(decision.candidates.order[action]), decision.now_s))
+        rows["c"].append(obs["candidates"])
+        rows["g"].append(obs["global"])
+        rows["m"].append(env.action_masks())
+        rows["a"].append(action)
+        rows["eta"].append(math.nan)
+        obs, r, done, _, _ = env.step(action)
+        if gate is not None:
+            obs, skipped, done = skip_agreed(env, gate, obs, done)
+            r += skipped
+        rows["r"].append(r)
+        rows["d"].append(done)
+        rows["day"].append(d)
+    assert env.sim is not None
+    for row, order, t_decided in chosen:
+        record = env.sim.records[order]
+        if record.status == OrderStatus.DELIVERED:
+            rows["eta"][row] = (record.t_delivered_s - t_decided) / TIME_SCALE_S
     rewards, dones = np.array(rows["r"]), np.array(rows["d"])
     returns, running = np.zeros_like(rewards), np.zeros_like(rewards)
     acc = 0.0
@@ -434,7 +456,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         # --- warm start: clone the teacher ----------------------------------------------------
         print(f"behaviour cloning: {cfg.teacher} on {len(day_worlds)} training day(s) × {len(cfg.fleets)} fleet(s)")
         resumed_at = 0
-        demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher, cfg.contested_only)
+        demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher, cfg.contested_only, jobs)
         held_out = demos.held_out(len(day_worlds))
         anchor_demos = demos if cfg.anchor > 0 else None
         if anchor_demos is not None:
@@ -477,6 +499,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     pareto_level = play(val_worlds, EnvConfig(), Pareto().act)  # the evaluation's Pareto, its own candidates
     # the teacher's level too, where it is not Pareto (a line on the curve: has PPO added to the clone?)
     teacher_level = None if cfg.teacher == "pareto" else play(val_worlds, EnvConfig(), TEACHERS[cfg.teacher]().act)
+    level_of = TEACHERS[cfg.teacher]().name  # whose level that is (the rollout teacher's base)
 
     def current_model() -> UetaModel:
         meta = describe(norm.obs_rms["global"].mean, norm.obs_rms["global"].var)
@@ -591,6 +614,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         "scale": scale, "wall_s": round(wall_s, 1), "timesteps": int(model.num_timesteps),
         "fleets": list(cfg.fleets), "injected_in_rollouts": venv.injected, "bc_agreement": bc_agreement,
         "pareto_validation": pareto_level, "teacher": cfg.teacher, "teacher_validation": teacher_level,
+        "teacher_level_of": level_of,
         "ueta_validation": play(val_worlds, env_config, _acting(UetaModel.load(out / LAST))),
     }  # fmt: skip
     # the last point is the last policy (PPO updates once more after the last evaluation)
@@ -598,7 +622,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     summary["kept"] = keep_best(out)
     write_text_atomic(out / "training.json", json.dumps(summary, indent=2) + "\n")
     plot_curve(curve_path, out / "learning_curve.png", {} if teacher_level is None else
-               {cfg.teacher: teacher_level["outcome_return"]})  # fmt: skip
+               {level_of: teacher_level["outcome_return"]})  # fmt: skip
     return summary
 
 
