@@ -192,13 +192,16 @@ def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float, teac
     ``contested_only``, the contested decisions only, as the training environment asks them (the agreed
     steps between them are taken, and their rewards added to the step before). World ``d`` is played with
     key ``d``; ``jobs`` > 1 plays the worlds in that many processes, with the same result."""
+    from tqdm import tqdm
+
     tasks = [(d, world, config, gamma, teacher, contested_only) for d, world in enumerate(worlds)]
+    days = partial(tqdm, total=len(tasks), desc=f"{teacher} plays", unit="day", leave=False, disable=len(tasks) < 2)
     if jobs <= 1 or len(worlds) <= 1:
-        parts = [_teacher_day(*task) for task in tasks]
+        parts = list(days(_teacher_day(*task) for task in tasks))
     else:
         from ueta_sumo.workers import run_parallel
 
-        parts = list(run_parallel(_teacher_day, tasks, jobs))
+        parts = list(days(run_parallel(_teacher_day, tasks, jobs)))
     parts = sorted((p for p in parts if len(p.day)), key=lambda p: int(p.day[0]))  # (a day may ask nothing)
     if not parts:
         raise UetaError(f"the teacher {teacher} made no decision on the {len(worlds)} training world(s)")
