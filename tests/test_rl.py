@@ -209,13 +209,13 @@ def test_contested_only_asks_the_policy_only_where_pareto_and_pareto_admit_diffe
     simulated_day: Path, training_day: Path
 ) -> None:
     """A quarter of the riders (one), so that pareto-admit refuses some insertions and takes others. It asks only
-    contested decisions, skips agreed ones, and pays every step's reward: the day's rewards still sum to its
-    outcome return."""
+    contested decisions, skips agreed ones, and pays every step's reward (those before the first decision with
+    it): the day's rewards still sum to its outcome return."""
     config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
     env = DayPoolEnv([simulated_day], [training_day], config, fleets=(0.25,), contested_only=True)
     env.gate = gate = CountingGate()
-    _, info = env.reset(seed=0)
-    total, done, asked, admit = info["skipped_reward"], False, 0, Admission()
+    env.reset(seed=0)
+    total, done, asked, admit = 0.0, False, 0, Admission()
     while not done:
         decision = env.decision()
         assert Gate().agreed(decision) is None  # a contested decision
@@ -292,6 +292,31 @@ def test_the_rollout_teacher_takes_the_better_played_out_answer_and_leaves_the_d
         assert teacher.played_out(env, action) == teacher.played_out(before, action)  # env untouched by asking
         _, _, done, _, _ = env.step(action)
     assert teacher.rollouts > 0
+    # a copy plays the day as the day itself does: pareto-admit's play out from the start is its real day
+    fresh = DispatchEnv(with_fleet(tiny_world, 0.25), EnvConfig(candidate_rule="spread", reward_mode="outcome"))
+    fresh.reset(seed=0)
+    played_out = teacher.played_out(fresh, admit.act(fresh.decision()))
+    done = False
+    while not done:
+        _, _, done, _, _ = fresh.step(admit.act(fresh.decision()))
+    assert played_out == pytest.approx(episode_kpis(fresh.sim)["outcome_return"])  # type: ignore[arg-type]
+
+
+def test_a_setting_added_later_left_at_its_default_does_not_block_a_resume(tmp_path: Path) -> None:
+    """A run folder written before ``contested_only`` existed resumes when the setting is left at its default,
+    and refuses one that sets it."""
+    from ueta_sumo.fingerprints import refuse_if_made_otherwise
+
+    recorded = tmp_path / "rl_config.json"
+    recorded.write_text('{"scale": "main", "seed": 0}')
+    defaults = {"seed": 0, "contested_only": False}
+    same = {"scale": "main", "seed": 0, "contested_only": False}
+    assert refuse_if_made_otherwise(recorded, same, "the checkpoints", tmp_path, defaults=defaults)["seed"] == 0
+    with pytest.raises(UetaError, match="field 'contested_only': the checkpoints there were made with 'nothing'"):
+        refuse_if_made_otherwise(recorded, {**same, "contested_only": True}, "the checkpoints", tmp_path,
+                                 defaults=defaults)  # fmt: skip
+    with pytest.raises(UetaError, match="field 'contested_only'"):  # without the defaults, as before
+        refuse_if_made_otherwise(recorded, same, "the checkpoints", tmp_path)
 
 
 @pytest.mark.sumo
@@ -301,8 +326,8 @@ def test_the_teachers_play_is_the_same_in_parallel(tiny_world: World) -> None:
     one = collect_demos(worlds, config, 0.999, "pareto-admit-rollout", contested_only=True)
     two = collect_demos(worlds, config, 0.999, "pareto-admit-rollout", contested_only=True, jobs=2)
     assert set(one.day) == {1, 2}  # the full fleet never contests this day: its world adds no rows
-    for name in ("candidates", "globals_", "masks", "actions", "returns", "running_returns", "day"):
-        assert np.array_equal(getattr(one, name), getattr(two, name)), name
+    for name in ("candidates", "globals_", "masks", "actions", "returns", "running_returns", "day", "eta_targets"):
+        assert np.array_equal(getattr(one, name), getattr(two, name), equal_nan=True), name
 
 
 def _rider_head_slack(obs: dict[str, np.ndarray], row: int) -> float:

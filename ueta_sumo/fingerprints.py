@@ -31,20 +31,26 @@ def first_difference(old: object, new: object, path: str = "") -> tuple[str, obj
 
 
 def refuse_if_made_otherwise(
-    recorded: Path, current: dict[str, object], what: str, folder: Path, may_differ: tuple[str, ...] = ()
-) -> Any:
+    recorded: Path, current: dict[str, object], what: str, folder: Path, may_differ: tuple[str, ...] = (),
+    defaults: dict[str, object] | None = None,
+) -> Any:  # fmt: skip
     """Raise a one-line UetaError when the inputs ``recorded`` (a JSON file) differ from ``current``;
     return what ``recorded`` holds.
 
     ``what`` names the results at stake ("the episodes", "the checkpoints") in the message. Top-level
-    fields in ``may_differ`` are not compared (a training budget that a resumed run may extend).
+    fields in ``may_differ`` are not compared (a training budget that a resumed run may extend). A
+    top-level field the recorded file lacks counts as equal when its current value is its value in
+    ``defaults``: a setting added to the code later, left at the default, cannot have changed the results.
     """
     try:
         old = json.loads(recorded.read_text())
     except (OSError, json.JSONDecodeError) as exc:
         raise UetaError(f"{recorded}: unreadable ({exc}); delete {folder} to start over") from None
     compared = {k: v for k, v in old.items() if k not in may_differ} if isinstance(old, dict) else old
-    found = first_difference(compared, {k: v for k, v in current.items() if k not in may_differ})
+    added_later = {
+        k for k, v in (defaults or {}).items() if isinstance(old, dict) and k not in old and current.get(k) == v
+    }
+    found = first_difference(compared, {k: v for k, v in current.items() if k not in (*may_differ, *added_later)})
     if found is not None:
         field, was, now = found
         raise UetaError(

@@ -1,7 +1,8 @@
 """Contested decisions: the ones where Pareto and ``pareto-admit`` choose differently.
 
 ``pareto-admit`` is Pareto that refuses what the yardstick prices below a rejection, so
-the two differ exactly where Pareto's pick is such an insertion. That is the question
+the two differ where Pareto's pick is such an insertion (and, rarely, where the front
+among the insertions left picks another). That is the question
 left open by the heuristics: take the late insertion, take another, or hold the order
 back. Everywhere else (about three quarters of a day's decisions at main) they agree.
 
@@ -16,6 +17,7 @@ reaches back over fewer steps, and the clone is fitted to the decisions that dif
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 from ueta_sumo.env.dispatch_env import Decision, DispatchEnv, Obs
 from ueta_sumo.policies.heuristics import Admission, Pareto
@@ -32,15 +34,16 @@ class Gate:
         return choice if self.admission.act(decision) == choice else None
 
 
-def skip_agreed(env: DispatchEnv, gate: Gate, obs: Obs, done: bool = False) -> tuple[Obs, float, bool]:
-    """From observation ``obs``, take the agreed action while there is one and the day goes on. Returns the
-    observation then (a contested decision's, or the day's last), the summed reward of the steps taken
-    (undiscounted: a handful of steps at γ = 0.999) and whether the day ended."""
+def skip_agreed(env: DispatchEnv, gate: Gate, obs: Obs, done: bool = False,
+                info: dict[str, Any] | None = None) -> tuple[Obs, float, bool, dict[str, Any]]:  # fmt: skip
+    """From observation ``obs`` (and its ``info``), take the agreed action while there is one and the day goes
+    on. Returns the observation and info then (a contested decision's, or the day's last), the summed reward
+    of the steps taken (undiscounted: a handful of steps at γ = 0.999) and whether the day ended."""
     reward = 0.0
     while not done:
         action = gate.agreed(env.decision())
         if action is None:
             break
-        obs, r, done, _, _ = env.step(action)
+        obs, r, done, _, info = env.step(action)
         reward += r
-    return obs, reward, done
+    return obs, reward, done, info or {}

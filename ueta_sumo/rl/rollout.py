@@ -44,10 +44,16 @@ class RolloutTeacher:
 
     def played_out(self, env: DispatchEnv, action: int) -> float:
         """The day's outcome return if ``action`` is taken now and pareto-admit decides after (on a copy)."""
-        shared = [env.world, *([env.sim.world] if env.sim is not None else [])]  # read-only: not copied
-        twin = copy.deepcopy(env, {id(w): w for w in shared})
+        twin = copy.deepcopy(env, {id(part): part for part in read_only(env)})
         _, _, done, _, _ = twin.step(action)
         while not done:
             _, _, done, _, _ = twin.step(self.admission.act(twin.decision()))
         assert twin.sim is not None
         return float(episode_kpis(twin.sim)["outcome_return"])
+
+
+def read_only(env: DispatchEnv) -> list[object]:
+    """What a copy of ``env`` may share with it: its worlds and their tables, never written in an episode.
+    (Copied, the planning tables would also cost each copy's candidate cache its entries.)"""
+    worlds = {id(w): w for w in (env.world, getattr(env, "_world", env.world), getattr(env.sim, "world", env.world))}
+    return [part for w in worlds.values() for part in (w, w.planning, w.truth, w.network)]

@@ -216,7 +216,7 @@ def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher:
     rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day", "eta")}
     env = DispatchEnv(world, config)
     obs, _ = env.reset(seed=d)
-    obs, _, done = skip_agreed(env, gate, obs) if gate else (obs, 0.0, False)
+    obs, unpaid, done, _ = skip_agreed(env, gate, obs) if gate else (obs, 0.0, False, {})  # paid with the first row
     chosen: list[tuple[int, int, float]] = []  # (row, order, decision time): labelled when the day is over
     while not done:
         action = act(env, obs)
@@ -230,8 +230,8 @@ def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher:
         rows["eta"].append(math.nan)
         obs, r, done, _, _ = env.step(action)
         if gate is not None:
-            obs, skipped, done = skip_agreed(env, gate, obs, done)
-            r += skipped
+            obs, skipped, done, _ = skip_agreed(env, gate, obs, done)
+            r, unpaid = r + skipped + unpaid, 0.0
         rows["r"].append(r)
         rows["d"].append(done)
         rows["day"].append(d)
@@ -404,7 +404,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     previous = out / "rl_config.json"
     if previous.is_file() and any((out / "checkpoints").glob("ppo_*_steps.zip")):
         # checkpoints resume only their own run; a run may be given more steps (its curve goes on)
-        made = refuse_if_made_otherwise(previous, settings, "the checkpoints", out, may_differ=("timesteps",))
+        made = refuse_if_made_otherwise(previous, settings, "the checkpoints", out, may_differ=("timesteps",),
+                                        defaults=json.loads(json.dumps(asdict(RLConfig()))))  # fmt: skip
         made_for = int(made["timesteps"])
         if made_for > cfg.timesteps:
             raise UetaError(f"{previous}: field 'timesteps': the checkpoints there are of a run of {made_for} steps, "

@@ -14,8 +14,9 @@ Labels of orders never delivered are dropped with the episode.
 
 With ``contested_only`` it asks the policy only the contested decisions
 (:mod:`ueta_sumo.rl.gate`): the heuristics' shared choice is taken at the others, and
-their rewards are paid with the next step the policy takes (those before the first
-contested decision of a day, in ``info["skipped_reward"]`` of the reset).
+their rewards are added to the reward of the policy's step they follow (those before
+the first contested decision of a day, to its first step), so an episode's rewards
+still sum to its outcome return.
 """
 
 from __future__ import annotations
@@ -57,6 +58,7 @@ class DayPoolEnv(gym.Env[Obs, int]):
         self.action_space = self.env.action_space
         self._waiting: dict[int, tuple[Obs, int, float]] = {}  # order -> (obs, action, decision time)
         self._obs: Obs | None = None
+        self._unpaid = 0.0
 
     def _world(self, day: Path) -> World:
         if day not in self._worlds:
@@ -71,7 +73,9 @@ class DayPoolEnv(gym.Env[Obs, int]):
             fleet = self.fleets[int(self.np_random.integers(len(self.fleets)))]
             self.env = DispatchEnv(with_fleet(self._world(day), fleet), self.config)
             obs, info = self.env.reset(seed=int(self.np_random.integers(0, 2**31 - 1)))
-            obs, skipped, done = skip_agreed(self.env, self.gate, obs) if self.gate else (obs, 0.0, False)
+            skipped, done = 0.0, False
+            if self.gate is not None:
+                obs, skipped, done, info = skip_agreed(self.env, self.gate, obs, info=info)
             if not done:
                 break
         else:
@@ -79,7 +83,8 @@ class DayPoolEnv(gym.Env[Obs, int]):
                             f"{', '.join(d.name for d in self.days)}")  # fmt: skip
         self._waiting = {}
         self._obs = obs
-        return obs, {**info, "day": day.name, "fleet": fleet, "skipped_reward": skipped}
+        self._unpaid = skipped  # paid with the first step (a reset returns no reward)
+        return obs, {**info, "day": day.name, "fleet": fleet}
 
     def step(self, action: int) -> tuple[Obs, float, bool, bool, dict[str, Any]]:
         sim = self.env.sim
@@ -90,8 +95,9 @@ class DayPoolEnv(gym.Env[Obs, int]):
             self._waiting[int(decision.candidates.order[action])] = (self._obs, action, sim.now)
         obs, reward, done, truncated, info = self.env.step(action)
         if self.gate is not None:
-            obs, skipped, done = skip_agreed(self.env, self.gate, obs, done)
-            reward += skipped
+            obs, skipped, done, info = skip_agreed(self.env, self.gate, obs, done, info)
+            reward += skipped + self._unpaid
+            self._unpaid = 0.0
         labels: list[EtaLabel] = []
         for order in [o for o in self._waiting if sim.records[o].status == OrderStatus.DELIVERED]:
             seen, chosen, t_decided = self._waiting.pop(order)
