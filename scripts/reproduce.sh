@@ -107,8 +107,6 @@ step "UETA on the contested decisions only (main, λ_η = 0, 100k steps), final 
   --out runs/ueta_contested_main --jobs "$JOBS" | tail -n 1
 "$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_contested_main \
   --rl-model runs/ueta_contested_main --jobs "$JOBS" | tail -n 1
-"$PY" scripts/learning_curves.py runs/ueta_admit_eta0 runs/ueta_admit_anchor runs/ueta_contested_main \
-  --out docs/results/ueta_learning_curves_contested_main.png
 "$PY" scripts/learning_curves.py runs/ueta_admit_large runs/ueta_admit_anchor_large \
   --out docs/results/ueta_learning_curves_anchor_large.png
 "$PY" scripts/deviation_probe.py --scale main --seeds 2100-2101 --out runs/deviation_main | tail -n 8
@@ -117,6 +115,8 @@ step "UETA cloned from the rollout teacher (pareto-admit + one step of rollout),
   --train-days 6 --timesteps 40000 --out runs/ueta_rollout_main --jobs "$JOBS" | tail -n 1
 "$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_rollout_main \
   --rl-model runs/ueta_rollout_main --jobs "$JOBS" | tail -n 1
+"$PY" scripts/learning_curves.py runs/ueta_admit_eta0 runs/ueta_admit_anchor runs/ueta_contested_main \
+  runs/ueta_rollout_main --out docs/results/ueta_learning_curves_contested_main.png
 step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
 "$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else
