@@ -2,9 +2,9 @@
 
 ``pareto-admit`` is Pareto that refuses what the yardstick prices below a rejection, so
 the two differ where Pareto's pick is such an insertion (and, rarely, where the front
-among the insertions left picks another). That is the question
-left open by the heuristics: take the late insertion, take another, or hold the order
-back. Everywhere else (about three quarters of a day's decisions at main) they agree.
+among the insertions left picks another). That is the question the heuristics leave
+open: take the late insertion, take another, or hold the order back. Everywhere else
+(70–80% of a day's decisions at main) they agree.
 
 A model trained with ``contested_only`` (``ueta train-rl --contested-only``) decides
 only the contested decisions; at the others it takes the heuristics' shared choice, in
