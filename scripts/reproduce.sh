@@ -107,7 +107,12 @@ step "UETA on the contested decisions only (main, λ_η = 0, 100k steps), final 
   --out runs/ueta_contested_main --jobs "$JOBS" | tail -n 1
 "$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_contested_main \
   --rl-model runs/ueta_contested_main --jobs "$JOBS" | tail -n 1
-"$PY" scripts/learning_curves.py runs/ueta_admit_large runs/ueta_admit_anchor_large \
+step "a second training seed of the pareto-admit clone at large (the same recipe), final and admission groups"
+"$UETA" train-rl --scale large --teacher pareto-admit --train-days 6 --timesteps 60000 --seeds 1 \
+  --out runs/ueta_admit_large_seeds --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final,admission --scales large --out runs/eval_ueta_admit_large_s1 \
+  --rl-model runs/ueta_admit_large_seeds --jobs "$JOBS" | tail -n 1
+"$PY" scripts/learning_curves.py runs/ueta_admit_large runs/ueta_admit_large_seeds/seed_1 runs/ueta_admit_anchor_large \
   --out docs/results/ueta_learning_curves_anchor_large.png
 "$PY" scripts/deviation_probe.py --scale main --seeds 2100-2101 --out runs/deviation_main | tail -n 8
 step "UETA cloned from the rollout teacher (pareto-admit + one step of rollout), contested decisions, anchor 1"
