@@ -133,6 +133,7 @@ def test_missing_rl_stack_is_one_line(
         (["evaluate", "--out", "x", "--jobs", "0"], "field 'jobs'"),
         (["evaluate", "--out", "x", "--train-days", "0"], "field 'train_days'"),
         (["train-rl", "--scale", "small", "--out", "x", "--train-days", "0"], "field 'train_days'"),
+        (["train-rl", "--scale", "small", "--out", "x", "--val-days", "0"], "field 'val_days'"),
         (["train-rl", "--scale", "small", "--out", "x", "--anchor", "-1"], "field 'anchor'"),
     ],
 )
@@ -146,17 +147,17 @@ def test_bad_ranges_are_one_line_errors(
 
 
 def test_train_rl_hands_its_options_to_the_training(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """--train-days, --teacher, --anchor, --contested-only and --timesteps reach the training's configuration;
-    left out, they are not set."""
+    """--train-days, --val-days, --teacher, --anchor, --contested-only and --timesteps reach the training's
+    configuration; left out, they are not set."""
     import ueta_sumo.rl.train as training
 
     asked: list[dict[str, object]] = []
     monkeypatch.setattr(training, "train_rl", lambda *args, overrides, **kwargs: asked.append(overrides) or {})
     common = ["train-rl", "--scale", "small", "--out", str(tmp_path / "m")]
-    assert main([*common, "--train-days", "6", "--teacher", "pareto-admit", "--timesteps", "40000",
+    assert main([*common, "--train-days", "6", "--val-days", "6", "--teacher", "pareto-admit", "--timesteps", "40000",
                  "--anchor", "0.5", "--contested-only"]) == 0  # fmt: skip
     assert main(common) == 0
-    assert asked == [{"train_days": 6, "teacher": "pareto-admit", "timesteps": 40000, "anchor": 0.5,
+    assert asked == [{"train_days": 6, "val_days": 6, "teacher": "pareto-admit", "timesteps": 40000, "anchor": 0.5,
                       "contested_only": True}, {}]  # fmt: skip
 
 

@@ -177,6 +177,8 @@ def test_the_teacher_is_one_of_the_heuristics_offered() -> None:
         ConfigError, match=r"field 'teacher': expected one of pareto, pareto-admit, pareto-admit-rollout, got 'greedy'"
     ):
         rl_config(True, {"teacher": "greedy"})
+    with pytest.raises(ConfigError, match=r"--train-days: field 'train_days': expected at most 100, got 101"):
+        rl_config(False, {"train_days": 101})  # seeds 2000-2100: the last would be a validation day
 
 
 def test_the_training_env_draws_the_fleet_too(simulated_day: Path, training_day: Path) -> None:

@@ -250,6 +250,8 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
         overrides["teacher"] = args.teacher
     if args.train_days is not None:
         overrides["train_days"] = args.train_days
+    if args.val_days is not None:
+        overrides["val_days"] = args.val_days
     if args.anchor is not None:
         overrides["anchor"] = args.anchor
     if args.contested_only:
@@ -443,8 +445,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--eta-lambda", type=float, help="weight of the joint ETA head's loss (default 0.1; 0: ablation)")
     p.add_argument("--teacher", help="the heuristic cloned before PPO: pareto (default), pareto-admit, or "
                    "pareto-admit-rollout (pareto-admit improved by one step of rollout, with hindsight)")  # fmt: skip
-    p.add_argument("--train-days", type=int, help="training days an episode draws from, seeds 2000… (default 12; "
-                   "the validation days stay 2100-2101)")  # fmt: skip
+    p.add_argument("--train-days", type=int, help="training days an episode draws from, seeds 2000… (default 12)")
+    p.add_argument("--val-days", type=int, help="validation days the model kept is chosen on, seeds 2100… (default 2; "
+                   "more resolve smaller differences between checkpoints)")  # fmt: skip
     p.add_argument("--anchor", type=float, help="weight of the teacher anchor during PPO: steps of the cloning "
                    "loss on the teacher's play after each rollout (default 0: off)")  # fmt: skip
     p.add_argument("--contested-only", action="store_true", help="decide only where Pareto and pareto-admit "
@@ -475,7 +478,7 @@ def check_common(args: argparse.Namespace) -> None:
     """Options shared by several commands, checked before any work starts."""
     from ueta_sumo.errors import ConfigError
 
-    for name in ("jobs", "train_days", "timesteps"):
+    for name in ("jobs", "train_days", "val_days", "timesteps"):
         value = getattr(args, name, None)
         if value is not None and value < 1:
             raise ConfigError(f"--{name.replace('_', '-')}", name, "an integer >= 1", value)

@@ -367,6 +367,9 @@ def rl_config(quick: bool, overrides: dict[str, Any] | None) -> RLConfig:
     cfg = replace(RLConfig.quick() if quick else RLConfig(), **(overrides or {}))
     if cfg.teacher not in TEACHERS:
         raise ConfigError("--teacher", "teacher", f"one of {', '.join(TEACHERS)}", cfg.teacher)
+    if cfg.train_days > RL_VAL_SEED_BASE - RL_TRAIN_SEED_BASE:  # more would reach the validation days' seeds
+        raise ConfigError("--train-days", "train_days", f"at most {RL_VAL_SEED_BASE - RL_TRAIN_SEED_BASE}",
+                          cfg.train_days)  # fmt: skip
     return cfg
 
 
