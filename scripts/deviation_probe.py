@@ -32,7 +32,6 @@ from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.pipeline import day_folder, parse_seeds
-from ueta_sumo.policies.heuristics import Admission, Pareto
 from ueta_sumo.rl.gate import Gate
 from ueta_sumo.rl.train import RLConfig
 from ueta_sumo.sim.kpis import episode_kpis
@@ -46,14 +45,13 @@ def play(world: World, config: EnvConfig, key: int, accept_at: int | None = None
     outcome return and, on the base day (``accept_at`` None), what each contested decision looked like."""
     env = DispatchEnv(world, config)
     env.reset(seed=key)
-    pareto, admit, gate = Pareto(), Admission(), Gate()
+    gate = Gate()
     contested: list[dict] = []
     seen, done = 0, False
     while not done:
         decision = env.decision()
-        action = admit.act(decision)
-        if gate.agreed(decision) is None:
-            pick = pareto.act(decision)
+        pick, action = gate.choices(decision)
+        if pick != action:  # contested
             if seen == accept_at:
                 action = pick
             elif accept_at is None:

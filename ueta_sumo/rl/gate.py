@@ -28,10 +28,14 @@ class Gate:
     pareto: Pareto = field(default_factory=Pareto)
     admission: Admission = field(default_factory=Admission)
 
+    def choices(self, decision: Decision) -> tuple[int, int]:
+        """Pareto's action and pareto-admit's."""
+        return self.pareto.act(decision), self.admission.act(decision)
+
     def agreed(self, decision: Decision) -> int | None:
         """The action Pareto and pareto-admit both take, or None where they differ (contested)."""
-        choice = self.pareto.act(decision)
-        return choice if self.admission.act(decision) == choice else None
+        pick, admit = self.choices(decision)
+        return pick if pick == admit else None
 
 
 def skip_agreed(env: DispatchEnv, gate: Gate, obs: Obs, done: bool = False,

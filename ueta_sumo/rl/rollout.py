@@ -24,19 +24,17 @@ import copy
 from dataclasses import dataclass, field
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, Obs
-from ueta_sumo.policies.heuristics import Admission, Pareto
+from ueta_sumo.rl.gate import Gate
 from ueta_sumo.sim.kpis import episode_kpis
 
 
 @dataclass
 class RolloutTeacher:
-    pareto: Pareto = field(default_factory=Pareto)
-    admission: Admission = field(default_factory=Admission)
+    gate: Gate = field(default_factory=Gate)
     rollouts: int = 0  # decisions played out (two rest-of-days each)
 
     def act(self, env: DispatchEnv, obs: Obs | None = None) -> int:
-        decision = env.decision()
-        admit, pick = self.admission.act(decision), self.pareto.act(decision)
+        pick, admit = self.gate.choices(env.decision())
         if admit == pick:
             return admit
         self.rollouts += 1
@@ -47,7 +45,7 @@ class RolloutTeacher:
         twin = copy.deepcopy(env, {id(part): part for part in read_only(env)})
         _, _, done, _, _ = twin.step(action)
         while not done:
-            _, _, done, _, _ = twin.step(self.admission.act(twin.decision()))
+            _, _, done, _, _ = twin.step(self.gate.admission.act(twin.decision()))
         assert twin.sim is not None
         return float(episode_kpis(twin.sim)["outcome_return"])
 
