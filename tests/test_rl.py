@@ -100,11 +100,16 @@ def test_demonstrations_survive_a_round_trip_and_hold_out_the_last_day_in_every_
     n = 12  # 3 days × 2 fleets, 2 decisions each: world index = fleet × 3 + day
     demos = Demos(rng.normal(size=(n, K, F)).astype(np.float32), rng.normal(size=(n, G)).astype(np.float32),
                   rng.random((n, K + 1)) < 0.5, rng.integers(0, K + 1, n), rng.normal(size=n), rng.normal(size=n),
-                  np.repeat(np.arange(6), 2), np.where(rng.random(n) < 0.5, np.nan, rng.normal(size=n)))  # fmt: skip
+                  np.repeat(np.arange(6), 2), np.where(rng.random(n) < 0.5, np.nan, rng.normal(size=n)),
+                  np.where(rng.random(n) < 0.5, np.nan, rng.normal(size=n)))  # fmt: skip
     demos.save(tmp_path / "demos.npz")
     again = Demos.load(tmp_path / "demos.npz")
-    for name in ("candidates", "globals_", "masks", "actions", "returns", "running_returns", "day", "eta_targets"):
+    for name in Demos.__dataclass_fields__:
         np.testing.assert_array_equal(getattr(again, name), getattr(demos, name))
+    # demonstrations written before the deviation teacher's gains existed load with none labelled
+    old = {name: getattr(demos, name) for name in Demos.__dataclass_fields__ if name != "gains"}
+    np.savez(tmp_path / "old.npz", **old)
+    assert np.isnan(Demos.load(tmp_path / "old.npz").gains).all()
     assert np.flatnonzero(demos.held_out(3)).tolist() == [4, 5, 10, 11]  # day 2 of each fleet
     assert not demos.held_out(1).any()
     with pytest.raises(UetaError, match=r"missing\.npz: the teacher's demonstrations are missing"):
@@ -174,9 +179,18 @@ def test_the_teacher_is_one_of_the_heuristics_offered() -> None:
 
     assert rl_config(True, {"teacher": "pareto-admit"}).teacher == "pareto-admit"
     with pytest.raises(
-        ConfigError, match=r"field 'teacher': expected one of pareto, pareto-admit, pareto-admit-rollout, got 'greedy'"
+        ConfigError,
+        match=r"field 'teacher': expected one of pareto, pareto-admit, pareto-admit-rollout, "
+        r"pareto-admit-deviation, got 'greedy'",
     ):
         rl_config(True, {"teacher": "greedy"})
+    with pytest.raises(ConfigError, match=r"field 'selection': expected one of best, paired, got 'last'"):
+        rl_config(True, {"selection": "last"})
+    # paired needs worlds enough for a one-sided Wilcoxon to reach 0.05 (the default fleets are two)
+    assert rl_config(False, {"selection": "paired", "val_days": 5}).selection == "paired"
+    with pytest.raises(ConfigError, match=r"--val-days: field 'val_days': expected with --selection paired, "
+                       r"at least 10 validation worlds \(days × 2 fleet\(s\)\), got 4"):  # fmt: skip
+        rl_config(False, {"selection": "paired", "val_days": 4})
     with pytest.raises(ConfigError, match=r"--train-days: field 'train_days': expected at most 100, got 101"):
         rl_config(False, {"train_days": 101})  # seeds 2000-2100: the last would be a validation day
 
@@ -304,6 +318,77 @@ def test_the_rollout_teacher_takes_the_better_played_out_answer_and_leaves_the_d
     assert played_out == pytest.approx(episode_kpis(fresh.sim)["outcome_return"])  # type: ignore[arg-type]
 
 
+@pytest.mark.sumo
+def test_the_deviation_teacher_plays_pareto_admit_and_labels_each_contested_decision_by_its_played_out_gain(
+    tiny_world: World,
+) -> None:
+    """Its demonstrations are pareto-admit's contested decisions; each one's gain is Pareto's pick played out
+    (here, again, on a copy of the day at that decision) minus the day's own outcome, and its label is the pick
+    exactly where that gain is positive."""
+    from ueta_sumo.env.dispatch_env import DispatchEnv
+    from ueta_sumo.rl.gate import skip_agreed
+    from ueta_sumo.rl.rollout import RolloutTeacher
+
+    world, config = with_fleet(tiny_world, 0.25), EnvConfig(candidate_rule="spread", reward_mode="outcome")
+    demos = collect_demos([world], config, 0.999, "pareto-admit-deviation", contested_only=True)
+    env, gate = DispatchEnv(world, config), Gate()
+    obs, _ = env.reset(seed=0)
+    obs, _, done, _ = skip_agreed(env, gate, obs)
+    asked: list[tuple[int, int, float]] = []  # (Pareto's pick, pareto-admit's answer, the pick played out)
+    while not done:
+        pick, admit = gate.choices(env.decision())
+        asked.append((pick, admit, RolloutTeacher().played_out(env, pick)))
+        obs, _, done, _, _ = env.step(admit)
+        obs, _, done, _ = skip_agreed(env, gate, obs, done)
+    day = float(episode_kpis(env.sim)["outcome_return"])  # type: ignore[arg-type]
+    assert len(asked) == len(demos.actions) > 0
+    gains = np.array([played - day for _, _, played in asked])
+    np.testing.assert_allclose(demos.gains, gains)
+    labels = [pick if g > 0 else admit for (pick, admit, _), g in zip(asked, gains, strict=True)]
+    assert demos.actions.tolist() == labels
+    assert (gains > 0).any() or (gains < 0).any()  # a day whose every deviation ties would test no label
+
+
+def test_cloning_weighs_a_labelled_decision_by_its_gain_and_others_by_one() -> None:
+    from ueta_sumo.rl.train import cloning_weights, teacher_cross_entropy
+
+    np.testing.assert_allclose(cloning_weights(np.array([np.nan, 2.0, -6.0, 0.0])), [1.0, 0.75, 2.25, 0.0])
+    np.testing.assert_allclose(cloning_weights(np.array([np.nan, 0.0])), [1.0, 1.0])  # all ties: no scale
+    # a row of weight 0 does not count: with weights (2, 0), the mean weighted loss is the first row's
+    policy = make_policy_net(K, 16)
+    rng = np.random.default_rng(3)
+    obs = [random_obs(rng, 5) for _ in range(2)]
+    batch = {k: torch.as_tensor(np.stack([o[k] for o in obs])) for k in ("candidates", "global")}
+    mask = torch.zeros(2, K + 1, dtype=torch.bool)
+    mask[:, :5] = mask[:, K] = True
+    features = policy.extract_features(batch, policy.features_extractor)
+    action = torch.tensor([1, K])
+    both = teacher_cross_entropy(policy, features, mask, action, 0.3, torch.tensor([2.0, 0.0]))
+    first = teacher_cross_entropy(policy, features[:1], mask[:1], action[:1], 0.3)
+    assert float(both.detach()) == pytest.approx(float(first.detach()))
+
+
+def test_the_paired_selection_keeps_the_clone_unless_a_point_beats_it_on_the_same_worlds() -> None:
+    from ueta_sumo.rl.train import paired_choice
+
+    rng = np.random.default_rng(0)
+    clone = rng.normal(-700, 150, 40)  # 40 validation worlds whose levels differ far more than the points
+    noise = [(20_000, clone + rng.normal(0, 15, 40)), (40_000, clone + rng.normal(0, 15, 40))]
+    kept, tests = paired_choice([(2, clone), *noise])
+    assert kept == 2 and [t["timesteps"] for t in tests] == [20_000, 40_000]
+    # a point better on most worlds, by less than the spread of the worlds' levels, is seen and kept
+    better = (60_000, clone + 8.0 + rng.normal(0, 4, 40))
+    kept, tests = paired_choice([(2, clone), *noise, better])
+    assert kept == 60_000 and tests[-1]["wilcoxon_p"] < 0.05 / 3
+    # the best mean is not enough: a point whose gain is one world's is not kept
+    lucky = clone.copy()
+    lucky[0] += 900.0
+    assert paired_choice([(2, clone), (20_000, lucky)])[0] == 2
+    assert paired_choice([(2, clone), (20_000, clone.copy())])[1][0]["wilcoxon_p"] == 1.0  # no difference at all
+    with pytest.raises(UetaError, match="curve point at 20000 steps: 39 validation worlds, the clone's 40"):
+        paired_choice([(2, clone), (20_000, clone[1:])])
+
+
 def test_a_setting_added_later_left_at_its_default_does_not_block_a_resume(tmp_path: Path) -> None:
     """A run folder written before ``contested_only`` existed resumes when the setting is left at its default,
     and refuses one that sets it."""
@@ -328,7 +413,7 @@ def test_the_teachers_play_is_the_same_in_parallel(tiny_world: World) -> None:
     one = collect_demos(worlds, config, 0.999, "pareto-admit-rollout", contested_only=True)
     two = collect_demos(worlds, config, 0.999, "pareto-admit-rollout", contested_only=True, jobs=2)
     assert set(one.day) == {1, 2}  # the full fleet never contests this day: its world adds no rows
-    for name in ("candidates", "globals_", "masks", "actions", "returns", "running_returns", "day", "eta_targets"):
+    for name in one.__dataclass_fields__:
         assert np.array_equal(getattr(one, name), getattr(two, name), equal_nan=True), name
 
 
@@ -538,7 +623,7 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     with neither a repeated point nor a clock that starts over."""
     from ueta_sumo.config import load_config
     from ueta_sumo.pipeline import day_folder
-    from ueta_sumo.rl.train import LAST, RL_VAL_SEED_BASE, _acting, play, rl_config, train_rl
+    from ueta_sumo.rl.train import LAST, RL_VAL_SEED_BASE, _acting, keep_best, play, rl_config, train_rl
     from ueta_sumo.sim.world import load_world
 
     from .conftest import TINY_TOML
@@ -593,6 +678,13 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     assert pd.read_csv(out / "learning_curve.csv").equals(extended)
     with pytest.raises(UetaError, match="field 'timesteps': the checkpoints there are of a run of 1536 steps"):
         train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
+
+    # the paired selection reads every point's returns by world, kept beside its checkpoint; on one
+    # validation world no point can pass a one-sided test at 0.05, so it keeps the clone (the first point)
+    paired = keep_best(out, "paired")
+    assert paired["rule"] == "paired" and paired["timesteps"] == int(extended.timesteps.iloc[0])
+    assert len(paired["tests"]) >= 2 and all(t["wilcoxon_p"] >= 0.5 for t in paired["tests"])
+    assert paired["validation_outcome_return"] == pytest.approx(extended.outcome_return.iloc[0])
 
 
 def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

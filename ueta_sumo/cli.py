@@ -256,6 +256,8 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
         overrides["anchor"] = args.anchor
     if args.contested_only:
         overrides["contested_only"] = True
+    if args.selection is not None:
+        overrides["selection"] = args.selection
     backend = _backend(args)
     if args.seeds is None:
         if backend.is_ray:
@@ -443,13 +445,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="a small, fast configuration (2 days, 2k steps)")
     p.add_argument("--timesteps", type=int, help="PPO steps after cloning (default 200000)")
     p.add_argument("--eta-lambda", type=float, help="weight of the joint ETA head's loss (default 0.1; 0: ablation)")
-    p.add_argument("--teacher", help="the heuristic cloned before PPO: pareto (default), pareto-admit, or "
-                   "pareto-admit-rollout (pareto-admit improved by one step of rollout, with hindsight)")  # fmt: skip
+    p.add_argument("--teacher", help="the heuristic cloned before PPO: pareto (default), pareto-admit, "
+                   "pareto-admit-rollout (pareto-admit improved by one step of rollout, with hindsight), or "
+                   "pareto-admit-deviation (pareto-admit's contested decisions labelled by one-step deviations, "
+                   "weighted by their gain)")  # fmt: skip
     p.add_argument("--train-days", type=int, help="training days an episode draws from, seeds 2000… (default 12)")
     p.add_argument("--val-days", type=int, help="validation days the model kept is chosen on, seeds 2100… (default 2; "
                    "more resolve smaller differences between checkpoints)")  # fmt: skip
     p.add_argument("--anchor", type=float, help="weight of the teacher anchor during PPO: steps of the cloning "
                    "loss on the teacher's play after each rollout (default 0: off)")  # fmt: skip
+    p.add_argument("--selection", choices=("best", "paired"), help="the model kept: the best validation point "
+                   "(default), or the clone unless a later point beats it in a paired test on the validation worlds "
+                   "(needs 10 or more: --val-days × fleets)")  # fmt: skip
     p.add_argument("--contested-only", action="store_true", help="decide only where Pareto and pareto-admit "
                    "differ; take their shared choice elsewhere (in training and evaluation)")  # fmt: skip
     p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel when days are made (default 2)")

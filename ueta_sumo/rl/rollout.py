@@ -16,12 +16,19 @@ on the learning curve (a clairvoyant's), pareto-admit's is.
 ``ueta train-rl --teacher pareto-admit-rollout``. The demonstrations cost two played-out
 rest-of-days per contested decision: about 2 min a day at main, so ``--jobs`` plays
 the training days in parallel.
+
+``--teacher pareto-admit-deviation`` (:class:`DeviationTeacher`) asks the same question
+without acting on the answer: it plays pareto-admit, and labels each contested decision
+with the better answer, weighted by how much better, for the clone to learn from.
 """
 
 from __future__ import annotations
 
 import copy
 from dataclasses import dataclass, field
+
+import numpy as np
+import numpy.typing as npt
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, Obs
 from ueta_sumo.rl.gate import Gate
@@ -55,3 +62,49 @@ def read_only(env: DispatchEnv) -> list[object]:
     (Copied, the planning tables would also cost each copy's candidate cache its entries.)"""
     worlds = {id(w): w for w in (env.world, getattr(env, "_world", env.world), getattr(env.sim, "world", env.world))}
     return [part for w in worlds.values() for part in (w, w.planning, w.truth, w.network)]
+
+
+@dataclass
+class DeviationTeacher:
+    """pareto-admit, whose demonstrations are labelled by one-step deviations (cost-sensitive cloning).
+
+    It plays pareto-admit. At each contested decision it also plays Pareto's pick out to the end of the
+    day on a copy (pareto-admit deciding after, as :class:`RolloutTeacher`); once the day is over, the
+    outcome return of pareto-admit's own answer is the day's (a copy played out with pareto-admit gives
+    the real day's). The *gain* of a decision is Pareto's played-out return minus the day's; its label is
+    the better answer, and its weight in cloning is |gain|: a cross-entropy so weighted is least for the
+    policy that accepts where the expected gain given the observation is positive (cost-sensitive
+    classification, as in classification-based policy iteration, on the base policy's states). The
+    hindsight of each played-out day is noise in the labels that averages out, not information in the
+    observation.
+
+    Half the cost of :class:`RolloutTeacher`: one rest-of-day per contested decision, not two.
+    """
+
+    rollout: RolloutTeacher = field(default_factory=RolloutTeacher)
+    # by decision asked, in order: (Pareto's pick, its played-out return), or None where not contested
+    deviations: list[tuple[int, float] | None] = field(default_factory=list)
+
+    def act(self, env: DispatchEnv, obs: Obs | None = None) -> int:
+        pick, admit = self.rollout.gate.choices(env.decision())
+        if pick == admit:
+            self.deviations.append(None)
+        else:
+            self.rollout.rollouts += 1
+            self.deviations.append((pick, self.rollout.played_out(env, pick)))
+        return admit
+
+    def labels(self, actions: npt.NDArray[np.int64], day_return: float) -> tuple[
+            npt.NDArray[np.int64], npt.NDArray[np.float64]]:  # fmt: skip
+        """The decisions' labels and gains (NaN where not contested), given pareto-admit's ``actions`` and the
+        day's outcome return. Ties (the deviation changes nothing) keep pareto-admit's answer."""
+        if len(actions) != len(self.deviations):
+            raise ValueError(f"{len(actions)} actions for {len(self.deviations)} decisions asked")
+        labels, gains = actions.copy(), np.full(len(actions), np.nan)
+        for row, deviation in enumerate(self.deviations):
+            if deviation is not None:
+                pick, played = deviation
+                gains[row] = played - day_return
+                if gains[row] > 0:
+                    labels[row] = pick
+        return labels, gains

@@ -11,7 +11,9 @@
    uses). The agreement with the teacher on a held-out day is reported. The teacher is
    Pareto (Algorithm 2), or ``--teacher pareto-admit``: Pareto that refuses what the
    yardstick prices below a rejection, so that PPO starts from the better heuristic
-   instead of having to find refusals by exploration.
+   instead of having to find refusals by exploration. ``--teacher pareto-admit-deviation``
+   labels pareto-admit's contested decisions by one-step deviations, weighted by their gain
+   (:class:`~ueta_sumo.rl.rollout.DeviationTeacher`, :func:`cloning_weights`).
 3. **PPO.** sb3-contrib's MaskablePPO over ``n_envs`` processes (SubprocVecEnv, seeded),
    a small learning rate and a target KL, rewards and the global features normalised
    (VecNormalize; candidate rows are O(1) by construction and keep their ``valid``
@@ -36,6 +38,9 @@
    checkpoint, or the last policy, which is also kept in ``last/``): PPO here can collapse
    late (a seed that learned to wait for every order), and the validation days, never
    evaluated on, are what early stopping is for. ``training.json`` says which was kept.
+   ``--selection paired`` keeps the clone unless a later point beats it on the validation
+   worlds in a paired test (:func:`paired_choice`; each point's returns by world are kept
+   beside its checkpoint): the best of several noisy means is a biased choice.
 
 Steps have different durations (assignments take no time, a ``wait`` 30 s); we do not
 discount by elapsed time: the yardstick is the undiscounted episode return, and γ per
@@ -68,7 +73,7 @@ from ueta_sumo.policies.ueta import UetaPolicy
 from ueta_sumo.rl.gate import Gate, skip_agreed
 from ueta_sumo.rl.model import META, WEIGHTS, ModelMeta, UetaModel, make_policy_net, normalise_global, save_model
 from ueta_sumo.rl.network import CandidatePolicy
-from ueta_sumo.rl.rollout import RolloutTeacher
+from ueta_sumo.rl.rollout import DeviationTeacher, RolloutTeacher
 from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.simulator import OrderStatus
@@ -118,6 +123,9 @@ class RLConfig:
     teacher: str = "pareto"  # the heuristic cloned (TEACHERS)
     # decide only where Pareto and pareto-admit differ, take their shared choice elsewhere (rl/gate.py)
     contested_only: bool = False
+    # the model kept (module doc, 6): "best", the best validation point; "paired", the clone unless a later
+    # point beats it on the validation worlds, paired (one-sided Wilcoxon, Bonferroni over the points)
+    selection: str = "best"
 
     @classmethod
     def quick(cls) -> RLConfig:
@@ -141,6 +149,8 @@ class Demos:
     running_returns: np.ndarray  # VecNormalize's running discounted return, to seed its scale
     day: np.ndarray
     eta_targets: np.ndarray  # the chosen order's delivery after the decision [10 min]; NaN: none (wait, undelivered)
+    # the deviation teacher's gain of Pareto's pick over pareto-admit's answer (outcome return); NaN: not labelled so
+    gains: np.ndarray
 
     def save(self, path: Path) -> None:
         from ueta_sumo.fileio import atomic_path
@@ -153,7 +163,9 @@ class Demos:
         if not path.is_file():
             raise UetaError(f"{path}: the teacher's demonstrations are missing (a run with --anchor resumes from them)")
         with np.load(path) as data:
-            return cls(**{name: data[name] for name in data.files})
+            fields = {name: data[name] for name in data.files}
+        fields.setdefault("gains", np.full(len(fields["actions"]), np.nan))  # (written before gains were)
+        return cls(**fields)
 
     def held_out(self, n_days: int) -> np.ndarray:
         """The last of ``n_days`` training days, in every fleet (row ``day`` is a world index: fleet by fleet,
@@ -172,7 +184,8 @@ def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
 # the heuristics cloned, by name: each teacher's heuristic, whose validation level goes on the learning curve
 # (the rollout teacher's is its base, pareto-admit: its own, played with hindsight, would be a clairvoyant's)
 TEACHERS: dict[str, Callable[[], Pareto | Admission]] = {
-    "pareto": Pareto, "pareto-admit": Admission, "pareto-admit-rollout": Admission}  # fmt: skip
+    "pareto": Pareto, "pareto-admit": Admission, "pareto-admit-rollout": Admission,
+    "pareto-admit-deviation": Admission}  # fmt: skip
 
 
 def teacher_act(teacher: str) -> Callable[[DispatchEnv, dict[str, np.ndarray]], int]:
@@ -182,6 +195,8 @@ def teacher_act(teacher: str) -> Callable[[DispatchEnv, dict[str, np.ndarray]], 
         return lambda env, obs: pareto_action(obs, env.action_masks())
     if teacher == "pareto-admit-rollout":
         return RolloutTeacher().act
+    if teacher == "pareto-admit-deviation":
+        return DeviationTeacher().act
     policy = TEACHERS[teacher]()
     return lambda env, obs: policy.act(env.decision())
 
@@ -211,7 +226,8 @@ def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float, teac
 def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher: str,
                  contested_only: bool) -> Demos:  # fmt: skip
     """The teacher's play of one world (key ``d``), as :func:`collect_demos` returns it."""
-    act = teacher_act(teacher)
+    deviation = DeviationTeacher() if teacher == "pareto-admit-deviation" else None
+    act = deviation.act if deviation is not None else teacher_act(teacher)
     gate = Gate() if contested_only else None
     rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day", "eta")}
     env = DispatchEnv(world, config)
@@ -240,6 +256,9 @@ def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher:
         record = env.sim.records[order]
         if record.status == OrderStatus.DELIVERED:
             rows["eta"][row] = (record.t_delivered_s - t_decided) / TIME_SCALE_S
+    actions, gains = np.array(rows["a"], dtype=np.int64), np.full(len(rows["a"]), np.nan)
+    if deviation is not None:  # labelled now that the day's own outcome (pareto-admit's answers') is known
+        actions, gains = deviation.labels(actions, float(episode_kpis(env.sim)["outcome_return"]))
     rewards, dones = np.array(rows["r"]), np.array(rows["d"])
     returns, running = np.zeros_like(rewards), np.zeros_like(rewards)
     acc = 0.0
@@ -252,8 +271,8 @@ def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher:
         running[t] = acc
         if dones[t]:
             acc = 0.0
-    return Demos(np.array(rows["c"]), np.array(rows["g"]), np.array(rows["m"]), np.array(rows["a"]), returns,
-                 running, np.array(rows["day"]), np.array(rows["eta"]))  # fmt: skip
+    return Demos(np.array(rows["c"]), np.array(rows["g"]), np.array(rows["m"]), actions, returns,
+                 running, np.array(rows["day"]), np.array(rows["eta"]), gains)  # fmt: skip
 
 
 def gaussian_nll(mu: torch.Tensor, log_sigma: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
@@ -268,15 +287,27 @@ def chosen_eta(policy: CandidatePolicy, obs: dict[str, torch.Tensor], action: to
     return mu.gather(1, action[:, None]).squeeze(1), log_sigma.gather(1, action[:, None]).squeeze(1)
 
 
+def cloning_weights(gains: np.ndarray) -> np.ndarray:
+    """Each demonstration's weight in cloning: 1, or for a row the deviation teacher labelled (a finite gain)
+    its |gain| over the mean |gain| of such rows: a cost-sensitive label counts by what it is worth."""
+    weights = np.ones(len(gains))
+    labelled = np.isfinite(gains)
+    size = np.abs(gains[labelled])
+    if size.size and size.mean() > 0:
+        weights[labelled] = size / size.mean()
+    return weights
+
+
 def teacher_cross_entropy(policy: CandidatePolicy, features: torch.Tensor, mask: torch.Tensor, action: torch.Tensor,
-                          smoothing: float) -> torch.Tensor:  # fmt: skip
+                          smoothing: float, weights: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
     """The actor's mean cross-entropy to the teacher's action, smoothed: the target is 1 − ε on it and ε
-    spread over the valid actions (masked actions get none)."""
+    spread over the valid actions (masked actions get none); with ``weights``, each row's counts as much."""
     logits = policy.mlp_extractor.forward_actor(features)  # type: ignore[operator]
     log_p = torch.log_softmax(logits.masked_fill(~mask, -1e8), dim=1).masked_fill(~mask, 0.0)
     target = smoothing * mask / mask.sum(dim=1, keepdim=True)
     target = target + (1.0 - smoothing) * torch.nn.functional.one_hot(action, mask.shape[1])
-    return -(target * log_p).sum(dim=1).mean()
+    per_row = -(target * log_p).sum(dim=1)
+    return per_row.mean() if weights is None else (weights * per_row).mean()
 
 
 def clone(policy: CandidatePolicy, demos: Demos, train: np.ndarray, meta: ModelMeta, return_scale: float,
@@ -292,13 +323,14 @@ def clone(policy: CandidatePolicy, demos: Demos, train: np.ndarray, meta: ModelM
     globs = torch.as_tensor(normalise_global(demos.globals_[idx], meta))
     masks = torch.as_tensor(demos.masks[idx])
     actions = torch.as_tensor(demos.actions[idx])
+    weights = torch.as_tensor(cloning_weights(demos.gains[idx]), dtype=torch.float32)
     targets = torch.as_tensor(demos.returns[idx] / return_scale, dtype=torch.float32)
     eta_targets = torch.as_tensor(demos.eta_targets[idx], dtype=torch.float32)
     for _ in range(epochs):
         for batch in torch.randperm(len(idx), generator=gen).split(256):  # type: ignore[no-untyped-call]
             obs = {"candidates": cands[batch], "global": globs[batch]}
             features = cast(torch.Tensor, policy.extract_features(obs, policy.features_extractor))
-            imitation = teacher_cross_entropy(policy, features, masks[batch], actions[batch], smoothing)
+            imitation = teacher_cross_entropy(policy, features, masks[batch], actions[batch], smoothing, weights[batch])
             values = policy.value_net(policy.mlp_extractor.forward_critic(features)).squeeze(-1)  # type: ignore[arg-type]
             loss = imitation + torch.nn.functional.mse_loss(values, targets[batch])
             labelled = batch[torch.isfinite(eta_targets[batch])]
@@ -340,8 +372,9 @@ def agreement(model: UetaModel, demos: Demos, rows: np.ndarray) -> float:
     return float(np.mean(same)) if same else math.nan
 
 
-def play(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) -> dict[str, float]:
-    """Mean outcome return and on-time rate of ``act(decision) -> action`` over ``worlds``."""
+def play_each(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) -> list[float]:
+    """The outcome return of ``act(decision) -> action`` on each of ``worlds`` (world ``d`` with key seed + d),
+    and last, the mean on-time rate."""
     returns, on_time = [], []
     for d, world in enumerate(worlds):
         env = DispatchEnv(world, config)
@@ -351,9 +384,19 @@ def play(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) ->
             _, _, done, _, _ = env.step(act(env.decision()))
         assert env.sim is not None
         k = episode_kpis(env.sim)
-        returns.append(k["outcome_return"])
-        on_time.append(k["on_time_rate"])
-    return {"outcome_return": float(np.mean(returns)), "on_time_rate": float(np.mean(on_time))}
+        returns.append(float(k["outcome_return"]))
+        on_time.append(float(k["on_time_rate"]))
+    return [*returns, float(np.mean(on_time))]
+
+
+def play(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) -> dict[str, float]:
+    """Mean outcome return and on-time rate of ``act(decision) -> action`` over ``worlds``."""
+    return mean_level(play_each(worlds, config, act, seed))
+
+
+def mean_level(each: list[float]) -> dict[str, float]:
+    """The mean outcome return and on-time rate of :func:`play_each`'s answer."""
+    return {"outcome_return": float(np.mean(each[:-1])), "on_time_rate": each[-1]}
 
 
 def _make_env(days: list[Path], planning: list[Path], config: EnvConfig, fleets: tuple[float, ...],
@@ -367,6 +410,11 @@ def rl_config(quick: bool, overrides: dict[str, Any] | None) -> RLConfig:
     cfg = replace(RLConfig.quick() if quick else RLConfig(), **(overrides or {}))
     if cfg.teacher not in TEACHERS:
         raise ConfigError("--teacher", "teacher", f"one of {', '.join(TEACHERS)}", cfg.teacher)
+    if cfg.selection not in SELECTIONS:
+        raise ConfigError("--selection", "selection", f"one of {', '.join(SELECTIONS)}", cfg.selection)
+    if cfg.selection == "paired" and cfg.val_days * len(cfg.fleets) < PAIRED_MIN_WORLDS:
+        raise ConfigError("--val-days", "val_days", f"with --selection paired, at least {PAIRED_MIN_WORLDS} "
+                          f"validation worlds (days × {len(cfg.fleets)} fleet(s))", cfg.val_days)  # fmt: skip
     if cfg.train_days > RL_VAL_SEED_BASE - RL_TRAIN_SEED_BASE:  # more would reach the validation days' seeds
         raise ConfigError("--train-days", "train_days", f"at most {RL_VAL_SEED_BASE - RL_TRAIN_SEED_BASE}",
                           cfg.train_days)  # fmt: skip
@@ -524,7 +572,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 self.next_eval = self.num_timesteps + cfg.eval_every
                 was_training = model.policy.training  # read first: UetaModel() puts the policy in eval mode
                 ueta = current_model()
-                level = play(val_worlds, env_config, _acting(ueta))
+                each = play_each(val_worlds, env_config, _acting(ueta))
+                level = mean_level(each)
                 model.policy.train(was_training)
                 self.logger.record("eval/outcome_return", level["outcome_return"])
                 self.logger.record("eval/on_time_rate", level["on_time_rate"])
@@ -534,6 +583,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 (out / "checkpoints").mkdir(exist_ok=True)
                 norm.save(str(out / "checkpoints" / f"ppo_vecnormalize_{self.num_timesteps}_steps.pkl"))
                 model.save(out / "checkpoints" / f"ppo_{self.num_timesteps}_steps.zip")
+                write_validation(out / "checkpoints" / f"ppo_validation_{self.num_timesteps}_steps.json", each)
                 append_curve(curve_path, self.num_timesteps, time.perf_counter() - started, level, pareto_level)
             return True
 
@@ -585,6 +635,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
             self.cands = torch.as_tensor(demos.candidates[rows])
             self.globs = demos.globals_[rows]
             self.masks, self.actions = torch.as_tensor(demos.masks[rows]), torch.as_tensor(demos.actions[rows])
+            self.weights = torch.as_tensor(cloning_weights(demos.gains[rows]), dtype=torch.float32)
             self.rng = np.random.default_rng(cfg.seed + 1)
 
         def _on_step(self) -> bool:
@@ -598,7 +649,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 glob = norm.normalize_obs({"global": self.globs[pick]})["global"]  # as the policy sees them now
                 obs = {"candidates": self.cands[pick], "global": torch.as_tensor(glob, dtype=torch.float32)}
                 features = policy.features_extractor(obs)  # sb3's preprocessing of a Box is the identity
-                loss = teacher_cross_entropy(policy, features, self.masks[pick], self.actions[pick], cfg.bc_smoothing)
+                loss = teacher_cross_entropy(policy, features, self.masks[pick], self.actions[pick], cfg.bc_smoothing,
+                                             self.weights[pick])  # fmt: skip
                 policy.optimizer.zero_grad()
                 (cfg.anchor * loss).backward()  # type: ignore[no-untyped-call]
                 policy.optimizer.step()
@@ -622,11 +674,13 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         "fleets": list(cfg.fleets), "injected_in_rollouts": venv.injected, "bc_agreement": bc_agreement,
         "pareto_validation": pareto_level, "teacher": cfg.teacher, "teacher_validation": teacher_level,
         "teacher_level_of": level_of,
-        "ueta_validation": play(val_worlds, env_config, _acting(UetaModel.load(out / LAST))),
     }  # fmt: skip
+    each = play_each(val_worlds, env_config, _acting(UetaModel.load(out / LAST)))
+    write_validation(out / LAST / VALIDATION, each)
+    summary["ueta_validation"] = mean_level(each)
     # the last point is the last policy (PPO updates once more after the last evaluation)
     append_curve(curve_path, int(model.num_timesteps), wall_s, summary["ueta_validation"], pareto_level)
-    summary["kept"] = keep_best(out)
+    summary["kept"] = keep_best(out, cfg.selection)
     write_text_atomic(out / "training.json", json.dumps(summary, indent=2) + "\n")
     plot_curve(curve_path, out / "learning_curve.png", {} if teacher_level is None else
                {level_of: teacher_level["outcome_return"]})  # fmt: skip
@@ -634,10 +688,55 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
 
 
 LAST = "last"  # the last policy of a run, beside the model kept
+VALIDATION = "validation.json"  # a curve point's outcome return on each validation world (the paired selection's)
+SELECTIONS = ("best", "paired")
+PAIRED_MIN_WORLDS = 10  # fewer cannot reach p < 0.05 over a handful of points (one-sided Wilcoxon: p ≥ 2^-n)
+PAIRED_ALPHA = 0.05
 
 
-def keep_best(out: Path) -> dict[str, Any]:
-    """Write the model of the learning curve's best validation point to ``out`` (see the module doc, 6).
+def write_validation(path: Path, each: list[float]) -> None:
+    from ueta_sumo.fileio import write_text_atomic
+
+    write_text_atomic(path, json.dumps({"outcome_return": each[:-1]}) + "\n")
+
+
+def read_validation(path: Path) -> np.ndarray:
+    if not path.is_file():
+        raise UetaError(f"{path}: missing: --selection paired needs each curve point's validation returns "
+                        f"(written by runs since it exists)")  # fmt: skip
+    try:
+        return np.asarray(json.loads(path.read_text(encoding="utf-8"))["outcome_return"], dtype=float)
+    except (json.JSONDecodeError, KeyError, TypeError, ValueError) as exc:
+        raise UetaError(f"{path}: field 'outcome_return': expected a list of numbers ({exc!r})") from None
+
+
+def paired_choice(points: Sequence[tuple[int, np.ndarray]], alpha: float = PAIRED_ALPHA) -> tuple[int, list[
+        dict[str, float]]]:  # fmt: skip
+    """The paired selection: of ``points`` (steps, outcome return on each validation world; the first is the
+    clone), the clone, unless later points beat it on the same worlds with a one-sided Wilcoxon signed-rank
+    p below ``alpha`` over their number (Bonferroni): then the passing point of the best mean gain. Returns
+    the steps kept and each point's test.
+
+    Why: the validation worlds' noise is larger than the gains PPO makes (adjacent points differ by 10–60,
+    clones of one teacher by 46), so the best of several means mostly picks noise."""
+    from scipy.stats import wilcoxon
+
+    (clone_steps, clone), later = points[0], points[1:]
+    tests = []
+    for steps, returns in later:
+        if returns.shape != clone.shape:
+            raise UetaError(f"curve point at {steps} steps: {returns.size} validation worlds, the clone's {clone.size}")
+        diff = returns - clone
+        p = 1.0 if not np.any(diff) else float(wilcoxon(diff, alternative="greater").pvalue)
+        tests.append({"timesteps": steps, "mean_gain": float(diff.mean()), "wilcoxon_p": p})
+    passing = [t for t in tests if t["wilcoxon_p"] < alpha / max(1, len(tests))]
+    kept = max(passing, key=lambda t: (t["mean_gain"], -t["timesteps"]))["timesteps"] if passing else clone_steps
+    return int(kept), tests
+
+
+def keep_best(out: Path, selection: str = "best") -> dict[str, Any]:
+    """Write the model of the learning curve's best validation point to ``out`` (see the module doc, 6), or
+    with ``selection="paired"`` the point :func:`paired_choice` keeps.
 
     A curve point at t steps is the checkpoint saved with its evaluation (``ppo_<t>_steps``), or the
     last policy (``out/last``) for the curve's last point. Points without one on disk are skipped."""
@@ -657,7 +756,15 @@ def keep_best(out: Path) -> dict[str, Any]:
             candidates.append((float(value), steps, None))
         elif steps in saved:
             candidates.append((float(value), steps, steps))
-    level, steps, checkpoint = max(candidates, key=lambda c: (c[0], -c[1]))  # the earliest of equal best
+    tests: list[dict[str, float]] = []
+    if selection == "paired":
+        files = [out / LAST / VALIDATION if c is None else out / "checkpoints" / f"ppo_validation_{c}_steps.json"
+                 for _, _, c in candidates]  # fmt: skip
+        kept_steps, tests = paired_choice([(c[1], read_validation(f)) for c, f in zip(candidates, files, strict=True)])
+        kept_at = [c[1] for c in candidates].index(kept_steps)
+        level, steps, checkpoint = candidates[kept_at]
+    else:
+        level, steps, checkpoint = max(candidates, key=lambda c: (c[0], -c[1]))  # the earliest of equal best
     last_meta = json.loads((out / LAST / META).read_text())
     if checkpoint is None:
         for name in (WEIGHTS, META):
@@ -672,7 +779,8 @@ def keep_best(out: Path) -> dict[str, Any]:
         policy = make_policy_net(meta.top_k, meta.hidden)
         policy.load_state_dict(cast(dict[str, Any], params["policy"]))
         save_model(out, policy, meta)
-    return {"timesteps": steps, "checkpoint": checkpoint, "validation_outcome_return": level}
+    kept: dict[str, Any] = {"timesteps": steps, "checkpoint": checkpoint, "validation_outcome_return": level}
+    return kept | ({"rule": "paired", "tests": tests} if selection == "paired" else {})
 
 
 def checkpoint_steps(path: Path) -> int:
