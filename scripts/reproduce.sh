@@ -122,6 +122,12 @@ step "UETA cloned from the rollout teacher (pareto-admit + one step of rollout),
   --rl-model runs/ueta_rollout_main --jobs "$JOBS" | tail -n 1
 "$PY" scripts/learning_curves.py runs/ueta_admit_eta0 runs/ueta_admit_anchor runs/ueta_contested_main \
   runs/ueta_rollout_main --out docs/results/ueta_learning_curves_contested_main.png
+step "UETA cloned from one-step deviations of pareto-admit, weighted by their gain; 20 validation days, paired selection"
+"$UETA" simulate --scale main --seeds 2100-2119 --out runs/days/main --jobs "$JOBS" | tail -n 1
+"$UETA" train-rl --scale main --teacher pareto-admit-deviation --contested-only --eta-lambda 0 --anchor 1 \
+  --val-days 20 --selection paired --timesteps 40000 --out runs/ueta_deviation_main --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation_main \
+  --rl-model runs/ueta_deviation_main --jobs "$JOBS" | tail -n 1
 step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
 "$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else
