@@ -346,6 +346,9 @@ def test_the_deviation_teacher_plays_pareto_admit_and_labels_each_contested_deci
     np.testing.assert_allclose(demos.gains, gains)
     labels = [pick if g > 0 else admit for (pick, admit, _), g in zip(asked, gains, strict=True)]
     assert demos.actions.tolist() == labels
+    # a relabelled row's candidate was not the one taken: its delivery time is no label for it
+    relabelled = np.array([label != admit for label, (_, admit, _) in zip(labels, asked, strict=True)])
+    assert np.isnan(demos.eta_targets[relabelled]).all()
     assert (gains > 0).any() or (gains < 0).any()  # a day whose every deviation ties would test no label
 
 
@@ -375,15 +378,17 @@ def test_the_paired_selection_keeps_the_clone_unless_a_point_beats_it_on_the_sam
     clone = rng.normal(-700, 150, 40)  # 40 validation worlds whose levels differ far more than the points
     noise = [(20_000, clone + rng.normal(0, 15, 40)), (40_000, clone + rng.normal(0, 15, 40))]
     kept, tests = paired_choice([(2, clone), *noise])
-    assert kept == 2 and [t["timesteps"] for t in tests] == [20_000, 40_000]
+    assert kept == 0 and [t["timesteps"] for t in tests] == [20_000, 40_000]
     # a point better on most worlds, by less than the spread of the worlds' levels, is seen and kept
     better = (60_000, clone + 8.0 + rng.normal(0, 4, 40))
     kept, tests = paired_choice([(2, clone), *noise, better])
-    assert kept == 60_000 and tests[-1]["wilcoxon_p"] < 0.05 / 3
+    assert kept == 3 and tests[-1]["wilcoxon_p"] < 0.05 / 3
+    # the point kept is the one that passed, where another shares its step count (the last policy may)
+    assert paired_choice([(2, clone), (60_000, noise[0][1]), better])[0] == 2
     # the best mean is not enough: a point whose gain is one world's is not kept
     lucky = clone.copy()
     lucky[0] += 900.0
-    assert paired_choice([(2, clone), (20_000, lucky)])[0] == 2
+    assert paired_choice([(2, clone), (20_000, lucky)])[0] == 0
     assert paired_choice([(2, clone), (20_000, clone.copy())])[1][0]["wilcoxon_p"] == 1.0  # no difference at all
     with pytest.raises(UetaError, match="curve point at 20000 steps: 39 validation worlds, the clone's 40"):
         paired_choice([(2, clone), (20_000, clone[1:])])
@@ -615,7 +620,7 @@ def test_rollouts_inject_the_heads_forecast_into_the_env_that_takes_the_action()
 @pytest.mark.sumo
 @pytest.mark.slow
 def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resumes(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """A short run on the tiny grid: the model written is the learning curve's best point, and playing
     it again on the validation days gives that point's value exactly (the checkpoint is the one evaluated).
@@ -623,7 +628,8 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     with neither a repeated point nor a clock that starts over."""
     from ueta_sumo.config import load_config
     from ueta_sumo.pipeline import day_folder
-    from ueta_sumo.rl.train import LAST, RL_VAL_SEED_BASE, _acting, keep_best, play, rl_config, train_rl
+    from ueta_sumo.rl import train
+    from ueta_sumo.rl.train import LAST, RL_VAL_SEED_BASE, _acting, play, rl_config, train_rl
     from ueta_sumo.sim.world import load_world
 
     from .conftest import TINY_TOML
@@ -681,10 +687,21 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
 
     # the paired selection reads every point's returns by world, kept beside its checkpoint; on one
     # validation world no point can pass a one-sided test at 0.05, so it keeps the clone (the first point)
-    paired = keep_best(out, "paired")
+    # (the rule is asked of the finished run, which chooses again without training; one world is allowed here)
+    monkeypatch.setattr(train, "PAIRED_MIN_WORLDS", 1)
+    capsys.readouterr()
+    paired_rule = {**small, "timesteps": 1536, "selection": "paired"}
+    paired = train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=paired_rule)["kept"]
+    assert "the model kept chosen again, by the rule 'paired'" in capsys.readouterr().out
     assert paired["rule"] == "paired" and paired["timesteps"] == int(extended.timesteps.iloc[0])
     assert len(paired["tests"]) >= 2 and all(t["wilcoxon_p"] >= 0.5 for t in paired["tests"])
+    assert paired["tests"][-1]["last_policy"] and not paired["tests"][0]["last_policy"]
     assert paired["validation_outcome_return"] == pytest.approx(extended.outcome_return.iloc[0])
+    again = play(val, rl_config(True, small).env_config(), _acting(UetaModel.load(out)))  # the clone, written
+    assert again["outcome_return"] == pytest.approx(paired["validation_outcome_return"], abs=1e-9)
+    # asked again with the same rule, it is kept as it is
+    train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=paired_rule)
+    assert "kept as it is" in capsys.readouterr().out
 
 
 def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

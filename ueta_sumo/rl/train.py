@@ -258,7 +258,10 @@ def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher:
             rows["eta"][row] = (record.t_delivered_s - t_decided) / TIME_SCALE_S
     actions, gains = np.array(rows["a"], dtype=np.int64), np.full(len(rows["a"]), np.nan)
     if deviation is not None:  # labelled now that the day's own outcome (pareto-admit's answers') is known
+        played = actions
         actions, gains = deviation.labels(actions, float(episode_kpis(env.sim)["outcome_return"]))
+        # a delivery time is the label of the candidate taken: a relabelled row's was not taken
+        rows["eta"] = [math.nan if a != b else eta for a, b, eta in zip(actions, played, rows["eta"], strict=True)]
     rewards, dones = np.array(rows["r"]), np.array(rows["d"])
     returns, running = np.zeros_like(rewards), np.zeros_like(rewards)
     acc = 0.0
@@ -289,7 +292,8 @@ def chosen_eta(policy: CandidatePolicy, obs: dict[str, torch.Tensor], action: to
 
 def cloning_weights(gains: np.ndarray) -> np.ndarray:
     """Each demonstration's weight in cloning: 1, or for a row the deviation teacher labelled (a finite gain)
-    its |gain| over the mean |gain| of such rows: a cost-sensitive label counts by what it is worth."""
+    its |gain| over the mean |gain| of such rows: a cost-sensitive label counts by what it is worth. (Where
+    every gain is 0, nothing gives a scale: all count 1.)"""
     weights = np.ones(len(gains))
     labelled = np.isfinite(gains)
     size = np.abs(gains[labelled])
@@ -301,7 +305,7 @@ def cloning_weights(gains: np.ndarray) -> np.ndarray:
 def teacher_cross_entropy(policy: CandidatePolicy, features: torch.Tensor, mask: torch.Tensor, action: torch.Tensor,
                           smoothing: float, weights: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
     """The actor's mean cross-entropy to the teacher's action, smoothed: the target is 1 − ε on it and ε
-    spread over the valid actions (masked actions get none); with ``weights``, each row's counts as much."""
+    spread over the valid actions (masked actions get none); with ``weights``, each row counts by its weight."""
     logits = policy.mlp_extractor.forward_actor(features)  # type: ignore[operator]
     log_p = torch.log_softmax(logits.masked_fill(~mask, -1e8), dim=1).masked_fill(~mask, 0.0)
     target = smoothing * mask / mask.sum(dim=1, keepdim=True)
@@ -455,15 +459,24 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     previous = out / "rl_config.json"
     if previous.is_file() and any((out / "checkpoints").glob("ppo_*_steps.zip")):
         # checkpoints resume only their own run; a run may be given more steps (its curve goes on)
-        made = refuse_if_made_otherwise(previous, settings, "the checkpoints", out, may_differ=("timesteps",),
+        # the selection rule does not change what is trained, only which point is kept (asked again, below)
+        made = refuse_if_made_otherwise(previous, settings, "the checkpoints", out,
+                                        may_differ=("timesteps", "selection"),
                                         defaults=json.loads(json.dumps(asdict(RLConfig()))))  # fmt: skip
         made_for = int(made["timesteps"])
         if made_for > cfg.timesteps:
             raise UetaError(f"{previous}: field 'timesteps': the checkpoints there are of a run of {made_for} steps, "
                             f"this run asks {cfg.timesteps}; ask at least {made_for} or use another --out")  # fmt: skip
         if made_for == cfg.timesteps and (out / "training.json").is_file():
-            print(f"{out} holds this run, finished: kept as it is")
-            return cast(dict[str, Any], json.loads((out / "training.json").read_text()))
+            finished = cast(dict[str, Any], json.loads((out / "training.json").read_text()))
+            if made.get("selection", RLConfig.selection) == cfg.selection:
+                print(f"{out} holds this run, finished: kept as it is")
+                return finished
+            print(f"{out} holds this run, finished: the model kept chosen again, by the rule {cfg.selection!r}")
+            finished["kept"] = keep_best(out, cfg.selection)
+            write_text_atomic(out / "training.json", json.dumps(finished, indent=2) + "\n")
+            write_text_atomic(previous, json.dumps(settings, indent=2) + "\n")
+            return finished
     scale_config = load_config(scale)
     network = network or default_network_path(scale_config.name)
     if not network.exists():
@@ -581,9 +594,10 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 # candidate for the model kept
                 # (the statistics first: a run resumes from the last zip, which must have them)
                 (out / "checkpoints").mkdir(exist_ok=True)
+                # (its returns by world first too: a point whose checkpoint is on disk has them)
+                write_validation(out / "checkpoints" / f"ppo_validation_{self.num_timesteps}_steps.json", each)
                 norm.save(str(out / "checkpoints" / f"ppo_vecnormalize_{self.num_timesteps}_steps.pkl"))
                 model.save(out / "checkpoints" / f"ppo_{self.num_timesteps}_steps.zip")
-                write_validation(out / "checkpoints" / f"ppo_validation_{self.num_timesteps}_steps.json", each)
                 append_curve(curve_path, self.num_timesteps, time.perf_counter() - started, level, pareto_level)
             return True
 
@@ -711,26 +725,27 @@ def read_validation(path: Path) -> np.ndarray:
 
 
 def paired_choice(points: Sequence[tuple[int, np.ndarray]], alpha: float = PAIRED_ALPHA) -> tuple[int, list[
-        dict[str, float]]]:  # fmt: skip
+        dict[str, Any]]]:  # fmt: skip
     """The paired selection: of ``points`` (steps, outcome return on each validation world; the first is the
     clone), the clone, unless later points beat it on the same worlds with a one-sided Wilcoxon signed-rank
     p below ``alpha`` over their number (Bonferroni): then the passing point of the best mean gain. Returns
-    the steps kept and each point's test.
+    the index of the point kept (the last policy may share the last evaluation's step count) and each later
+    point's test.
 
     Why: the validation worlds' noise is larger than the gains PPO makes (adjacent points differ by 10–60,
     clones of one teacher by 46), so the best of several means mostly picks noise."""
     from scipy.stats import wilcoxon
 
-    (clone_steps, clone), later = points[0], points[1:]
+    (_, clone), later = points[0], points[1:]
     tests = []
-    for steps, returns in later:
+    for index, (steps, returns) in enumerate(later, start=1):
         if returns.shape != clone.shape:
             raise UetaError(f"curve point at {steps} steps: {returns.size} validation worlds, the clone's {clone.size}")
         diff = returns - clone
         p = 1.0 if not np.any(diff) else float(wilcoxon(diff, alternative="greater").pvalue)
-        tests.append({"timesteps": steps, "mean_gain": float(diff.mean()), "wilcoxon_p": p})
+        tests.append({"point": index, "timesteps": steps, "mean_gain": float(diff.mean()), "wilcoxon_p": p})
     passing = [t for t in tests if t["wilcoxon_p"] < alpha / max(1, len(tests))]
-    kept = max(passing, key=lambda t: (t["mean_gain"], -t["timesteps"]))["timesteps"] if passing else clone_steps
+    kept = max(passing, key=lambda t: (t["mean_gain"], -t["point"]))["point"] if passing else 0
     return int(kept), tests
 
 
@@ -756,12 +771,17 @@ def keep_best(out: Path, selection: str = "best") -> dict[str, Any]:
             candidates.append((float(value), steps, None))
         elif steps in saved:
             candidates.append((float(value), steps, steps))
-    tests: list[dict[str, float]] = []
+    tests: list[dict[str, Any]] = []
     if selection == "paired":
+        first = int(curve["timesteps"].iloc[0])
+        if candidates[0][2] != first:  # the clone is the curve's first point; without it there is no baseline
+            raise UetaError(f"{out / 'checkpoints'}: the clone's checkpoint (ppo_{first}_steps.zip) is missing: "
+                            f"--selection paired compares every point with it")  # fmt: skip
         files = [out / LAST / VALIDATION if c is None else out / "checkpoints" / f"ppo_validation_{c}_steps.json"
                  for _, _, c in candidates]  # fmt: skip
-        kept_steps, tests = paired_choice([(c[1], read_validation(f)) for c, f in zip(candidates, files, strict=True)])
-        kept_at = [c[1] for c in candidates].index(kept_steps)
+        kept_at, tests = paired_choice([(c[1], read_validation(f)) for c, f in zip(candidates, files, strict=True)])
+        for test in tests:  # which policy each test was of: a checkpoint's, or the last policy's
+            test["last_policy"] = candidates[int(test["point"])][2] is None
         level, steps, checkpoint = candidates[kept_at]
     else:
         level, steps, checkpoint = max(candidates, key=lambda c: (c[0], -c[1]))  # the earliest of equal best
