@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -106,6 +107,16 @@ def test_demonstrations_survive_a_round_trip_and_hold_out_the_last_day_in_every_
     again = Demos.load(tmp_path / "demos.npz")
     for name in Demos.__dataclass_fields__:
         np.testing.assert_array_equal(getattr(again, name), getattr(demos, name))
+    # the play is reused only by a run of the settings it was made with (another training seed may share it)
+    from ueta_sumo.rl.train import DEMOS, DEMOS_MADE, reused_demos
+
+    made = {"scale": "main", "teacher": "pareto-admit", "fleets": [1.0, 0.5]}
+    assert reused_demos(tmp_path, made) is None  # none there
+    demos.save(tmp_path / DEMOS)
+    (tmp_path / DEMOS_MADE).write_text(json.dumps(made))
+    reused = reused_demos(tmp_path, made)
+    assert reused is not None and np.array_equal(reused.actions, demos.actions)
+    assert reused_demos(tmp_path, {**made, "teacher": "pareto"}) is None
     # demonstrations written before the deviation teacher's gains existed load with none labelled
     old = {name: getattr(demos, name) for name in Demos.__dataclass_fields__ if name != "gains"}
     np.savez(tmp_path / "old.npz", **old)
@@ -640,7 +651,7 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
              "anchor": 1.0}  # fmt: skip
     out, days = tmp_path / "ueta", tmp_path / "days"
     summary = train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
-    assert (out / "demos.npz").is_file()
+    assert (out / "demos.npz").is_file() and (out / "demos.json").is_file()
     curve = pd.read_csv(out / "learning_curve.csv")
     kept = summary["kept"]
     assert kept["validation_outcome_return"] == pytest.approx(curve.outcome_return.max())

@@ -81,7 +81,11 @@ from ueta_sumo.sim.world import World, load_world, with_fleet
 
 RL_TRAIN_SEED_BASE = 2000
 RL_VAL_SEED_BASE = 2100
-DEMOS = "demos.npz"  # the teacher's play, kept for the anchor (a run with --anchor resumes with it)
+DEMOS = "demos.npz"  # the teacher's play: what the anchor reads, and what a run started again clones from
+DEMOS_MADE = "demos.json"  # the settings the teacher's play depends on (demos are reused only where they match)
+# (the seed is not one of them: the teachers are deterministic, so training seeds may share one play)
+DEMO_SETTINGS = ("train_days", "planning_days", "top_k", "riders_per_order", "gamma", "fleets", "teacher",
+                 "contested_only")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -276,6 +280,22 @@ def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher:
             acc = 0.0
     return Demos(np.array(rows["c"]), np.array(rows["g"]), np.array(rows["m"]), actions, returns,
                  running, np.array(rows["day"]), np.array(rows["eta"]), gains)  # fmt: skip
+
+
+def reused_demos(out: Path, made: dict[str, Any]) -> Demos | None:
+    """The teacher's play already in ``out`` (a run stopped before its first checkpoint, or one copied from
+    another training seed), if it was made with the settings ``made``; else None (and it is played again)."""
+    if not (out / DEMOS).is_file() or not (out / DEMOS_MADE).is_file():
+        return None
+    try:
+        recorded = json.loads((out / DEMOS_MADE).read_text(encoding="utf-8"))
+    except json.JSONDecodeError:
+        return None
+    if recorded != made:
+        print(f"{out / DEMOS}: made with other settings; the teacher plays again")
+        return None
+    print(f"the teacher's play from {out / DEMOS} (made with these settings)")
+    return Demos.load(out / DEMOS)
 
 
 def gaussian_nll(mu: torch.Tensor, log_sigma: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
@@ -524,11 +544,14 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         # --- warm start: clone the teacher ----------------------------------------------------
         print(f"behaviour cloning: {cfg.teacher} on {len(day_worlds)} training day(s) × {len(cfg.fleets)} fleet(s)")
         resumed_at = 0
-        demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher, cfg.contested_only, jobs)
+        made = {"scale": scale, **{k: settings[k] for k in DEMO_SETTINGS}}
+        demos = reused_demos(out, made)
+        if demos is None:
+            demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher, cfg.contested_only, jobs)
+            demos.save(out / DEMOS)  # (the anchor reads it, and a run stopped before its first checkpoint)
+            write_text_atomic(out / DEMOS_MADE, json.dumps(made, indent=2) + "\n")
         held_out = demos.held_out(len(day_worlds))
         anchor_demos = demos if cfg.anchor > 0 else None
-        if anchor_demos is not None:
-            anchor_demos.save(out / DEMOS)  # what the anchor reads, again when the run resumes
         glob_mean, glob_var = demos.globals_.mean(axis=0), demos.globals_.var(axis=0)
         return_scale = float(np.sqrt(demos.running_returns.var() + 1e-8))
         cloned_meta = describe(glob_mean, glob_var)
