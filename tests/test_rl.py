@@ -134,6 +134,9 @@ def test_a_saved_model_loads_with_weights_only_and_a_corrupt_one_is_a_clear_erro
     loaded = UetaModel.load(tmp_path)
     obs = random_obs(rng, 5)
     np.testing.assert_allclose(loaded.logits(obs), model.logits(obs))
+    # the same weights saved again are the same bytes (an evaluation tells a model by its file's sha256)
+    save_model(tmp_path / "again", loaded.policy, meta())
+    assert (tmp_path / "again" / "policy.pt").read_bytes() == (tmp_path / "policy.pt").read_bytes()
     (tmp_path / "policy.pt").write_bytes(b"not a checkpoint")
     with pytest.raises(UetaError, match=r"policy\.pt: corrupt"):
         UetaModel.load(tmp_path)

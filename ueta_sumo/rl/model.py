@@ -66,8 +66,10 @@ def save_model(folder: Path, policy: CandidatePolicy, meta: ModelMeta) -> None:
     from ueta_sumo.fileio import atomic_path, write_text_atomic
 
     folder.mkdir(parents=True, exist_ok=True)
-    with atomic_path(folder / WEIGHTS) as tmp:
-        torch.save({k: v.detach().cpu() for k, v in policy.state_dict().items()}, tmp)
+    # through a file object: torch names the archive's records after a path it is given (here a temporary
+    # one), so the same weights would differ byte for byte, and an evaluation tells a model by its bytes
+    with atomic_path(folder / WEIGHTS) as tmp, tmp.open("wb") as fh:
+        torch.save({k: v.detach().cpu() for k, v in policy.state_dict().items()}, fh)
     write_text_atomic(folder / META, json.dumps(asdict(meta), indent=2, default=str) + "\n")
 
 

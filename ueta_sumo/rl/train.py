@@ -778,11 +778,9 @@ def keep_best(out: Path, selection: str = "best") -> dict[str, Any]:
 
     A curve point at t steps is the checkpoint saved with its evaluation (``ppo_<t>_steps``), or the
     last policy (``out/last``) for the curve's last point. Points without one on disk are skipped."""
-    import pickle
     import shutil
 
     import pandas as pd
-    from stable_baselines3.common.save_util import load_from_zip_file
 
     curve = pd.read_csv(out / "learning_curve.csv")
     saved = {checkpoint_steps(p): p for p in (out / "checkpoints").glob("ppo_*_steps.zip")}
@@ -808,22 +806,38 @@ def keep_best(out: Path, selection: str = "best") -> dict[str, Any]:
         level, steps, checkpoint = candidates[kept_at]
     else:
         level, steps, checkpoint = max(candidates, key=lambda c: (c[0], -c[1]))  # the earliest of equal best
-    last_meta = json.loads((out / LAST / META).read_text())
     if checkpoint is None:
         for name in (WEIGHTS, META):
             shutil.copyfile(out / LAST / name, out / name)
     else:
-        _, params, _ = load_from_zip_file(saved[checkpoint], device="cpu")
-        with (out / "checkpoints" / f"ppo_vecnormalize_{checkpoint}_steps.pkl").open("rb") as fh:
-            rms = pickle.load(fh).obs_rms["global"]
-        meta = ModelMeta(**{**last_meta, "global_mean": tuple(map(float, rms.mean)),
-                            "global_var": tuple(map(float, rms.var)),
-                            "extra": {**last_meta["extra"], "timesteps": checkpoint}})  # fmt: skip
-        policy = make_policy_net(meta.top_k, meta.hidden)
-        policy.load_state_dict(cast(dict[str, Any], params["policy"]))
-        save_model(out, policy, meta)
+        write_checkpoint_model(out, checkpoint, out)
     kept: dict[str, Any] = {"timesteps": steps, "checkpoint": checkpoint, "validation_outcome_return": level}
     return kept | ({"rule": "paired", "tests": tests} if selection == "paired" else {})
+
+
+def write_checkpoint_model(out: Path, steps: int, dest: Path) -> None:
+    """Write checkpoint ``ppo_<steps>_steps`` of the run in ``out`` (its policy, with the normalisation saved
+    beside it) as a model folder ``dest``, which ``ueta evaluate --rl-model`` reads. ``scripts/export_checkpoint.py``
+    does it for any curve point, the clone's (the first) for instance."""
+    import pickle
+
+    from stable_baselines3.common.save_util import load_from_zip_file
+
+    zipped = out / "checkpoints" / f"ppo_{steps}_steps.zip"
+    stats = out / "checkpoints" / f"ppo_vecnormalize_{steps}_steps.pkl"
+    for path in (zipped, stats, out / LAST / META):
+        if not path.is_file():
+            raise UetaError(f"{path}: missing (a finished run's checkpoint and its normalisation are needed)")
+    last_meta = json.loads((out / LAST / META).read_text())
+    _, params, _ = load_from_zip_file(zipped, device="cpu")
+    with stats.open("rb") as fh:
+        rms = pickle.load(fh).obs_rms["global"]
+    meta = ModelMeta(**{**last_meta, "global_mean": tuple(map(float, rms.mean)),
+                        "global_var": tuple(map(float, rms.var)),
+                        "extra": {**last_meta["extra"], "timesteps": steps}})  # fmt: skip
+    policy = make_policy_net(meta.top_k, meta.hidden)
+    policy.load_state_dict(cast(dict[str, Any], params["policy"]))
+    save_model(dest, policy, meta)
 
 
 def checkpoint_steps(path: Path) -> int:
