@@ -44,10 +44,12 @@ def main() -> None:
             label += f", anchor {config['anchor']:g}"
         if config.get("contested_only"):  # its steps are contested decisions: about 4 decisions each at main
             label += ", contested decisions only"
+        if config.get("selection", "best") == "paired":  # the model kept: the clone unless a point beat it, paired
+            label += ", paired selection"
         (line,) = ax.plot(curve.timesteps, curve.outcome_return, marker="o", ms=3, label=label)
         summary = json.loads((run / "training.json").read_text()) if (run / "training.json").exists() else {}
         kept = summary.get("kept")
-        if kept:  # the model kept (the best validation point), starred
+        if kept:  # the model kept (by the run's selection rule), starred
             ax.plot([kept["timesteps"]], [kept["validation_outcome_return"]], marker="*", ms=12, color=line.get_color())
         if summary.get("teacher_validation"):
             teachers[summary.get("teacher_level_of", teacher)] = float(summary["teacher_validation"]["outcome_return"])
@@ -63,7 +65,7 @@ def main() -> None:
     ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:.0f}k")
     ax.set_xlabel("PPO timesteps (after cloning); the last point is the last policy, ★ the model kept")
     ax.set_ylabel("outcome return, validation days")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="best")
     fig.tight_layout()
     args.out.parent.mkdir(parents=True, exist_ok=True)
     with atomic_path(args.out) as tmp:

@@ -128,6 +128,24 @@ step "UETA cloned from one-step deviations of pareto-admit, weighted by their ga
   --val-days 20 --selection paired --timesteps 40000 --out runs/ueta_deviation_main --jobs "$JOBS" | tail -n 1
 "$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation_main \
   --rl-model runs/ueta_deviation_main --jobs "$JOBS" | tail -n 1
+for seed in 1 2; do  # the same recipe, two more training seeds, each given a copy of the teacher's play
+  mkdir -p "runs/ueta_deviation_main_seeds/seed_$seed"
+  cp -n runs/ueta_deviation_main/demos.{npz,json} "runs/ueta_deviation_main_seeds/seed_$seed/"
+  "$UETA" train-rl --scale main --teacher pareto-admit-deviation --contested-only --eta-lambda 0 --anchor 1 \
+    --val-days 20 --selection paired --timesteps 40000 --seeds "$seed" --out runs/ueta_deviation_main_seeds \
+    --jobs "$JOBS" | tail -n 1
+  "$UETA" evaluate --experiment final,admission --scales main --out "runs/eval_ueta_deviation_s${seed}_main" \
+    --rl-model "runs/ueta_deviation_main_seeds/seed_$seed" --jobs "$JOBS" | tail -n 1
+done
+# the clones of seeds 0 and 1, to check the paired rule on the evaluated days (seed 2 kept its clone)
+"$PY" scripts/export_checkpoint.py runs/ueta_deviation_main --steps 2 --out runs/ueta_deviation_main_clone
+"$PY" scripts/export_checkpoint.py runs/ueta_deviation_main_seeds/seed_1 --steps 2 --out runs/ueta_deviation_main_s1_clone
+"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation_clone_main \
+  --rl-model runs/ueta_deviation_main_clone --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation_s1_clone_main \
+  --rl-model runs/ueta_deviation_main_s1_clone --jobs "$JOBS" | tail -n 1
+"$PY" scripts/learning_curves.py runs/ueta_deviation_main runs/ueta_deviation_main_seeds/seed_{1,2} \
+  --out docs/results/ueta_learning_curves_deviation_main.png
 step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
 "$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else
