@@ -128,16 +128,21 @@ step "UETA cloned from one-step deviations of pareto-admit, weighted by their ga
   --val-days 20 --selection paired --timesteps 40000 --out runs/ueta_deviation_main --jobs "$JOBS" | tail -n 1
 "$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation_main \
   --rl-model runs/ueta_deviation_main --jobs "$JOBS" | tail -n 1
-for seed in 1 2; do  # the same recipe, two more training seeds, each given a copy of the teacher's play
+for seed in 1 2; do  # two more training seeds of the same recipe, each given a copy of the teacher's play
   mkdir -p "runs/ueta_deviation_main_seeds/seed_$seed"
-  cp -n runs/ueta_deviation_main/demos.{npz,json} "runs/ueta_deviation_main_seeds/seed_$seed/"
-  "$UETA" train-rl --scale main --teacher pareto-admit-deviation --contested-only --eta-lambda 0 --anchor 1 \
-    --val-days 20 --selection paired --timesteps 40000 --seeds "$seed" --out runs/ueta_deviation_main_seeds \
-    --jobs "$JOBS" | tail -n 1
+  for f in demos.npz demos.json; do  # (where there is one to copy, and none there yet)
+    if [[ -e "runs/ueta_deviation_main/$f" && ! -e "runs/ueta_deviation_main_seeds/seed_$seed/$f" ]]; then
+      cp "runs/ueta_deviation_main/$f" "runs/ueta_deviation_main_seeds/seed_$seed/"; fi
+  done
+done
+"$UETA" train-rl --scale main --teacher pareto-admit-deviation --contested-only --eta-lambda 0 --anchor 1 \
+  --val-days 20 --selection paired --timesteps 40000 --seeds 1-2 --out runs/ueta_deviation_main_seeds \
+  --jobs "$JOBS" | tail -n 1
+for seed in 1 2; do
   "$UETA" evaluate --experiment final,admission --scales main --out "runs/eval_ueta_deviation_s${seed}_main" \
     --rl-model "runs/ueta_deviation_main_seeds/seed_$seed" --jobs "$JOBS" | tail -n 1
 done
-# the clones of seeds 0 and 1, to check the paired rule on the evaluated days (seed 2 kept its clone)
+# the clones of seeds 0 and 1, to check the paired rule on the evaluated days (here seed 2 kept its clone)
 "$PY" scripts/export_checkpoint.py runs/ueta_deviation_main --steps 2 --out runs/ueta_deviation_main_clone
 "$PY" scripts/export_checkpoint.py runs/ueta_deviation_main_seeds/seed_1 --steps 2 --out runs/ueta_deviation_main_s1_clone
 "$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation_clone_main \

@@ -117,6 +117,18 @@ def test_demonstrations_survive_a_round_trip_and_hold_out_the_last_day_in_every_
     reused = reused_demos(tmp_path, made)
     assert reused is not None and np.array_equal(reused.actions, demos.actions)
     assert reused_demos(tmp_path, {**made, "teacher": "pareto"}) is None
+    # the record: the scale's configuration, the settings the play depends on, the features and the code version
+    from dataclasses import asdict
+
+    from ueta_sumo.config import load_config
+    from ueta_sumo.rl.train import DEMOS_VERSION, demos_made, rl_config
+
+    settings = json.loads(json.dumps({"scale": "main", **asdict(rl_config(False, {}))}))
+    record = demos_made(load_config("main"), settings)
+    assert record["version"] == DEMOS_VERSION and "pareto_choice" in record["features"]
+    assert demos_made(load_config("main"), {**settings, "seed": 7}) == record  # the teachers are deterministic
+    assert demos_made(load_config("main"), {**settings, "teacher": "pareto-admit"}) != record
+    assert demos_made(load_config("large"), {**settings, "scale": "large"})["scale_sha256"] != record["scale_sha256"]
     # demonstrations written before the deviation teacher's gains existed load with none labelled
     old = {name: getattr(demos, name) for name in Demos.__dataclass_fields__ if name != "gains"}
     np.savez(tmp_path / "old.npz", **old)
@@ -363,7 +375,39 @@ def test_the_deviation_teacher_plays_pareto_admit_and_labels_each_contested_deci
     # a relabelled row's candidate was not the one taken: its delivery time is no label for it
     relabelled = np.array([label != admit for label, (_, admit, _) in zip(labels, asked, strict=True)])
     assert np.isnan(demos.eta_targets[relabelled]).all()
-    assert (gains > 0).any() or (gains < 0).any()  # a day whose every deviation ties would test no label
+    assert (gains != 0).any()  # (on this day every deviation loses: the relabelling is tested below)
+
+
+def test_a_deviation_is_labelled_by_its_sign_and_a_relabelled_row_loses_its_eta_label(
+    tiny_world: World, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The labels: Pareto's pick where the gain is positive, pareto-admit's answer on a loss or a tie, no gain
+    where not contested. The tiny day has no positive gain, so the day's play is relabelled by a stand-in:
+    a relabelled row's delivery time (of the candidate pareto-admit took) is then no ETA label."""
+    from ueta_sumo.rl.rollout import DeviationTeacher
+
+    teacher = DeviationTeacher(deviations=[(3, 12.0), None, (1, 9.0), (2, 10.0)])
+    labels, gains = teacher.labels(np.array([0, 5, 16, 7]), day_return=10.0)
+    assert labels.tolist() == [3, 5, 16, 7]
+    np.testing.assert_allclose(gains, [2.0, np.nan, -1.0, 0.0])
+    with pytest.raises(ValueError, match="3 actions for 4 decisions"):
+        teacher.labels(np.array([0, 5, 16]), day_return=10.0)
+
+    def wait_everywhere(self: DeviationTeacher, actions: np.ndarray, day_return: float) -> tuple[
+            np.ndarray, np.ndarray]:  # fmt: skip
+        labels = actions.copy()
+        labels[::2] = K  # every other decision relabelled "wait"
+        return labels, np.ones(len(actions))
+
+    world, config = with_fleet(tiny_world, 1.0), EnvConfig(candidate_rule="spread", reward_mode="outcome")
+    plain = collect_demos([world], config, 0.999, "pareto-admit")  # what the deviation teacher plays
+    monkeypatch.setattr(DeviationTeacher, "labels", wait_everywhere)
+    relabelled = collect_demos([world], config, 0.999, "pareto-admit-deviation")
+    changed = relabelled.actions != plain.actions
+    assert changed.any() and np.isfinite(plain.eta_targets[changed]).any()
+    assert np.isnan(relabelled.eta_targets[changed]).all()
+    kept = ~changed
+    np.testing.assert_array_equal(relabelled.eta_targets[kept], plain.eta_targets[kept])
 
 
 def test_cloning_weighs_a_labelled_decision_by_its_gain_and_others_by_one() -> None:

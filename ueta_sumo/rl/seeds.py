@@ -69,7 +69,7 @@ def train_seeds(
     from dataclasses import asdict
 
     from ueta_sumo.fingerprints import refuse_if_made_otherwise
-    from ueta_sumo.rl.train import rl_config, train_rl
+    from ueta_sumo.rl.train import RLConfig, rl_config, train_rl
 
     summaries: dict[int, dict[str, Any]] = {}
     todo = []
@@ -77,12 +77,15 @@ def train_seeds(
         folder = seed_folder(out, seed)
         if (folder / DONE).is_file():
             # a finished seed is kept only if it was trained with these settings; asked for more steps
-            # than it had, it trains on from its last checkpoint (train_rl refuses fewer)
+            # than it had, it trains on from its last checkpoint (train_rl refuses fewer); asked another
+            # selection rule, train_rl chooses its model again without training
             cfg = rl_config(quick, {**(overrides or {}), "seed": seed})
             settings = json.loads(json.dumps({"scale": scale, **asdict(cfg)}))
             made = refuse_if_made_otherwise(folder / "rl_config.json", settings, "the model", folder,
-                                            may_differ=("timesteps",))  # fmt: skip
-            if int(made["timesteps"]) == cfg.timesteps:
+                                            may_differ=("timesteps", "selection"),
+                                            defaults=json.loads(json.dumps(asdict(RLConfig()))))  # fmt: skip
+            same_rule = made.get("selection", RLConfig.selection) == cfg.selection
+            if int(made["timesteps"]) == cfg.timesteps and same_rule:
                 summaries[seed] = json.loads((folder / DONE).read_text(encoding="utf-8"))
                 continue
         todo.append(seed)

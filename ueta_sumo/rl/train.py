@@ -86,6 +86,7 @@ DEMOS_MADE = "demos.json"  # the settings the teacher's play depends on (demos a
 # (the seed is not one of them: the teachers are deterministic, so training seeds may share one play)
 DEMO_SETTINGS = ("train_days", "planning_days", "top_k", "riders_per_order", "gamma", "fleets", "teacher",
                  "contested_only")  # fmt: skip
+DEMOS_VERSION = 1  # raise it when a teacher, the environment or the observation changes what a play records
 
 
 @dataclass(frozen=True)
@@ -280,6 +281,19 @@ def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher:
             acc = 0.0
     return Demos(np.array(rows["c"]), np.array(rows["g"]), np.array(rows["m"]), actions, returns,
                  running, np.array(rows["day"]), np.array(rows["eta"]), gains)  # fmt: skip
+
+
+def demos_made(scale_config: Any, settings: dict[str, Any]) -> dict[str, Any]:
+    """What the teacher's play depends on: the scale's configuration (its days and riders), the run's settings
+    in ``DEMO_SETTINGS``, the features observed and the code's ``DEMOS_VERSION``."""
+    import hashlib
+
+    from ueta_sumo.env.observation import GLOBAL_FEATURES
+
+    scale_text = json.dumps(asdict(scale_config), sort_keys=True, default=str)
+    return {"scale": settings["scale"], "scale_sha256": hashlib.sha256(scale_text.encode()).hexdigest()[:16],
+            **{k: settings[k] for k in DEMO_SETTINGS}, "features": [*CANDIDATE_FEATURES, *GLOBAL_FEATURES],
+            "version": DEMOS_VERSION}  # fmt: skip
 
 
 def reused_demos(out: Path, made: dict[str, Any]) -> Demos | None:
@@ -544,10 +558,11 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         # --- warm start: clone the teacher ----------------------------------------------------
         print(f"behaviour cloning: {cfg.teacher} on {len(day_worlds)} training day(s) × {len(cfg.fleets)} fleet(s)")
         resumed_at = 0
-        made = {"scale": scale, **{k: settings[k] for k in DEMO_SETTINGS}}
+        made = demos_made(scale_config, settings)
         demos = reused_demos(out, made)
         if demos is None:
             demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher, cfg.contested_only, jobs)
+            (out / DEMOS_MADE).unlink(missing_ok=True)  # (killed between the two writes: no record, no reuse)
             demos.save(out / DEMOS)  # (the anchor reads it, and a run stopped before its first checkpoint)
             write_text_atomic(out / DEMOS_MADE, json.dumps(made, indent=2) + "\n")
         held_out = demos.held_out(len(day_worlds))
