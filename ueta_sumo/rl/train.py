@@ -187,7 +187,8 @@ def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
 
 
 # the heuristics cloned, by name: each teacher's heuristic, whose validation level goes on the learning curve
-# (the rollout teacher's is its base, pareto-admit: its own, played with hindsight, would be a clairvoyant's)
+# (the rollout teacher's is its base, pareto-admit: its own, played with hindsight, would be a clairvoyant's;
+# the deviation teacher plays pareto-admit, and its labels are made in _teacher_day)
 TEACHERS: dict[str, Callable[[], Pareto | Admission]] = {
     "pareto": Pareto, "pareto-admit": Admission, "pareto-admit-rollout": Admission,
     "pareto-admit-deviation": Admission}  # fmt: skip
@@ -200,8 +201,6 @@ def teacher_act(teacher: str) -> Callable[[DispatchEnv, dict[str, np.ndarray]], 
         return lambda env, obs: pareto_action(obs, env.action_masks())
     if teacher == "pareto-admit-rollout":
         return RolloutTeacher().act
-    if teacher == "pareto-admit-deviation":
-        return DeviationTeacher().act
     policy = TEACHERS[teacher]()
     return lambda env, obs: policy.act(env.decision())
 
