@@ -68,8 +68,7 @@ def train_seeds(
     """Train one model per seed into ``out/seed_<k>``; their summaries by seed (finished ones read back)."""
     from dataclasses import asdict
 
-    from ueta_sumo.fingerprints import refuse_if_made_otherwise
-    from ueta_sumo.rl.train import RLConfig, rl_config, train_rl
+    from ueta_sumo.rl.train import made_as, rl_config, train_rl
 
     summaries: dict[int, dict[str, Any]] = {}
     todo = []
@@ -81,11 +80,8 @@ def train_seeds(
             # selection rule, train_rl chooses its model again without training
             cfg = rl_config(quick, {**(overrides or {}), "seed": seed})
             settings = json.loads(json.dumps({"scale": scale, **asdict(cfg)}))
-            made = refuse_if_made_otherwise(folder / "rl_config.json", settings, "the model", folder,
-                                            may_differ=("timesteps", "selection"),
-                                            defaults=json.loads(json.dumps(asdict(RLConfig()))))  # fmt: skip
-            same_rule = made.get("selection", RLConfig.selection) == cfg.selection
-            if int(made["timesteps"]) == cfg.timesteps and same_rule:
+            made = made_as(folder / "rl_config.json", settings, "the model", folder)
+            if int(made["timesteps"]) == cfg.timesteps and made["selection"] == cfg.selection:
                 summaries[seed] = json.loads((folder / DONE).read_text(encoding="utf-8"))
                 continue
         todo.append(seed)

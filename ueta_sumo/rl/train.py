@@ -409,10 +409,10 @@ def agreement(model: UetaModel, demos: Demos, rows: np.ndarray) -> float:
     return float(np.mean(same)) if same else math.nan
 
 
-def play_each(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) -> list[float]:
-    """The outcome return of ``act(decision) -> action`` on each of ``worlds`` (world ``d`` with key seed + d),
-    and last, the mean on-time rate."""
-    returns, on_time = [], []
+def play_each(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) -> list[dict[str, float]]:
+    """The outcome return and on-time rate of ``act(decision) -> action`` on each of ``worlds`` (world ``d``
+    with key seed + d)."""
+    each = []
     for d, world in enumerate(worlds):
         env = DispatchEnv(world, config)
         env.reset(seed=seed + d)
@@ -421,9 +421,8 @@ def play_each(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 
             _, _, done, _, _ = env.step(act(env.decision()))
         assert env.sim is not None
         k = episode_kpis(env.sim)
-        returns.append(float(k["outcome_return"]))
-        on_time.append(float(k["on_time_rate"]))
-    return [*returns, float(np.mean(on_time))]
+        each.append({"outcome_return": float(k["outcome_return"]), "on_time_rate": float(k["on_time_rate"])})
+    return each
 
 
 def play(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) -> dict[str, float]:
@@ -431,9 +430,9 @@ def play(worlds: Sequence[World], config: EnvConfig, act: Any, seed: int = 0) ->
     return mean_level(play_each(worlds, config, act, seed))
 
 
-def mean_level(each: list[float]) -> dict[str, float]:
-    """The mean outcome return and on-time rate of :func:`play_each`'s answer."""
-    return {"outcome_return": float(np.mean(each[:-1])), "on_time_rate": each[-1]}
+def mean_level(each: list[dict[str, float]]) -> dict[str, float]:
+    """The mean outcome return and on-time rate over the worlds of :func:`play_each`'s answer."""
+    return {key: float(np.mean([world[key] for world in each])) for key in ("outcome_return", "on_time_rate")}
 
 
 def _make_env(days: list[Path], planning: list[Path], config: EnvConfig, fleets: tuple[float, ...],
@@ -458,6 +457,19 @@ def rl_config(quick: bool, overrides: dict[str, Any] | None) -> RLConfig:
     return cfg
 
 
+def made_as(recorded: Path, settings: dict[str, Any], what: str, folder: Path) -> dict[str, Any]:
+    """The settings a run folder was made with (``rl_config.json``), refused with a one-line error where they
+    differ from ``settings`` in what was trained. The budget (``timesteps``: a run may train on) and the
+    selection rule (it chooses among the points, asked again of a finished run) may differ; a setting the
+    file lacks is the default it had before it existed."""
+    from ueta_sumo.fingerprints import refuse_if_made_otherwise
+
+    defaults = json.loads(json.dumps(asdict(RLConfig())))
+    made = refuse_if_made_otherwise(recorded, settings, what, folder, may_differ=("timesteps", "selection"),
+                                    defaults=defaults)  # fmt: skip
+    return {"selection": defaults["selection"], **made}
+
+
 def day_seeds(cfg: RLConfig) -> list[int]:
     """Every day a training run reads: the planning days, its training days and its validation days."""
     return [*(TRAINING_SEED_BASE + k for k in range(cfg.planning_days)),
@@ -480,7 +492,6 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
 
     from ueta_sumo.config import load_config
     from ueta_sumo.fileio import write_text_atomic
-    from ueta_sumo.fingerprints import refuse_if_made_otherwise
     from ueta_sumo.pipeline import day_folder, make_days
     from ueta_sumo.rl.inject import InjectVecEnv
     from ueta_sumo.sumo.network import build_network, default_network_path
@@ -492,17 +503,14 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     previous = out / "rl_config.json"
     if previous.is_file() and any((out / "checkpoints").glob("ppo_*_steps.zip")):
         # checkpoints resume only their own run; a run may be given more steps (its curve goes on)
-        # the selection rule does not change what is trained, only which point is kept (asked again, below)
-        made = refuse_if_made_otherwise(previous, settings, "the checkpoints", out,
-                                        may_differ=("timesteps", "selection"),
-                                        defaults=json.loads(json.dumps(asdict(RLConfig()))))  # fmt: skip
+        made = made_as(previous, settings, "the checkpoints", out)
         made_for = int(made["timesteps"])
         if made_for > cfg.timesteps:
             raise UetaError(f"{previous}: field 'timesteps': the checkpoints there are of a run of {made_for} steps, "
                             f"this run asks {cfg.timesteps}; ask at least {made_for} or use another --out")  # fmt: skip
         if made_for == cfg.timesteps and (out / "training.json").is_file():
             finished = cast(dict[str, Any], json.loads((out / "training.json").read_text()))
-            if made.get("selection", RLConfig.selection) == cfg.selection:
+            if made["selection"] == cfg.selection:
                 print(f"{out} holds this run, finished: kept as it is")
                 return finished
             print(f"{out} holds this run, finished: the model kept chosen again, by the rule {cfg.selection!r}")
@@ -745,10 +753,10 @@ PAIRED_MIN_WORLDS = 10  # fewer cannot reach p < 0.05 over a handful of points (
 PAIRED_ALPHA = 0.05
 
 
-def write_validation(path: Path, each: list[float]) -> None:
+def write_validation(path: Path, each: list[dict[str, float]]) -> None:
     from ueta_sumo.fileio import write_text_atomic
 
-    write_text_atomic(path, json.dumps({"outcome_return": each[:-1]}) + "\n")
+    write_text_atomic(path, json.dumps({"outcome_return": [world["outcome_return"] for world in each]}) + "\n")
 
 
 def read_validation(path: Path) -> np.ndarray:
