@@ -5,8 +5,9 @@
 On each day and fleet, ``pareto-admit`` plays the day on UETA's spread candidates. At
 every contested decision (``rl/gate.py``: Pareto's pick is an insertion the yardstick
 prices below a rejection, so pareto-admit takes another or holds the orders back) the
-day is played again from the start with the same random numbers, taking Pareto's pick
-at that one decision and pareto-admit's everywhere else. The difference of the two
+rest of the day is played out on a copy with the same random numbers, taking Pareto's
+pick at that one decision and pareto-admit's after (the deviation teacher's labels,
+:class:`~ueta_sumo.rl.rollout.DeviationTeacher`). The difference of the two
 outcome returns is the value of *accepting* there (a one-step deviation: positive where
 the refusal rule was wrong). A learned policy that decides the contested decisions can
 gain at most about what these deviations are worth, and only as far as their sign can
@@ -24,6 +25,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
@@ -32,7 +34,7 @@ from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.pipeline import day_folder, parse_seeds
-from ueta_sumo.rl.gate import Gate
+from ueta_sumo.rl.rollout import DeviationTeacher
 from ueta_sumo.rl.train import RLConfig
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.world import World, load_world, with_fleet
@@ -40,29 +42,32 @@ from ueta_sumo.sim.world import World, load_world, with_fleet
 FLEETS = {"normal": 1.0, "tight": 2 / 3}
 
 
-def play(world: World, config: EnvConfig, key: int, accept_at: int | None = None) -> tuple[float, list[dict]]:
-    """pareto-admit's day; at contested decision number ``accept_at``, Pareto's pick instead. Returns the
-    outcome return and, on the base day (``accept_at`` None), what each contested decision looked like."""
+def deviations(world: World, config: EnvConfig, key: int) -> list[dict]:
+    """pareto-admit's day, with each contested decision's one-step deviation: what the decision looked like
+    and the gain of accepting Pareto's pick there."""
     env = DispatchEnv(world, config)
     env.reset(seed=key)
-    gate = Gate()
+    teacher = DeviationTeacher()
     contested: list[dict] = []
-    seen, done = 0, False
-    while not done:
-        decision = env.decision()
-        pick, action = gate.choices(decision)
-        if pick != action:  # contested
-            if seen == accept_at:
-                action = pick
-            elif accept_at is None:
+    actions, done = [], False
+    with tqdm(desc=f"{world.name} deviations", unit="decision", leave=False) as bar:
+        while not done:
+            decision = env.decision()
+            action = teacher.act(env)
+            deviation = teacher.deviations[-1]
+            if deviation is not None:  # contested
+                pick = deviation[0]
                 margin = decision.planned_outcome()[pick] + decision.outcome.rejection
                 contested.append({"t_h": decision.now_s / 3600, "margin": float(margin),
                                   "sigma_min": float(decision.candidates.eta_sigma_s[pick]) / 60,
                                   "admit_waits": action == decision.wait_action})  # fmt: skip
-            seen += 1
-        _, _, done, _, _ = env.step(action)
+                bar.update()
+            actions.append(action)
+            _, _, done, _, _ = env.step(action)
     assert env.sim is not None
-    return float(episode_kpis(env.sim)["outcome_return"]), contested
+    _, gains = teacher.labels(np.array(actions), float(episode_kpis(env.sim)["outcome_return"]))
+    labelled = gains[np.isfinite(gains)]
+    return [{**info, "gain_of_accepting": float(g)} for info, g in zip(contested, labelled, strict=True)]
 
 
 def main() -> None:
@@ -82,11 +87,8 @@ def main() -> None:
     for seed in seeds:
         day = load_world(day_folder(folder, seed), planning)
         for fleet, share in FLEETS.items():
-            world = with_fleet(day, share)
-            base, contested = play(world, config, key=0)
-            for k, info in enumerate(tqdm(contested, desc=f"day {seed} {fleet}", leave=False)):
-                accepted, _ = play(world, config, key=0, accept_at=k)
-                rows.append({"seed": seed, "fleet": fleet, "decision": k, **info, "gain_of_accepting": accepted - base})
+            for k, row in enumerate(deviations(with_fleet(day, share), config, key=0)):
+                rows.append({"seed": seed, "fleet": fleet, "decision": k, **row})
     frame = pd.DataFrame(rows)
     args.out.mkdir(parents=True, exist_ok=True)
     write_text_atomic(args.out / "deviations.csv", frame.to_csv(index=False))
