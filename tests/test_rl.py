@@ -452,6 +452,23 @@ def test_the_paired_selection_keeps_the_clone_unless_a_point_beats_it_on_the_sam
         paired_choice([(2, clone), (20_000, clone[1:])])
 
 
+def test_the_load_coverage_counts_the_validation_days_heavier_than_every_training_day(tiny_world: World) -> None:
+    from dataclasses import replace
+
+    from ueta_sumo.rl.train import load_coverage
+
+    def with_orders(n: int) -> World:
+        return replace(tiny_world, orders=tiny_world.orders[:n])
+
+    n = len(tiny_world.orders)
+    assert n >= 4
+    coverage = load_coverage(
+        [with_orders(n - 2), with_orders(n - 3)], [with_orders(n), with_orders(n - 3), with_orders(n - 1)]
+    )
+    assert coverage == {"train_orders": [n - 3, n - 2], "val_orders": [n - 3, n],
+                        "val_days_heavier_than_every_train_day": 2}  # fmt: skip
+
+
 def test_a_setting_added_later_left_at_its_default_does_not_block_a_resume(tmp_path: Path) -> None:
     """A run folder written before ``contested_only`` existed resumes when the setting is left at its default,
     and refuses one that sets it."""

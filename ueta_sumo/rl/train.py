@@ -442,6 +442,15 @@ def _make_env(days: list[Path], planning: list[Path], config: EnvConfig, fleets:
     return env
 
 
+def load_coverage(train_days: Sequence[World], val_days: Sequence[World]) -> dict[str, Any]:
+    """How the training days' loads (orders a day) cover the validation days': their ranges, and the
+    validation days heavier than every training day. A policy fitted on light days meets the overloaded
+    ones untrained (at main, the first 12 training days had 440–640 orders; 8 of 20 validation days more)."""
+    train, val = ([len(w.orders) for w in days] for days in (train_days, val_days))
+    return {"train_orders": [min(train), max(train)], "val_orders": [min(val), max(val)] if val else None,
+            "val_days_heavier_than_every_train_day": sum(n > max(train) for n in val)}  # fmt: skip
+
+
 def rl_config(quick: bool, overrides: dict[str, Any] | None) -> RLConfig:
     cfg = replace(RLConfig.quick() if quick else RLConfig(), **(overrides or {}))
     if cfg.teacher not in TEACHERS:
@@ -533,6 +542,10 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     # every day in every fleet, fleet by fleet (so a world's day is its index modulo the number of days)
     train_worlds = [with_fleet(w, f) for f in cfg.fleets for w in day_worlds]
     val_worlds = [with_fleet(load_world(day_folder(folder, s), planning), f) for f in cfg.fleets for s in val_seeds]
+    coverage = load_coverage(day_worlds, val_worlds[: len(val_seeds)])
+    print(f"orders a day: training days {'–'.join(map(str, coverage['train_orders']))}, validation days "
+          f"{'–'.join(map(str, coverage['val_orders']))} ({coverage['val_days_heavier_than_every_train_day']} "
+          f"of {len(val_seeds)} heavier than every training day)")  # fmt: skip
     out.mkdir(parents=True, exist_ok=True)
     write_text_atomic(previous, json.dumps(settings, indent=2) + "\n")
     started = time.perf_counter()
@@ -732,7 +745,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         "scale": scale, "wall_s": round(wall_s, 1), "timesteps": int(model.num_timesteps),
         "fleets": list(cfg.fleets), "injected_in_rollouts": venv.injected, "bc_agreement": bc_agreement,
         "pareto_validation": pareto_level, "teacher": cfg.teacher, "teacher_validation": teacher_level,
-        "teacher_level_of": level_of,
+        "teacher_level_of": level_of, "load_coverage": coverage,
     }  # fmt: skip
     each = play_each(val_worlds, env_config, _acting(UetaModel.load(out / LAST)))
     write_validation(out / LAST / VALIDATION, each)
