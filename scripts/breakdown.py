@@ -13,9 +13,12 @@ orders sum to its outcome return (checked). Orders are then grouped
   (the same for every method, so the groups pair), in terciles over all days of a fleet,
 
 and for each group the paired difference (first method − second) of the day's summed
-outcome and on-time count is averaged over days with a 95% t interval. Writes
-``orders.csv`` (one row per order, method and episode), ``by_slot.csv``, ``by_load.csv``
-and ``breakdown.png``.
+outcome and on-time count is averaged over days with a 95% t interval. Both groupings pool
+the days, so a loss confined to some days hides in them; ``by_day.csv`` (and the plot's last
+row) gives each day's difference against its load, the day's orders. Writes ``orders.csv``
+(one row per order, method and episode), ``by_slot.csv``, ``by_load.csv``, ``by_day.csv``
+and ``breakdown.png``. ``--from-orders`` groups and plots an ``orders.csv`` written before,
+without playing the episodes again.
 """
 
 from __future__ import annotations
@@ -44,6 +47,7 @@ from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.simulator import OrderStatus
 
 SLOT_S = 900.0
+LOAD_TERCILES = ("low", "mid", "high")
 SETTINGS = {"final": FINAL, "tight": TIGHT}
 FLEET_NAMES = {"final": "normal"}  # the final setting runs the normal fleet
 
@@ -82,14 +86,28 @@ def paired_by(orders: pd.DataFrame, group: str, first: str, second: str) -> pd.D
     return pd.DataFrame(rows)
 
 
-def plot(by_slot: pd.DataFrame, by_load: pd.DataFrame, first: str, second: str, png: Path) -> None:
+def by_day(orders: pd.DataFrame, first: str, second: str) -> pd.DataFrame:
+    """Per setting and day: its orders, each method's outcome and on-time count, and their differences."""
+    per_day = orders.groupby(["setting", "seed", "method"], observed=True).agg(
+        orders=("order", "size"), outcome=("outcome", "sum"), on_time=("on_time", "sum"))  # fmt: skip
+    wide = per_day.unstack("method")
+    table = pd.DataFrame({"orders": wide[("orders", second)]})
+    for metric in ("outcome", "on_time"):
+        for method in (first, second):
+            table[f"{metric}_{method}"] = wide[(metric, method)]
+        table[f"{metric}_diff"] = wide[(metric, first)] - wide[(metric, second)]
+    return table.reset_index().sort_values(["setting", "orders", "seed"], ignore_index=True)
+
+
+def plot(by_slot: pd.DataFrame, by_load: pd.DataFrame, days: pd.DataFrame, first: str, second: str,
+         png: Path) -> None:  # fmt: skip
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     settings = list(dict.fromkeys(by_slot.setting))
-    fig, axes = plt.subplots(2, len(settings), figsize=(5 * len(settings), 6.4), squeeze=False)
+    fig, axes = plt.subplots(3, len(settings), figsize=(5 * len(settings), 9.6), squeeze=False)
     for col, setting in enumerate(settings):
         for row, (table, group, label) in enumerate(
             ((by_slot, "slot", "placement slot start (min)"), (by_load, "load", "load tercile (orders/rider/15 min)"))
@@ -103,6 +121,14 @@ def plot(by_slot: pd.DataFrame, by_load: pd.DataFrame, first: str, second: str, 
             ax.set_xlabel(label)
             ax.set_ylabel(f"outcome, {first} − {second}")
             ax.set_title(f"{FLEET_NAMES.get(setting, setting)} fleet", fontsize=9)
+        d, ax = days[days.setting == setting], axes[2, col]
+        ax.scatter(d.orders, d.outcome_diff, color="tab:blue")
+        for _, day in d.iterrows():
+            ax.annotate(str(int(day.seed)), (day.orders, day.outcome_diff), fontsize=7, xytext=(3, 3),
+                        textcoords="offset points")  # fmt: skip
+        ax.axhline(0.0, color="k", lw=0.8)
+        ax.set_xlabel("the day's orders (each point a day, labelled by its seed)")
+        ax.set_ylabel(f"outcome, {first} − {second}")
     fig.tight_layout()
     with atomic_path(png) as tmp:
         fig.savefig(tmp, dpi=110)
@@ -118,8 +144,22 @@ def main() -> None:
     parser.add_argument("--rl-model", type=Path, default=None)
     parser.add_argument("--days", type=Path, default=Path("runs/days"))
     parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--from-orders", action="store_true", help="group and plot <out>/orders.csv, not replayed")
     args = parser.parse_args()
     first, second = args.methods.split(",")
+    if args.from_orders:
+        orders = pd.read_csv(args.out / "orders.csv")
+        orders["load"] = pd.Categorical(orders["load"], LOAD_TERCILES, ordered=True)  # read back as text
+        missing = {first, second} - set(orders.method)
+        if missing:
+            parser.error(f"{args.out / 'orders.csv'}: field 'method': no rows of {', '.join(sorted(missing))}")
+    else:
+        orders = play_orders(args, first, second)
+    write_tables(orders, args.out, first, second)
+
+
+def play_orders(args: argparse.Namespace, first: str, second: str) -> pd.DataFrame:
+    """Both methods' episodes on every day and setting asked: their orders, with slot and load, written."""
     folder = args.days / args.scale
     training = tuple(day_folder(folder, TRAINING_SEED_BASE + k) for k in range(PLANNING_DAYS))
     outcome = OutcomeConfig()
@@ -135,18 +175,25 @@ def main() -> None:
     orders = pd.concat(frames, ignore_index=True)
     orders["slot"] = (orders.t_placed_s // SLOT_S * SLOT_S / 60).astype(int)  # the slot's first minute
     # terciles within each fleet: a tight fleet's riders are busier, and its groups should split its own orders
-    orders["load"] = orders.groupby("setting").load.transform(lambda x: pd.qcut(x, 3, labels=["low", "mid", "high"]))
+    orders["load"] = orders.groupby("setting").load.transform(lambda x: pd.qcut(x, 3, labels=list(LOAD_TERCILES)))
     args.out.mkdir(parents=True, exist_ok=True)
     write_csv_atomic(args.out / "orders.csv", orders)
+    return orders
+
+
+def write_tables(orders: pd.DataFrame, out: Path, first: str, second: str) -> None:
     by_slot = paired_by(orders, "slot", first, second)
     by_load = paired_by(orders, "load", first, second)
-    write_csv_atomic(args.out / "by_slot.csv", by_slot)
-    write_csv_atomic(args.out / "by_load.csv", by_load)
-    plot(by_slot, by_load, first, second, args.out / "breakdown.png")
+    days = by_day(orders, first, second)
+    write_csv_atomic(out / "by_slot.csv", by_slot)
+    write_csv_atomic(out / "by_load.csv", by_load)
+    write_csv_atomic(out / "by_day.csv", days)
+    plot(by_slot, by_load, days, first, second, out / "breakdown.png")
     with pd.option_context("display.width", 200, "display.max_columns", 20):
         print(by_slot.round(3).to_string(index=False))
         print(by_load.round(3).to_string(index=False))
-    print(f"results in {args.out}: orders.csv, by_slot.csv, by_load.csv, breakdown.png")
+        print(days.round(3).to_string(index=False))
+    print(f"results in {out}: orders.csv, by_slot.csv, by_load.csv, by_day.csv, breakdown.png")
 
 
 if __name__ == "__main__":
