@@ -4,7 +4,8 @@
         --out docs/results/ueta_learning_curves_main.png
 
 Each folder is a ``ueta train-rl`` output (``learning_curve.csv``, ``rl_config.json``); a run is
-labelled with its seed, λ_η, teacher, anchor and whether it decides only the contested decisions.
+labelled with its seed, λ_η, teacher, training days (where not the default), anchor and whether it
+decides only the contested decisions.
 Runs must share their validation days (the same Pareto level), or the plot says so.
 """
 
@@ -17,6 +18,9 @@ from pathlib import Path
 import pandas as pd
 
 from ueta_sumo.fileio import atomic_path
+from ueta_sumo.rl.train import RLConfig
+
+DEFAULT_TRAIN_DAYS = RLConfig().train_days
 
 
 def main() -> None:
@@ -40,6 +44,8 @@ def main() -> None:
         label = f"seed {config['seed']}, λ_η = {config['eta_lambda']:g}" + (
             "" if teacher == "pareto" else f", cloned from {teacher}"
         )
+        if config.get("train_days", DEFAULT_TRAIN_DAYS) != DEFAULT_TRAIN_DAYS:
+            label += f", {config['train_days']} training days"
         if config.get("anchor", 0.0) > 0:
             label += f", anchor {config['anchor']:g}"
         if config.get("contested_only"):  # its steps are contested decisions: about 4 decisions each at main

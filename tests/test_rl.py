@@ -704,7 +704,17 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     from ueta_sumo.config import load_config
     from ueta_sumo.pipeline import day_folder
     from ueta_sumo.rl import train
-    from ueta_sumo.rl.train import LAST, RL_VAL_SEED_BASE, _acting, play, rl_config, train_rl
+    from ueta_sumo.rl.train import (
+        LAST,
+        PARETO_VALIDATION,
+        RL_VAL_SEED_BASE,
+        TEACHER_VALIDATION,
+        _acting,
+        play,
+        read_validation,
+        rl_config,
+        train_rl,
+    )
     from ueta_sumo.sim.world import load_world
 
     from .conftest import TINY_TOML
@@ -725,6 +735,10 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     val = [load_world(day_folder(folder, RL_VAL_SEED_BASE), planning)]
     again = play(val, rl_config(True, small).env_config(), _acting(UetaModel.load(out)))
     assert again["outcome_return"] == pytest.approx(kept["validation_outcome_return"], abs=1e-9)
+    # Pareto's return on each validation world is kept too, to pair with; the teacher is Pareto, so no other
+    pareto_each = read_validation(out / PARETO_VALIDATION)
+    assert pareto_each.shape == (len(val),) and not (out / TEACHER_VALIDATION).exists()
+    assert pareto_each.mean() == pytest.approx(summary["pareto_validation"]["outcome_return"], abs=1e-9)
 
     # an interruption after the middle checkpoint: what a killed run leaves
     steps = sorted(int(p.stem.split("_")[1]) for p in (out / "checkpoints").glob("ppo_*_steps.zip"))

@@ -622,9 +622,16 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
             f"ETA head MAE {head['head_mae_min']:.2f} min against the planner's {head['planner_mae_min']:.2f} min"
         )
 
-    pareto_level = play(val_worlds, EnvConfig(), Pareto().act)  # the evaluation's Pareto, its own candidates
-    # the teacher's level too, where it is not Pareto (a line on the curve: has PPO added to the clone?)
-    teacher_level = None if cfg.teacher == "pareto" else play(val_worlds, EnvConfig(), TEACHERS[cfg.teacher]().act)
+    # the evaluation's Pareto (its own candidates), and the teacher where it is not Pareto (a line on the
+    # curve: has PPO added to the clone?); each world's return is kept, to pair a curve point with them
+    pareto_each = play_each(val_worlds, EnvConfig(), Pareto().act)
+    write_validation(out / PARETO_VALIDATION, pareto_each)
+    pareto_level = mean_level(pareto_each)
+    teacher_level = None
+    if cfg.teacher != "pareto":
+        teacher_each = play_each(val_worlds, EnvConfig(), TEACHERS[cfg.teacher]().act)
+        write_validation(out / TEACHER_VALIDATION, teacher_each)
+        teacher_level = mean_level(teacher_each)
     level_of = TEACHERS[cfg.teacher]().name  # whose level that is (the rollout teacher's base)
 
     def current_model() -> UetaModel:
@@ -761,6 +768,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
 
 LAST = "last"  # the last policy of a run, beside the model kept
 VALIDATION = "validation.json"  # a curve point's outcome return on each validation world (the paired selection's)
+PARETO_VALIDATION, TEACHER_VALIDATION = "pareto_validation.json", "teacher_validation.json"  # theirs, the same
 SELECTIONS = ("best", "paired")
 PAIRED_MIN_WORLDS = 10  # fewer cannot reach p < 0.05 over a handful of points (one-sided Wilcoxon: p ≥ 2^-n)
 PAIRED_ALPHA = 0.05
