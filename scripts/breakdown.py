@@ -144,10 +144,17 @@ def main() -> None:
     parser.add_argument("--rl-model", type=Path, default=None)
     parser.add_argument("--days", type=Path, default=Path("runs/days"))
     parser.add_argument("--out", type=Path, required=True)
-    parser.add_argument("--from-orders", action="store_true", help="group and plot <out>/orders.csv, not replayed")
+    parser.add_argument(
+        "--from-orders",
+        action="store_true",
+        help="group and plot <out>/orders.csv, not replayed "
+        "(the episodes it holds decide the days, settings and model)",
+    )
     args = parser.parse_args()
     first, second = args.methods.split(",")
     if args.from_orders:
+        if not (args.out / "orders.csv").is_file():
+            parser.error(f"--from-orders: {args.out / 'orders.csv'} is missing (written by a run without it)")
         orders = pd.read_csv(args.out / "orders.csv")
         orders["load"] = pd.Categorical(orders["load"], LOAD_TERCILES, ordered=True)  # read back as text
         missing = {first, second} - set(orders.method)

@@ -4,7 +4,7 @@
         --out docs/results/ueta_learning_curves_main.png
 
 Each folder is a ``ueta train-rl`` output (``learning_curve.csv``, ``rl_config.json``); a run is
-labelled with its seed, λ_η, teacher, training days (where not the default), anchor and whether it
+labelled with its seed, λ_η, teacher, training days (where the runs differ in them), anchor and whether it
 decides only the contested decisions.
 Runs must share their validation days (the same Pareto level), or the plot says so.
 """
@@ -18,9 +18,6 @@ from pathlib import Path
 import pandas as pd
 
 from ueta_sumo.fileio import atomic_path
-from ueta_sumo.rl.train import RLConfig
-
-DEFAULT_TRAIN_DAYS = RLConfig().train_days
 
 
 def main() -> None:
@@ -37,14 +34,16 @@ def main() -> None:
     fig, ax = plt.subplots(figsize=(7, 4))
     levels = set()
     teachers: dict[str, float] = {}  # a teacher other than Pareto: its validation level, dotted
+    configs = {run: json.loads((run / "rl_config.json").read_text()) for run in args.runs}
+    train_days = {config.get("train_days") for config in configs.values()}
     for run in args.runs:
         curve = pd.read_csv(run / "learning_curve.csv")
-        config = json.loads((run / "rl_config.json").read_text())
+        config = configs[run]
         teacher = config.get("teacher", "pareto")
         label = f"seed {config['seed']}, λ_η = {config['eta_lambda']:g}" + (
             "" if teacher == "pareto" else f", cloned from {teacher}"
         )
-        if config.get("train_days", DEFAULT_TRAIN_DAYS) != DEFAULT_TRAIN_DAYS:
+        if len(train_days) > 1:  # the runs differ in their training days: say how many each had
             label += f", {config['train_days']} training days"
         if config.get("anchor", 0.0) > 0:
             label += f", anchor {config['anchor']:g}"

@@ -172,7 +172,8 @@ done
 "$PY" scripts/breakdown.py --scale main --methods ueta,pareto --rl-model runs/ueta_admit_eta0 \
   --out runs/breakdown_admit_main | tail -n 1
 "$PY" scripts/preference_vs_gain.py --deviations runs/deviation_main/deviations.csv \
-  --rl-model kept=runs/ueta_deviation_main --rl-model clone=runs/ueta_deviation_main_clone | tail -n 5
+  --rl-model kept=runs/ueta_deviation_main --rl-model clone=runs/ueta_deviation_main_clone \
+  --rl-model s36=runs/ueta_deviation36_main | tail -n 5
 step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
 "$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else

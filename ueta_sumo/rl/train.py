@@ -445,9 +445,9 @@ def _make_env(days: list[Path], planning: list[Path], config: EnvConfig, fleets:
 def load_coverage(train_days: Sequence[World], val_days: Sequence[World]) -> dict[str, Any]:
     """How the training days' loads (orders a day) cover the validation days': their ranges, and the
     validation days heavier than every training day. A policy fitted on light days meets the overloaded
-    ones untrained (at main, the first 12 training days had 440–640 orders; 8 of 20 validation days more)."""
+    ones untrained; the README's "More training days" section has the case that asked for this."""
     train, val = ([len(w.orders) for w in days] for days in (train_days, val_days))
-    return {"train_orders": [min(train), max(train)], "val_orders": [min(val), max(val)] if val else None,
+    return {"train_orders": [min(train), max(train)], "val_orders": [min(val), max(val)],
             "val_days_heavier_than_every_train_day": sum(n > max(train) for n in val)}  # fmt: skip
 
 
@@ -541,8 +541,9 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     day_worlds = [load_world(d, planning) for d in train_days]
     # every day in every fleet, fleet by fleet (so a world's day is its index modulo the number of days)
     train_worlds = [with_fleet(w, f) for f in cfg.fleets for w in day_worlds]
-    val_worlds = [with_fleet(load_world(day_folder(folder, s), planning), f) for f in cfg.fleets for s in val_seeds]
-    coverage = load_coverage(day_worlds, val_worlds[: len(val_seeds)])
+    val_day_worlds = [load_world(day_folder(folder, s), planning) for s in val_seeds]
+    val_worlds = [with_fleet(w, f) for f in cfg.fleets for w in val_day_worlds]
+    coverage = load_coverage(day_worlds, val_day_worlds)
     print(f"orders a day: training days {'–'.join(map(str, coverage['train_orders']))}, validation days "
           f"{'–'.join(map(str, coverage['val_orders']))} ({coverage['val_days_heavier_than_every_train_day']} "
           f"of {len(val_seeds)} heavier than every training day)")  # fmt: skip
