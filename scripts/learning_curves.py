@@ -70,11 +70,12 @@ def main() -> None:
     ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:.0f}k")
     ax.set_xlabel("PPO timesteps (after cloning); the last point is the last policy, ★ the model kept")
     ax.set_ylabel("outcome return, validation days")
-    ax.legend(fontsize=7, loc="best")
+    # below the axes: the labels are long, and inside they would hide the curves
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16))
     fig.tight_layout()
     args.out.parent.mkdir(parents=True, exist_ok=True)
     with atomic_path(args.out) as tmp:
-        fig.savefig(tmp, dpi=110)
+        fig.savefig(tmp, dpi=110, bbox_inches="tight")
     plt.close(fig)
     print(f"wrote {args.out}")
 
