@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from deviation_probe import FLEETS  # the probe's fleets, by the names in its rows (scripts/ is on the path)
 
 from ueta_sumo.config import load_config
 from ueta_sumo.env.dispatch_env import DispatchEnv
@@ -34,8 +35,6 @@ from ueta_sumo.rl.gate import Gate
 from ueta_sumo.rl.model import UetaModel
 from ueta_sumo.rl.train import RLConfig
 from ueta_sumo.sim.world import load_world, with_fleet
-
-FLEETS = {"normal": 1.0, "tight": 2 / 3}  # the probe's
 
 
 def preferences(world_name: str, env: DispatchEnv, models: dict[str, UetaModel]) -> list[dict[str, float]]:
