@@ -20,17 +20,23 @@ the training days in parallel.
 ``--teacher pareto-admit-deviation`` (:class:`DeviationTeacher`) asks the same question
 without acting on the answer: it plays pareto-admit, and labels each contested decision
 with the better answer, weighted by how much better, for the clone to learn from.
+``--teacher ueta-deviation --teacher-model DIR`` is the next step of the same policy
+iteration: the base policy that plays the day, and decides after each deviation, is a
+trained UETA model, and the answer it is checked against is the other heuristic's.
 """
 
 from __future__ import annotations
 
 import copy
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
 
-from ueta_sumo.env.dispatch_env import DispatchEnv, Obs
+from ueta_sumo.env.dispatch_env import Decision, DispatchEnv, Obs
+from ueta_sumo.policies.base import Policy
+from ueta_sumo.policies.heuristics import Admission
 from ueta_sumo.rl.gate import Gate
 from ueta_sumo.sim.kpis import episode_kpis
 
@@ -49,12 +55,17 @@ class RolloutTeacher:
 
     def played_out(self, env: DispatchEnv, action: int) -> float:
         """The day's outcome return if ``action`` is taken now and pareto-admit decides after (on a copy)."""
-        twin = copy.deepcopy(env, {id(part): part for part in read_only(env)})
-        _, _, done, _, _ = twin.step(action)
-        while not done:
-            _, _, done, _, _ = twin.step(self.gate.admission.act(twin.decision()))
-        assert twin.sim is not None
-        return float(episode_kpis(twin.sim)["outcome_return"])
+        return played_out(env, action, self.gate.admission.act)
+
+
+def played_out(env: DispatchEnv, action: int, after: Callable[[Decision], int]) -> float:
+    """The day's outcome return if ``action`` is taken now and ``after`` decides the rest (on a copy of ``env``)."""
+    twin = copy.deepcopy(env, {id(part): part for part in read_only(env)})
+    _, _, done, _, _ = twin.step(action)
+    while not done:
+        _, _, done, _, _ = twin.step(after(twin.decision()))
+    assert twin.sim is not None
+    return float(episode_kpis(twin.sim)["outcome_return"])
 
 
 def read_only(env: DispatchEnv) -> list[object]:
@@ -66,45 +77,53 @@ def read_only(env: DispatchEnv) -> list[object]:
 
 @dataclass
 class DeviationTeacher:
-    """pareto-admit, whose demonstrations are labelled by one-step deviations (cost-sensitive cloning).
+    """A base policy whose demonstrations are labelled by one-step deviations (cost-sensitive cloning).
 
-    It plays pareto-admit. At each contested decision it also plays Pareto's pick out to the end of the
-    day on a copy (pareto-admit deciding after, as :class:`RolloutTeacher`); once the day is over, the
-    outcome return of pareto-admit's own answer is the day's (a copy played out with pareto-admit gives
-    the real day's). The *gain* of a decision is Pareto's played-out return minus the day's; its label is
-    the better answer, and its weight in cloning is |gain|: a cross-entropy so weighted is least for the
-    policy that accepts where the expected gain given the observation is positive (cost-sensitive
-    classification, as in classification-based policy iteration, on the base policy's states). The
-    hindsight of each played-out day is noise in the labels that averages out, not information in the
-    observation.
+    The base policy (pareto-admit unless given, or a trained UETA model) plays the day. At each contested
+    decision the other answer, of Pareto's pick and pareto-admit's, than the base's (pareto-admit's, where
+    the base chose neither) is also played out to the end of the day on a copy, the base deciding after,
+    as in :class:`RolloutTeacher`. Once the day is over, the outcome return of the base's own answer is
+    the day's (a copy played out by the base gives the real day's). The *gain* of a decision is the
+    deviation's played-out return minus the day's; its label is the better answer, and its weight in
+    cloning is |gain|: a cross-entropy so weighted is least for the policy that deviates where the expected
+    gain given the observation is positive (cost-sensitive classification, as in classification-based
+    policy iteration, on the base policy's states). The hindsight of each played-out day is noise in the
+    labels that averages out, not information in the observation.
 
-    Half the cost of :class:`RolloutTeacher`: one rest-of-day per contested decision, not two.
+    With pareto-admit as the base, the deviation is always Pareto's pick. Half the cost of
+    :class:`RolloutTeacher`: one rest-of-day per contested decision, not two. The base must not write
+    into the environment when it acts (a UETA model that injects its ETA head's predictions does).
     """
 
-    rollout: RolloutTeacher = field(default_factory=RolloutTeacher)
-    # by decision asked, in order: (Pareto's pick, its played-out return), or None where not contested
+    base: Policy = field(default_factory=Admission)
+    gate: Gate = field(default_factory=Gate)
+    rollouts: int = 0  # decisions played out
+    # by decision asked, in order: (the deviation, its played-out return), or None where not contested
     deviations: list[tuple[int, float] | None] = field(default_factory=list)
 
     def act(self, env: DispatchEnv, obs: Obs | None = None) -> int:
-        pick, admit = self.rollout.gate.choices(env.decision())
+        decision = env.decision()
+        pick, admit = self.gate.choices(decision)
+        action = self.base.act(decision)
         if pick == admit:
             self.deviations.append(None)
-        else:
-            self.rollout.rollouts += 1
-            self.deviations.append((pick, self.rollout.played_out(env, pick)))
-        return admit
+            return action
+        deviation = admit if action != admit else pick
+        self.rollouts += 1
+        self.deviations.append((deviation, played_out(env, deviation, self.base.act)))
+        return action
 
     def labels(self, actions: npt.NDArray[np.int64], day_return: float) -> tuple[
             npt.NDArray[np.int64], npt.NDArray[np.float64]]:  # fmt: skip
-        """The decisions' labels and gains (NaN where not contested), given pareto-admit's ``actions`` and the
-        day's outcome return. Ties (the deviation changes nothing) keep pareto-admit's answer."""
+        """The decisions' labels and gains (NaN where not contested), given the base's ``actions`` and the
+        day's outcome return. Ties (the deviation changes nothing) keep the base's answer."""
         if len(actions) != len(self.deviations):
             raise ValueError(f"{len(actions)} actions for {len(self.deviations)} decisions asked")
         labels, gains = actions.copy(), np.full(len(actions), np.nan)
         for row, deviation in enumerate(self.deviations):
             if deviation is not None:
-                pick, played = deviation
+                alternative, played = deviation
                 gains[row] = played - day_return
                 if gains[row] > 0:
-                    labels[row] = pick
+                    labels[row] = alternative
         return labels, gains

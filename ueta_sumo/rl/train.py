@@ -13,7 +13,9 @@
    yardstick prices below a rejection, so that PPO starts from the better heuristic
    instead of having to find refusals by exploration. ``--teacher pareto-admit-deviation``
    labels pareto-admit's contested decisions by one-step deviations, weighted by their gain
-   (:class:`~ueta_sumo.rl.rollout.DeviationTeacher`, :func:`cloning_weights`).
+   (:class:`~ueta_sumo.rl.rollout.DeviationTeacher`, :func:`cloning_weights`);
+   ``--teacher ueta-deviation --teacher-model DIR`` does the same along a trained model's own
+   play, the model deciding after each deviation (the next step of policy iteration).
 3. **PPO.** sb3-contrib's MaskablePPO over ``n_envs`` processes (SubprocVecEnv, seeded),
    a small learning rate and a target KL, rewards and the global features normalised
    (VecNormalize; candidate rows are O(1) by construction and keep their ``valid``
@@ -68,6 +70,7 @@ from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
 from ueta_sumo.errors import ConfigError, UetaError
 from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
+from ueta_sumo.policies.base import Policy
 from ueta_sumo.policies.heuristics import Admission, Pareto, Wait
 from ueta_sumo.policies.ueta import UetaPolicy
 from ueta_sumo.rl.gate import Gate, skip_agreed
@@ -86,6 +89,7 @@ DEMOS_MADE = "demos.json"  # the settings the teacher's play depends on (demos a
 # (the seed is not one of them: the teachers are deterministic, so training seeds may share one play)
 DEMO_SETTINGS = ("train_days", "planning_days", "top_k", "riders_per_order", "gamma", "fleets", "teacher",
                  "contested_only")  # fmt: skip
+# (and, for a model as the teacher's base, that model's weights and description: demos_made)
 DEMOS_VERSION = 1  # raise it when a teacher, the environment or the observation changes what a play records
 
 
@@ -126,6 +130,8 @@ class RLConfig:
     obs_epsilon: float = 1e-2
     fleets: tuple[float, ...] = (1.0, 2 / 3)  # fractions of the riders an episode may draw (the evaluation's)
     teacher: str = "pareto"  # the heuristic cloned (TEACHERS)
+    # the base policy of the "ueta-deviation" teacher: a trained model's folder (contested-only, no injection)
+    teacher_model: str | None = None
     # decide only where Pareto and pareto-admit differ, take their shared choice elsewhere (rl/gate.py)
     contested_only: bool = False
     # the model kept (module doc, 6): "best", the best validation point; "paired", the clone unless a later
@@ -192,6 +198,17 @@ def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
 TEACHERS: dict[str, Callable[[], Pareto | Admission]] = {
     "pareto": Pareto, "pareto-admit": Admission, "pareto-admit-rollout": Admission,
     "pareto-admit-deviation": Admission}  # fmt: skip
+MODEL_TEACHER = "ueta-deviation"  # a trained model plays, its contested decisions labelled by one-step deviations
+DEVIATION_TEACHERS = ("pareto-admit-deviation", MODEL_TEACHER)
+
+
+def teacher_base(teacher: str, teacher_model: str | None) -> Policy:
+    """The policy whose level on the validation days is the teacher's line on the learning curve: the
+    heuristic, or for the model teacher the model it plays (its base, as pareto-admit is the rollout's)."""
+    if teacher == MODEL_TEACHER:
+        assert teacher_model is not None  # (rl_config refuses it missing)
+        return UetaPolicy(UetaModel.load(Path(teacher_model)), fallback=Wait())
+    return TEACHERS[teacher]()
 
 
 def teacher_act(teacher: str) -> Callable[[DispatchEnv, dict[str, np.ndarray]], int]:
@@ -206,14 +223,14 @@ def teacher_act(teacher: str) -> Callable[[DispatchEnv, dict[str, np.ndarray]], 
 
 
 def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float, teacher: str = "pareto",
-                  contested_only: bool = False, jobs: int = 1) -> Demos:  # fmt: skip
+                  contested_only: bool = False, jobs: int = 1, teacher_model: str | None = None) -> Demos:  # fmt: skip
     """One episode of the teacher per world (its choice is always among the candidates), step by step; with
     ``contested_only``, the contested decisions only, as the training environment asks them (the agreed
     steps between them are taken, and their rewards added to the step before). World ``d`` is played with
     key ``d``; ``jobs`` > 1 plays the worlds in that many processes, with the same result."""
     from tqdm import tqdm
 
-    tasks = [(d, world, config, gamma, teacher, contested_only) for d, world in enumerate(worlds)]
+    tasks = [(d, world, config, gamma, teacher, contested_only, teacher_model) for d, world in enumerate(worlds)]
     days = partial(tqdm, total=len(tasks), desc=f"{teacher} plays", unit="day", leave=False, disable=len(tasks) < 2)
     if jobs <= 1 or len(worlds) <= 1:
         parts = list(days(_teacher_day(*task) for task in tasks))
@@ -228,9 +245,9 @@ def collect_demos(worlds: Sequence[World], config: EnvConfig, gamma: float, teac
 
 
 def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher: str,
-                 contested_only: bool) -> Demos:  # fmt: skip
+                 contested_only: bool, teacher_model: str | None = None) -> Demos:  # fmt: skip
     """The teacher's play of one world (key ``d``), as :func:`collect_demos` returns it."""
-    deviation = DeviationTeacher() if teacher == "pareto-admit-deviation" else None
+    deviation = DeviationTeacher(teacher_base(teacher, teacher_model)) if teacher in DEVIATION_TEACHERS else None
     act = deviation.act if deviation is not None else teacher_act(teacher)
     gate = Gate() if contested_only else None
     rows: dict[str, list[Any]] = {k: [] for k in ("c", "g", "m", "a", "r", "d", "day", "eta")}
@@ -261,7 +278,7 @@ def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher:
         if record.status == OrderStatus.DELIVERED:
             rows["eta"][row] = (record.t_delivered_s - t_decided) / TIME_SCALE_S
     actions, gains = np.array(rows["a"], dtype=np.int64), np.full(len(rows["a"]), np.nan)
-    if deviation is not None:  # labelled now that the day's own outcome (pareto-admit's answers') is known
+    if deviation is not None:  # labelled now that the day's own outcome (the base's answers') is known
         played = actions
         actions, gains = deviation.labels(actions, float(episode_kpis(env.sim)["outcome_return"]))
         # a delivery time is the label of the candidate taken: a relabelled row's was not taken
@@ -290,9 +307,14 @@ def demos_made(scale_config: Any, settings: dict[str, Any]) -> dict[str, Any]:
     from ueta_sumo.env.observation import GLOBAL_FEATURES
 
     scale_text = json.dumps(asdict(scale_config), sort_keys=True, default=str)
-    return {"scale": settings["scale"], "scale_sha256": hashlib.sha256(scale_text.encode()).hexdigest()[:16],
+    made = {"scale": settings["scale"], "scale_sha256": hashlib.sha256(scale_text.encode()).hexdigest()[:16],
             **{k: settings[k] for k in DEMO_SETTINGS}, "features": [*CANDIDATE_FEATURES, *GLOBAL_FEATURES],
             "version": DEMOS_VERSION}  # fmt: skip
+    if settings.get("teacher_model"):  # the model played, by its bytes (not its folder's name)
+        folder = Path(settings["teacher_model"])
+        model_bytes = b"".join((folder / name).read_bytes() for name in (WEIGHTS, META))
+        made["teacher_model_sha256"] = hashlib.sha256(model_bytes).hexdigest()[:16]
+    return made
 
 
 def reused_demos(out: Path, made: dict[str, Any]) -> Demos | None:
@@ -453,8 +475,13 @@ def load_coverage(train_days: Sequence[World], val_days: Sequence[World]) -> dic
 
 def rl_config(quick: bool, overrides: dict[str, Any] | None) -> RLConfig:
     cfg = replace(RLConfig.quick() if quick else RLConfig(), **(overrides or {}))
-    if cfg.teacher not in TEACHERS:
-        raise ConfigError("--teacher", "teacher", f"one of {', '.join(TEACHERS)}", cfg.teacher)
+    if cfg.teacher not in (*TEACHERS, MODEL_TEACHER):
+        raise ConfigError("--teacher", "teacher", f"one of {', '.join((*TEACHERS, MODEL_TEACHER))}", cfg.teacher)
+    if (cfg.teacher == MODEL_TEACHER) != (cfg.teacher_model is not None):
+        raise ConfigError("--teacher-model", "teacher_model", f"a model folder with --teacher {MODEL_TEACHER}, "
+                          "and only with it", cfg.teacher_model)  # fmt: skip
+    if cfg.teacher_model is not None:
+        check_teacher_model(Path(cfg.teacher_model), cfg)
     if cfg.selection not in SELECTIONS:
         raise ConfigError("--selection", "selection", f"one of {', '.join(SELECTIONS)}", cfg.selection)
     if cfg.selection == "paired" and cfg.val_days * len(cfg.fleets) < PAIRED_MIN_WORLDS:
@@ -464,6 +491,20 @@ def rl_config(quick: bool, overrides: dict[str, Any] | None) -> RLConfig:
         raise ConfigError("--train-days", "train_days", f"at most {RL_VAL_SEED_BASE - RL_TRAIN_SEED_BASE}",
                           cfg.train_days)  # fmt: skip
     return cfg
+
+
+def check_teacher_model(folder: Path, cfg: RLConfig) -> None:
+    """The model teacher's base must act on the training environment's candidates, decide only the contested
+    decisions (those are the ones labelled) and leave the environment as it found it (no injection: a
+    deviation's copy is taken after the base has acted)."""
+    meta = UetaModel.load(folder).meta  # (a missing or corrupt model: its one-line error)
+    wanted = {"top_k": cfg.top_k, "candidate_rule": "spread", "riders_per_order": cfg.riders_per_order,
+              "contested_only": True, "inject": False}  # fmt: skip
+    for name, value in wanted.items():
+        if getattr(meta, name) != value:
+            raise ConfigError(folder / META, name, f"{value!r} for --teacher-model (a model trained with "
+                              "--contested-only --eta-lambda 0 on this run's candidates)",
+                              getattr(meta, name))  # fmt: skip
 
 
 def made_as(recorded: Path, settings: dict[str, Any], what: str, folder: Path) -> dict[str, Any]:
@@ -582,7 +623,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         made = demos_made(scale_config, settings)
         demos = reused_demos(out, made)
         if demos is None:
-            demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher, cfg.contested_only, jobs)
+            demos = collect_demos(train_worlds, env_config, cfg.gamma, cfg.teacher, cfg.contested_only, jobs,
+                                  cfg.teacher_model)  # fmt: skip
             (out / DEMOS_MADE).unlink(missing_ok=True)  # (killed between the two writes: no record, no reuse)
             demos.save(out / DEMOS)  # (the anchor reads it, and a run stopped before its first checkpoint)
             write_text_atomic(out / DEMOS_MADE, json.dumps(made, indent=2) + "\n")
@@ -629,11 +671,13 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     write_validation(out / PARETO_VALIDATION, pareto_each)
     pareto_level = mean_level(pareto_each)
     teacher_level = None
+    base = teacher_base(cfg.teacher, cfg.teacher_model)  # whose level that is (the rollout teacher's base)
     if cfg.teacher != "pareto":
-        teacher_each = play_each(val_worlds, EnvConfig(), TEACHERS[cfg.teacher]().act)
+        # a heuristic on its own candidates (as evaluated), a model on the training run's (its own)
+        teacher_each = play_each(val_worlds, env_config if cfg.teacher == MODEL_TEACHER else EnvConfig(), base.act)
         write_validation(out / TEACHER_VALIDATION, teacher_each)
         teacher_level = mean_level(teacher_each)
-    level_of = TEACHERS[cfg.teacher]().name  # whose level that is (the rollout teacher's base)
+    level_of = base.name
 
     def current_model() -> UetaModel:
         meta = describe(norm.obs_rms["global"].mean, norm.obs_rms["global"].var)
