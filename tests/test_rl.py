@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from dataclasses import asdict, replace
 from pathlib import Path
 
 import numpy as np
@@ -376,6 +377,65 @@ def test_the_deviation_teacher_plays_pareto_admit_and_labels_each_contested_deci
     relabelled = np.array([label != admit for label, (_, admit, _) in zip(labels, asked, strict=True)])
     assert np.isnan(demos.eta_targets[relabelled]).all()
     assert (gains != 0).any()  # (on this day every deviation loses: the relabelling is tested below)
+
+
+@pytest.mark.sumo
+def test_the_model_teacher_plays_the_model_and_labels_the_other_answer_played_out_with_the_model_after(
+    tiny_world: World, tmp_path: Path
+) -> None:
+    """``ueta-deviation``: a model (here an untrained one) plays the day; at each contested decision the
+    other of Pareto's pick and pareto-admit's answer is played out with the model deciding after, and is
+    the label exactly where it beats the day's own outcome."""
+    from ueta_sumo.env.dispatch_env import DispatchEnv
+    from ueta_sumo.policies.heuristics import Wait
+    from ueta_sumo.policies.ueta import UetaPolicy
+    from ueta_sumo.rl.gate import skip_agreed
+    from ueta_sumo.rl.rollout import played_out
+
+    torch.manual_seed(0)
+    save_model(tmp_path, make_policy_net(K, 32), replace(meta(), contested_only=True))
+    policy = UetaPolicy(UetaModel.load(tmp_path), fallback=Wait())
+    world, config = with_fleet(tiny_world, 0.25), EnvConfig(candidate_rule="spread", reward_mode="outcome")
+    demos = collect_demos([world], config, 0.999, "ueta-deviation", contested_only=True, teacher_model=str(tmp_path))
+    env, gate = DispatchEnv(world, config), Gate()
+    obs, _ = env.reset(seed=0)
+    obs, _, done, _ = skip_agreed(env, gate, obs)
+    asked: list[tuple[int, int, float]] = []  # (the model's answer, the other one, that one played out)
+    while not done:
+        pick, admit = gate.choices(env.decision())
+        action = policy.act(env.decision())
+        other = admit if action != admit else pick
+        asked.append((action, other, played_out(env, other, policy.act)))
+        obs, _, done, _, _ = env.step(action)
+        obs, _, done, _ = skip_agreed(env, gate, obs, done)
+    day = float(episode_kpis(env.sim)["outcome_return"])  # type: ignore[arg-type]
+    assert len(asked) == len(demos.actions) > 0
+    gains = np.array([played - day for _, _, played in asked])
+    np.testing.assert_allclose(demos.gains, gains)
+    assert demos.actions.tolist() == [other if g > 0 else a for (a, other, _), g in zip(asked, gains, strict=True)]
+
+
+def test_the_model_teacher_needs_a_contested_only_model_that_does_not_inject(tmp_path: Path) -> None:
+    """--teacher ueta-deviation without --teacher-model, a model with another teacher, and a model that would
+    write into the copies it is played on are refused in one line naming the file and the field; the teacher's
+    play is told apart by the model's bytes."""
+    from ueta_sumo.config import load_config
+    from ueta_sumo.errors import ConfigError
+    from ueta_sumo.rl.train import demos_made, rl_config
+
+    with pytest.raises(ConfigError, match="field 'teacher_model'"):
+        rl_config(True, {"teacher": "ueta-deviation"})
+    with pytest.raises(ConfigError, match="field 'teacher_model'"):
+        rl_config(True, {"teacher": "pareto-admit-deviation", "teacher_model": str(tmp_path)})
+    save_model(tmp_path, make_policy_net(K, 32), replace(meta(), contested_only=True, inject=True))
+    with pytest.raises(ConfigError, match=r"policy\.json: field 'inject': expected False"):
+        rl_config(True, {"teacher": "ueta-deviation", "teacher_model": str(tmp_path), "top_k": K})
+    save_model(tmp_path, make_policy_net(K, 32), replace(meta(), contested_only=True))
+    cfg = rl_config(True, {"teacher": "ueta-deviation", "teacher_model": str(tmp_path), "top_k": K})
+    settings = json.loads(json.dumps({"scale": "small", **asdict(cfg)}))
+    before = demos_made(load_config("small"), settings)
+    save_model(tmp_path, make_policy_net(K, 32), replace(meta(), contested_only=True))  # other weights
+    assert demos_made(load_config("small"), settings)["teacher_model_sha256"] != before["teacher_model_sha256"]
 
 
 def test_a_deviation_is_labelled_by_its_sign_and_a_relabelled_row_loses_its_eta_label(
