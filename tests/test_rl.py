@@ -668,14 +668,15 @@ class WaitPays(gym.Env[dict[str, np.ndarray], int]):
 
 
 @pytest.mark.slow
-def test_training_learns_to_wait_where_waiting_is_optimal() -> None:
+def test_training_learns_to_wait_where_waiting_is_optimal(tmp_path: Path) -> None:
     from sb3_contrib import MaskablePPO
 
     from ueta_sumo.rl.network import CandidatePolicy
 
     env = WaitPays()
+    # (its logs in tmp_path: without a folder, SB3 leaves an empty SB3-<time> folder in /tmp at every run)
     model = MaskablePPO(CandidatePolicy, env, learning_rate=3e-3, n_steps=256, batch_size=64, gamma=1.0,
-                        seed=0, policy_kwargs={"hidden": 16}, verbose=0)  # fmt: skip
+                        seed=0, policy_kwargs={"hidden": 16}, verbose=0, tensorboard_log=str(tmp_path))  # fmt: skip
     model.learn(6_000)
     env.reset(seed=0)
     first = env._obs()
