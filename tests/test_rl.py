@@ -400,42 +400,58 @@ def test_the_model_teacher_plays_the_model_and_labels_the_other_answer_played_ou
     env, gate = DispatchEnv(world, config), Gate()
     obs, _ = env.reset(seed=0)
     obs, _, done, _ = skip_agreed(env, gate, obs)
-    asked: list[tuple[int, int, float]] = []  # (the model's answer, the other one, that one played out)
+    asked: list[tuple[int, int, int, float]] = []  # (the model's answer, pareto-admit's, the other, it played out)
+    own_played_out = None  # the model's own answer at the first contested decision, played out on a copy
     while not done:
         pick, admit = gate.choices(env.decision())
         action = policy.act(env.decision())
         other = admit if action != admit else pick
-        asked.append((action, other, played_out(env, other, policy.act)))
+        if own_played_out is None:
+            own_played_out = played_out(env, action, policy.act)
+        asked.append((action, admit, other, played_out(env, other, policy.act)))
         obs, _, done, _, _ = env.step(action)
         obs, _, done, _ = skip_agreed(env, gate, obs, done)
     day = float(episode_kpis(env.sim)["outcome_return"])  # type: ignore[arg-type]
+    # a copy played out by the model is the model's real day (nothing shared with, or left in, the copies)
+    assert own_played_out == pytest.approx(day)
     assert len(asked) == len(demos.actions) > 0
-    gains = np.array([played - day for _, _, played in asked])
-    np.testing.assert_allclose(demos.gains, gains)
-    assert demos.actions.tolist() == [other if g > 0 else a for (a, other, _), g in zip(asked, gains, strict=True)]
+    assert any(a != admit for a, admit, _, _ in asked)  # the model's own play, not pareto-admit's
+    gains = np.array([played - day for *_, played in asked])
+    np.testing.assert_allclose(demos.gains, gains)  # (the sign's relabelling: the stand-in test below)
+    assert demos.actions.tolist() == [other if g > 0 else a for (a, _, other, _), g in zip(asked, gains, strict=True)]
 
 
 def test_the_model_teacher_needs_a_contested_only_model_that_does_not_inject(tmp_path: Path) -> None:
-    """--teacher ueta-deviation without --teacher-model, a model with another teacher, and a model that would
-    write into the copies it is played on are refused in one line naming the file and the field; the teacher's
-    play is told apart by the model's bytes."""
+    """--teacher ueta-deviation without --teacher-model, --teacher-model with another teacher, a missing
+    folder, and a model that decides every decision, has other candidates or would write into the copies it is
+    played on are refused in one line naming the file and the field; the teacher's play is told apart by the
+    model's bytes, and a heuristic teacher's record has no such entry (old records stay reusable)."""
     from ueta_sumo.config import load_config
     from ueta_sumo.errors import ConfigError
     from ueta_sumo.rl.train import demos_made, rl_config
+
+    def asked(folder: Path, **more: object) -> dict[str, object]:
+        return {"teacher": "ueta-deviation", "teacher_model": str(folder), "top_k": K, **more}
 
     with pytest.raises(ConfigError, match="field 'teacher_model'"):
         rl_config(True, {"teacher": "ueta-deviation"})
     with pytest.raises(ConfigError, match="field 'teacher_model'"):
         rl_config(True, {"teacher": "pareto-admit-deviation", "teacher_model": str(tmp_path)})
-    save_model(tmp_path, make_policy_net(K, 32), replace(meta(), contested_only=True, inject=True))
-    with pytest.raises(ConfigError, match=r"policy\.json: field 'inject': expected False"):
-        rl_config(True, {"teacher": "ueta-deviation", "teacher_model": str(tmp_path), "top_k": K})
+    with pytest.raises(UetaError, match=r"policy\.json: --teacher-model: expected a folder"):
+        rl_config(True, asked(tmp_path / "none"))
+    for field, wrong in (("inject", {"inject": True}), ("contested_only", {"contested_only": False}),
+                         ("top_k", {"top_k": 8})):  # fmt: skip
+        save_model(tmp_path, make_policy_net(K, 32), replace(meta(), **{"contested_only": True, **wrong}))
+        with pytest.raises(ConfigError, match=rf"policy\.json: field '{field}': expected"):
+            rl_config(True, asked(tmp_path))
     save_model(tmp_path, make_policy_net(K, 32), replace(meta(), contested_only=True))
-    cfg = rl_config(True, {"teacher": "ueta-deviation", "teacher_model": str(tmp_path), "top_k": K})
+    cfg = rl_config(True, asked(tmp_path))
     settings = json.loads(json.dumps({"scale": "small", **asdict(cfg)}))
     before = demos_made(load_config("small"), settings)
     save_model(tmp_path, make_policy_net(K, 32), replace(meta(), contested_only=True))  # other weights
     assert demos_made(load_config("small"), settings)["teacher_model_sha256"] != before["teacher_model_sha256"]
+    heuristic = json.loads(json.dumps({"scale": "small", **asdict(rl_config(True, {"teacher": "pareto-admit"}))}))
+    assert "teacher_model_sha256" not in demos_made(load_config("small"), heuristic)
 
 
 def test_a_deviation_is_labelled_by_its_sign_and_a_relabelled_row_loses_its_eta_label(

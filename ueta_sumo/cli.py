@@ -261,6 +261,8 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
     if args.selection is not None:
         overrides["selection"] = args.selection
     backend = _backend(args)
+    if backend.is_ray and args.teacher_model is not None:  # (a Ray worker is given the days, not this folder)
+        raise UetaError("ueta train-rl: --teacher-model trains on this machine only; leave out --backend ray")
     if args.seeds is None:
         if backend.is_ray:
             raise UetaError("ueta train-rl: --backend ray trains several seeds side by side; add --seeds")

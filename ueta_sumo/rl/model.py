@@ -86,12 +86,13 @@ class UetaModel:
         self._frozen = FrozenPolicy(self.policy)
 
     @classmethod
-    def load(cls, folder: Path) -> UetaModel:
-        """Raises UetaError (one line, naming the file) for a missing, corrupt or mismatched model."""
+    def load(cls, folder: Path, flag: str = "--rl-model") -> UetaModel:
+        """Raises UetaError (one line, naming the file and ``flag``, the option that named the folder) for a
+        missing, corrupt or mismatched model."""
         meta_path, weights_path = folder / META, folder / WEIGHTS
         for path in (meta_path, weights_path):
             if not path.is_file():
-                raise UetaError(f"{path}: --rl-model: expected a folder written by `ueta train-rl`")
+                raise UetaError(f"{path}: {flag}: expected a folder written by `ueta train-rl`")
         try:
             meta = ModelMeta(**json.loads(meta_path.read_text()))
         except (json.JSONDecodeError, TypeError) as exc:

@@ -22,7 +22,8 @@ without acting on the answer: it plays pareto-admit, and labels each contested d
 with the better answer, weighted by how much better, for the clone to learn from.
 ``--teacher ueta-deviation --teacher-model DIR`` is the next step of the same policy
 iteration: the base policy that plays the day, and decides after each deviation, is a
-trained UETA model, and the answer it is checked against is the other heuristic's.
+trained UETA model, and the answer played out is whichever of Pareto's pick and
+pareto-admit's answer the model did not take.
 """
 
 from __future__ import annotations
@@ -80,9 +81,9 @@ class DeviationTeacher:
     """A base policy whose demonstrations are labelled by one-step deviations (cost-sensitive cloning).
 
     The base policy (pareto-admit unless given, or a trained UETA model) plays the day. At each contested
-    decision the other answer, of Pareto's pick and pareto-admit's, than the base's (pareto-admit's, where
-    the base chose neither) is also played out to the end of the day on a copy, the base deciding after,
-    as in :class:`RolloutTeacher`. Once the day is over, the outcome return of the base's own answer is
+    decision, whichever of Pareto's pick and pareto-admit's answer the base did not take (pareto-admit's
+    if it took neither) is also played out to the end of the day on a copy, the base deciding after, as
+    in :class:`RolloutTeacher`. Once the day is over, the outcome return of the base's own answer is
     the day's (a copy played out by the base gives the real day's). The *gain* of a decision is the
     deviation's played-out return minus the day's; its label is the better answer, and its weight in
     cloning is |gain|: a cross-entropy so weighted is least for the policy that deviates where the expected

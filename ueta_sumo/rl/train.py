@@ -160,7 +160,7 @@ class Demos:
     running_returns: np.ndarray  # VecNormalize's running discounted return, to seed its scale
     day: np.ndarray
     eta_targets: np.ndarray  # the chosen order's delivery after the decision [10 min]; NaN: none (wait, undelivered)
-    # the deviation teacher's gain of Pareto's pick over pareto-admit's answer (outcome return); NaN: not labelled so
+    # a deviation teacher's gain of the answer its base did not take over the base's (outcome return); NaN: none
     gains: np.ndarray
 
     def save(self, path: Path) -> None:
@@ -194,7 +194,7 @@ def pareto_action(obs: dict[str, np.ndarray], mask: np.ndarray) -> int:
 
 # the heuristics cloned, by name: each teacher's heuristic, whose validation level goes on the learning curve
 # (the rollout teacher's is its base, pareto-admit: its own, played with hindsight, would be a clairvoyant's;
-# the deviation teacher plays pareto-admit, and its labels are made in _teacher_day)
+# the pareto-admit deviation teacher plays pareto-admit, and its labels are made in _teacher_day)
 TEACHERS: dict[str, Callable[[], Pareto | Admission]] = {
     "pareto": Pareto, "pareto-admit": Admission, "pareto-admit-rollout": Admission,
     "pareto-admit-deviation": Admission}  # fmt: skip
@@ -203,11 +203,14 @@ DEVIATION_TEACHERS = ("pareto-admit-deviation", MODEL_TEACHER)
 
 
 def teacher_base(teacher: str, teacher_model: str | None) -> Policy:
-    """The policy whose level on the validation days is the teacher's line on the learning curve: the
-    heuristic, or for the model teacher the model it plays (its base, as pareto-admit is the rollout's)."""
+    """The policy a teacher plays: the heuristic, or for the model teacher the model (named after its folder,
+    for the learning curve's legend). A deviation teacher's base plays the day and decides after each
+    deviation; its level on the validation days is the teacher's line on the learning curve."""
     if teacher == MODEL_TEACHER:
         assert teacher_model is not None  # (rl_config refuses it missing)
-        return UetaPolicy(UetaModel.load(Path(teacher_model)), fallback=Wait())
+        base = UetaPolicy(UetaModel.load(Path(teacher_model), "--teacher-model"), fallback=Wait())
+        base.name = f"UETA {Path(teacher_model).name} (the teacher's base)"
+        return base
     return TEACHERS[teacher]()
 
 
@@ -497,7 +500,7 @@ def check_teacher_model(folder: Path, cfg: RLConfig) -> None:
     """The model teacher's base must act on the training environment's candidates, decide only the contested
     decisions (those are the ones labelled) and leave the environment as it found it (no injection: a
     deviation's copy is taken after the base has acted)."""
-    meta = UetaModel.load(folder).meta  # (a missing or corrupt model: its one-line error)
+    meta = UetaModel.load(folder, "--teacher-model").meta  # (a missing or corrupt model: its one-line error)
     wanted = {"top_k": cfg.top_k, "candidate_rule": "spread", "riders_per_order": cfg.riders_per_order,
               "contested_only": True, "inject": False}  # fmt: skip
     for name, value in wanted.items():
