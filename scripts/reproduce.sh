@@ -174,6 +174,24 @@ done
 "$PY" scripts/preference_vs_gain.py --deviations runs/deviation_main/deviations.csv \
   --rl-model kept=runs/ueta_deviation_main --rl-model clone=runs/ueta_deviation_main_clone \
   --rl-model s36=runs/ueta_deviation36_main | tail -n 5
+step "a second step of policy iteration: one-step deviations along the 36-day model's own play"
+"$UETA" train-rl --scale main --teacher ueta-deviation --teacher-model runs/ueta_deviation36_main --contested-only \
+  --eta-lambda 0 --anchor 1 --val-days 20 --selection paired --timesteps 40000 --train-days 36 --out runs/ueta_pi2_main \
+  --jobs "$JOBS" | tail -n 1
+mkdir -p runs/ueta_pi2_main_seeds/seed_1
+for f in demos.npz demos.json; do   # the teacher's play, made with the same settings: seed 1 clones from it
+  if [[ -e "runs/ueta_pi2_main/$f" && ! -e "runs/ueta_pi2_main_seeds/seed_1/$f" ]]; then
+    cp "runs/ueta_pi2_main/$f" runs/ueta_pi2_main_seeds/seed_1/; fi
+done
+"$UETA" train-rl --scale main --teacher ueta-deviation --teacher-model runs/ueta_deviation36_main --contested-only \
+  --eta-lambda 0 --anchor 1 --val-days 20 --selection paired --timesteps 40000 --train-days 36 --seeds 1 \
+  --out runs/ueta_pi2_main_seeds --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_pi2_main \
+  --rl-model runs/ueta_pi2_main --jobs "$JOBS" | tail -n 1
+"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_pi2_s1_main \
+  --rl-model runs/ueta_pi2_main_seeds/seed_1 --jobs "$JOBS" | tail -n 1
+"$PY" scripts/learning_curves.py runs/ueta_deviation36_main runs/ueta_pi2_main runs/ueta_pi2_main_seeds/seed_1 \
+  --out docs/results/ueta_learning_curves_pi2_main.png
 step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
 "$UETA" simulate --scale main --seeds 0-9,1000-1011 --out runs/days/main --jobs "$JOBS" | tail -n 3
 if [[ -s runs/eta_main/eta_report.md ]]; then echo "kept runs/eta_main"; else
