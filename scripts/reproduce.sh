@@ -14,7 +14,7 @@ PY=${PY:-.venv/bin/python}
 JOBS=${JOBS:-2}
 
 cat <<'PLAN'
-Expected wall time on a 2-core machine: about 9 h in all (the live main run, 4-6 h more, is not here) —
+Expected wall time on a 2-core machine: about 13 h in all (the live main run, 4-6 h more, is not here) —
   days (small, main, large; evaluated 0-9, planning 1000-1011)   ~75 min (main: 47 s a varied day)
   experiment groups A-E at every scale (660 episodes)             ~55 min
   group F (Pareto, reopt, OR-Tools) at small and main             ~20 min
@@ -25,12 +25,19 @@ Expected wall time on a 2-core machine: about 9 h in all (the live main run, 4-6
   UETA in every group at main, and the final group at large       ~45 min
   UETA: the λ_η = 0 ablation, seeds 1-2 of each, where it differs ~90 min
   UETA cloned from pareto-admit, both λ_η arms, evaluated          ~100 min
+  UETA from one-step deviations (12 and 36 days, a second step)   ~4 h
   GNN ETA ensemble at main (train on varied days, score)          ~15 min
   dispatch on varied days: history vs GNN planner, β sweep       ~25 min
   benchmarks (kernel, paths, environment, CRN, reopt, Ray, live)  ~35 min
 PLAN
 
 step() { printf '\n== %s  (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
+copy_play() {  # copy_play RUN DEST: give another training seed (DEST) a copy of RUN's teacher's play, made with
+  mkdir -p "$2"  # the same settings, so it clones from it (where there is one to copy, and none there yet)
+  for f in demos.npz demos.json; do
+    if [[ -e "$1/$f" && ! -e "$2/$f" ]]; then cp "$1/$f" "$2/"; fi
+  done
+}
 bench() {  # bench NAME ARGS...: run a benchmark unless its JSON is there
   local out="runs/bench/$1.json"; shift
   if [[ -s "$out" ]]; then echo "kept $out"; else "$PY" "$@" --out "$out" | tail -n 3; fi
@@ -129,11 +136,7 @@ step "UETA cloned from one-step deviations of pareto-admit, weighted by their ga
 "$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation_main \
   --rl-model runs/ueta_deviation_main --jobs "$JOBS" | tail -n 1
 for seed in 1 2; do  # two more training seeds of the same recipe, each given a copy of the teacher's play
-  mkdir -p "runs/ueta_deviation_main_seeds/seed_$seed"
-  for f in demos.npz demos.json; do  # (where there is one to copy, and none there yet)
-    if [[ -e "runs/ueta_deviation_main/$f" && ! -e "runs/ueta_deviation_main_seeds/seed_$seed/$f" ]]; then
-      cp "runs/ueta_deviation_main/$f" "runs/ueta_deviation_main_seeds/seed_$seed/"; fi
-  done
+  copy_play runs/ueta_deviation_main "runs/ueta_deviation_main_seeds/seed_$seed"
 done
 "$UETA" train-rl --scale main --teacher pareto-admit-deviation --contested-only --eta-lambda 0 --anchor 1 \
   --val-days 20 --selection paired --timesteps 40000 --seeds 1-2 --out runs/ueta_deviation_main_seeds \
@@ -155,11 +158,7 @@ step "the same recipe on 36 training days (the first 12 were lighter than the va
 "$UETA" simulate --scale main --seeds 2012-2035 --out runs/days/main --jobs "$JOBS" | tail -n 1
 "$UETA" train-rl --scale main --teacher pareto-admit-deviation --contested-only --eta-lambda 0 --anchor 1 \
   --val-days 20 --selection paired --timesteps 40000 --train-days 36 --out runs/ueta_deviation36_main --jobs "$JOBS" | tail -n 1
-mkdir -p runs/ueta_deviation36_main_seeds/seed_1
-for f in demos.npz demos.json; do   # the teacher's play, made with the same settings: seed 1 clones from it
-  if [[ -e "runs/ueta_deviation36_main/$f" && ! -e "runs/ueta_deviation36_main_seeds/seed_1/$f" ]]; then
-    cp "runs/ueta_deviation36_main/$f" runs/ueta_deviation36_main_seeds/seed_1/; fi
-done
+copy_play runs/ueta_deviation36_main runs/ueta_deviation36_main_seeds/seed_1
 "$UETA" train-rl --scale main --teacher pareto-admit-deviation --contested-only --eta-lambda 0 --anchor 1 \
   --val-days 20 --selection paired --timesteps 40000 --train-days 36 --seeds 1 --out runs/ueta_deviation36_main_seeds \
   --jobs "$JOBS" | tail -n 1
@@ -178,11 +177,7 @@ step "a second step of policy iteration: one-step deviations along the 36-day mo
 "$UETA" train-rl --scale main --teacher ueta-deviation --teacher-model runs/ueta_deviation36_main --contested-only \
   --eta-lambda 0 --anchor 1 --val-days 20 --selection paired --timesteps 40000 --train-days 36 --out runs/ueta_pi2_main \
   --jobs "$JOBS" | tail -n 1
-mkdir -p runs/ueta_pi2_main_seeds/seed_1
-for f in demos.npz demos.json; do   # the teacher's play, made with the same settings: seed 1 clones from it
-  if [[ -e "runs/ueta_pi2_main/$f" && ! -e "runs/ueta_pi2_main_seeds/seed_1/$f" ]]; then
-    cp "runs/ueta_pi2_main/$f" runs/ueta_pi2_main_seeds/seed_1/; fi
-done
+copy_play runs/ueta_pi2_main runs/ueta_pi2_main_seeds/seed_1
 "$UETA" train-rl --scale main --teacher ueta-deviation --teacher-model runs/ueta_deviation36_main --contested-only \
   --eta-lambda 0 --anchor 1 --val-days 20 --selection paired --timesteps 40000 --train-days 36 --seeds 1 \
   --out runs/ueta_pi2_main_seeds --jobs "$JOBS" | tail -n 1
