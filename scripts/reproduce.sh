@@ -32,6 +32,9 @@ Expected wall time on a 2-core machine: about 13 h in all (the live main run, 4-
 PLAN
 
 step() { printf '\n== %s  (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
+eval_ueta_main() {  # eval_ueta_main OUT MODEL: the final and admission groups at main, UETA among the methods
+  "$UETA" evaluate --experiment final,admission --scales main --out "$1" --rl-model "$2" --jobs "$JOBS" | tail -n 1
+}
 copy_play() {  # copy_play RUN DEST: give another training seed (DEST) a copy of RUN's teacher's play, made with
   mkdir -p "$2"  # the same settings, so it clones from it (where there is one to copy, and none there yet)
   for f in demos.npz demos.json; do
@@ -94,8 +97,7 @@ step "the teacher anchor at main (--anchor 1, 300k steps in one go; the README's
 step "a second training seed of the pareto-admit clone at main (λ_η = 0), final and admission groups"
 "$UETA" train-rl --scale main --teacher pareto-admit --eta-lambda 0 --seeds 1 --out runs/ueta_admit_eta0_seeds \
   --jobs "$JOBS" | tail -n 1
-"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_admit_eta0_s1 \
-  --rl-model runs/ueta_admit_eta0_seeds --jobs "$JOBS" | tail -n 1
+eval_ueta_main runs/eval_ueta_admit_eta0_s1 runs/ueta_admit_eta0_seeds
 "$PY" scripts/learning_curves.py runs/ueta_admit_eta0 runs/ueta_admit_eta0_seeds/seed_1 runs/ueta_admit_anchor \
   --out docs/results/ueta_learning_curves_anchor_main.png
 step "UETA cloned from pareto-admit at large (6 training days, 60k steps), final and admission groups"
@@ -112,8 +114,7 @@ step "the teacher anchor at large (the same clone, --anchor 1), final and admiss
 step "UETA on the contested decisions only (main, λ_η = 0, 100k steps), final and admission groups"
 "$UETA" train-rl --scale main --teacher pareto-admit --contested-only --eta-lambda 0 --timesteps 100000 \
   --out runs/ueta_contested_main --jobs "$JOBS" | tail -n 1
-"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_contested_main \
-  --rl-model runs/ueta_contested_main --jobs "$JOBS" | tail -n 1
+eval_ueta_main runs/eval_ueta_contested_main runs/ueta_contested_main
 step "a second training seed of the pareto-admit clone at large (the same recipe), final and admission groups"
 "$UETA" train-rl --scale large --teacher pareto-admit --train-days 6 --timesteps 60000 --seeds 1 \
   --out runs/ueta_admit_large_seeds --jobs "$JOBS" | tail -n 1
@@ -125,16 +126,14 @@ step "a second training seed of the pareto-admit clone at large (the same recipe
 step "UETA cloned from the rollout teacher (pareto-admit + one step of rollout), contested decisions, anchor 1"
 "$UETA" train-rl --scale main --teacher pareto-admit-rollout --contested-only --eta-lambda 0 --anchor 1 \
   --train-days 6 --timesteps 40000 --out runs/ueta_rollout_main --jobs "$JOBS" | tail -n 1
-"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_rollout_main \
-  --rl-model runs/ueta_rollout_main --jobs "$JOBS" | tail -n 1
+eval_ueta_main runs/eval_ueta_rollout_main runs/ueta_rollout_main
 "$PY" scripts/learning_curves.py runs/ueta_admit_eta0 runs/ueta_admit_anchor runs/ueta_contested_main \
   runs/ueta_rollout_main --out docs/results/ueta_learning_curves_contested_main.png
 step "UETA cloned from one-step deviations of pareto-admit, weighted by their gain; 20 validation days, paired selection"
 "$UETA" simulate --scale main --seeds 2100-2119 --out runs/days/main --jobs "$JOBS" | tail -n 1
 "$UETA" train-rl --scale main --teacher pareto-admit-deviation --contested-only --eta-lambda 0 --anchor 1 \
   --val-days 20 --selection paired --timesteps 40000 --out runs/ueta_deviation_main --jobs "$JOBS" | tail -n 1
-"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation_main \
-  --rl-model runs/ueta_deviation_main --jobs "$JOBS" | tail -n 1
+eval_ueta_main runs/eval_ueta_deviation_main runs/ueta_deviation_main
 for seed in 1 2; do  # two more training seeds of the same recipe, each given a copy of the teacher's play
   copy_play runs/ueta_deviation_main "runs/ueta_deviation_main_seeds/seed_$seed"
 done
@@ -148,10 +147,8 @@ done
 # the clones of seeds 0 and 1, to check the paired rule on the evaluated days (here seed 2 kept its clone)
 "$PY" scripts/export_checkpoint.py runs/ueta_deviation_main --steps 2 --out runs/ueta_deviation_main_clone
 "$PY" scripts/export_checkpoint.py runs/ueta_deviation_main_seeds/seed_1 --steps 2 --out runs/ueta_deviation_main_s1_clone
-"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation_clone_main \
-  --rl-model runs/ueta_deviation_main_clone --jobs "$JOBS" | tail -n 1
-"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation_s1_clone_main \
-  --rl-model runs/ueta_deviation_main_s1_clone --jobs "$JOBS" | tail -n 1
+eval_ueta_main runs/eval_ueta_deviation_clone_main runs/ueta_deviation_main_clone
+eval_ueta_main runs/eval_ueta_deviation_s1_clone_main runs/ueta_deviation_main_s1_clone
 "$PY" scripts/learning_curves.py runs/ueta_deviation_main runs/ueta_deviation_main_seeds/seed_{1,2} \
   --out docs/results/ueta_learning_curves_deviation_main.png
 step "the same recipe on 36 training days (the first 12 were lighter than the validation days); where UETA loses"
@@ -162,10 +159,8 @@ copy_play runs/ueta_deviation36_main runs/ueta_deviation36_main_seeds/seed_1
 "$UETA" train-rl --scale main --teacher pareto-admit-deviation --contested-only --eta-lambda 0 --anchor 1 \
   --val-days 20 --selection paired --timesteps 40000 --train-days 36 --seeds 1 --out runs/ueta_deviation36_main_seeds \
   --jobs "$JOBS" | tail -n 1
-"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation36_main \
-  --rl-model runs/ueta_deviation36_main --jobs "$JOBS" | tail -n 1
-"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_deviation36_s1_main \
-  --rl-model runs/ueta_deviation36_main_seeds/seed_1 --jobs "$JOBS" | tail -n 1
+eval_ueta_main runs/eval_ueta_deviation36_main runs/ueta_deviation36_main
+eval_ueta_main runs/eval_ueta_deviation36_s1_main runs/ueta_deviation36_main_seeds/seed_1
 "$PY" scripts/learning_curves.py runs/ueta_deviation_main runs/ueta_deviation36_main runs/ueta_deviation36_main_seeds/seed_1 \
   --out docs/results/ueta_learning_curves_deviation36_main.png
 "$PY" scripts/breakdown.py --scale main --methods ueta,pareto --rl-model runs/ueta_admit_eta0 \
@@ -181,10 +176,8 @@ copy_play runs/ueta_pi2_main runs/ueta_pi2_main_seeds/seed_1
 "$UETA" train-rl --scale main --teacher ueta-deviation --teacher-model runs/ueta_deviation36_main --contested-only \
   --eta-lambda 0 --anchor 1 --val-days 20 --selection paired --timesteps 40000 --train-days 36 --seeds 1 \
   --out runs/ueta_pi2_main_seeds --jobs "$JOBS" | tail -n 1
-"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_pi2_main \
-  --rl-model runs/ueta_pi2_main --jobs "$JOBS" | tail -n 1
-"$UETA" evaluate --experiment final,admission --scales main --out runs/eval_ueta_pi2_s1_main \
-  --rl-model runs/ueta_pi2_main_seeds/seed_1 --jobs "$JOBS" | tail -n 1
+eval_ueta_main runs/eval_ueta_pi2_main runs/ueta_pi2_main
+eval_ueta_main runs/eval_ueta_pi2_s1_main runs/ueta_pi2_main_seeds/seed_1
 "$PY" scripts/learning_curves.py runs/ueta_deviation36_main runs/ueta_pi2_main runs/ueta_pi2_main_seeds/seed_1 \
   --out docs/results/ueta_learning_curves_pi2_main.png
 step "GNN ETA ensemble at main (varied days: train 1000-1009, validate 1010-1011, test 0-9)"
