@@ -248,8 +248,10 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
         overrides["eta_lambda"] = args.eta_lambda
     if args.teacher is not None:
         overrides["teacher"] = args.teacher
-    if args.teacher_model is not None:
-        overrides["teacher_model"] = str(args.teacher_model)
+    if args.teacher_model is not None:  # (of train-rl --seeds output, the seed selected, as --rl-model takes it)
+        from ueta_sumo.rl.seeds import resolve_model
+
+        overrides["teacher_model"] = str(resolve_model(args.teacher_model))
     if args.train_days is not None:
         overrides["train_days"] = args.train_days
     if args.val_days is not None:
@@ -454,8 +456,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "pareto-admit-deviation (pareto-admit's contested decisions labelled by one-step deviations, "
                    "weighted by their gain), or ueta-deviation (the same along --teacher-model's play)")  # fmt: skip
     p.add_argument("--teacher-model", type=Path, help="with --teacher ueta-deviation: the trained model (a train-rl "
-                   "folder, --contested-only, --eta-lambda 0) that plays the training days and decides after each "
-                   "deviation")  # fmt: skip
+                   "folder, --contested-only, --eta-lambda 0; of --seeds output, the seed selected) that plays the "
+                   "training days and decides after each deviation")  # fmt: skip
     p.add_argument("--train-days", type=int, help="training days an episode draws from, seeds 2000… (default 12)")
     p.add_argument("--val-days", type=int, help="validation days the model kept is chosen on, seeds 2100… (default 2; "
                    "more resolve smaller differences between checkpoints)")  # fmt: skip
