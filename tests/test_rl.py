@@ -200,7 +200,7 @@ def test_cloning_agrees_with_the_teacher_on_a_held_out_day(tiny_world: World, te
     assert share >= 0.9, share
 
 
-def test_the_teacher_is_one_of_the_heuristics_offered() -> None:
+def test_the_teacher_is_one_of_those_offered() -> None:
     from ueta_sumo.errors import ConfigError
     from ueta_sumo.rl.train import rl_config
 
@@ -208,7 +208,7 @@ def test_the_teacher_is_one_of_the_heuristics_offered() -> None:
     with pytest.raises(
         ConfigError,
         match=r"field 'teacher': expected one of pareto, pareto-admit, pareto-admit-rollout, "
-        r"pareto-admit-deviation, got 'greedy'",
+        r"pareto-admit-deviation, ueta-deviation, got 'greedy'",
     ):
         rl_config(True, {"teacher": "greedy"})
     with pytest.raises(ConfigError, match=r"field 'selection': expected one of best, paired, got 'last'"):
