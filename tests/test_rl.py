@@ -103,11 +103,15 @@ def test_demonstrations_survive_a_round_trip_and_hold_out_the_last_day_in_every_
     demos = Demos(rng.normal(size=(n, K, F)).astype(np.float32), rng.normal(size=(n, G)).astype(np.float32),
                   rng.random((n, K + 1)) < 0.5, rng.integers(0, K + 1, n), rng.normal(size=n), rng.normal(size=n),
                   np.repeat(np.arange(6), 2), np.where(rng.random(n) < 0.5, np.nan, rng.normal(size=n)),
-                  np.where(rng.random(n) < 0.5, np.nan, rng.normal(size=n)))  # fmt: skip
+                  np.where(rng.random(n) < 0.5, np.nan, rng.normal(size=n)), rng.integers(-1, K + 1, n))  # fmt: skip
     demos.save(tmp_path / "demos.npz")
     again = Demos.load(tmp_path / "demos.npz")
     for name in Demos.__dataclass_fields__:
         np.testing.assert_array_equal(getattr(again, name), getattr(demos, name))
+    # a play written before the deviations were kept reads as none played out
+    older = {name: getattr(demos, name) for name in Demos.__dataclass_fields__ if name != "deviated_to"}
+    np.savez(tmp_path / "older.npz", **older)
+    assert (Demos.load(tmp_path / "older.npz").deviated_to == -1).all()
     # the play is reused only by a run of the settings it was made with (another training seed may share it)
     from ueta_sumo.rl.train import DEMOS, DEMOS_MADE, reused_demos
 
@@ -373,6 +377,7 @@ def test_the_deviation_teacher_plays_pareto_admit_and_labels_each_contested_deci
     np.testing.assert_allclose(demos.gains, gains)
     labels = [pick if g > 0 else admit for (pick, admit, _), g in zip(asked, gains, strict=True)]
     assert demos.actions.tolist() == labels
+    assert demos.deviated_to.tolist() == [pick for pick, _, _ in asked]  # (pareto-admit's deviation: the pick)
     # a relabelled row's candidate was not the one taken: its delivery time is no label for it
     relabelled = np.array([label != admit for label, (_, admit, _) in zip(labels, asked, strict=True)])
     assert np.isnan(demos.eta_targets[relabelled]).all()
@@ -418,6 +423,7 @@ def test_the_model_teacher_plays_the_model_and_labels_the_other_answer_played_ou
     assert any(a != admit for a, admit, _, _ in asked)  # the model's own play, not pareto-admit's
     gains = np.array([played - day for *_, played in asked])
     np.testing.assert_allclose(demos.gains, gains)  # (the sign's relabelling: the stand-in test below)
+    assert demos.deviated_to.tolist() == [other for _, _, other, _ in asked]
     assert demos.actions.tolist() == [other if g > 0 else a for (a, _, other, _), g in zip(asked, gains, strict=True)]
 
 

@@ -162,6 +162,7 @@ class Demos:
     eta_targets: np.ndarray  # the chosen order's delivery after the decision [10 min]; NaN: none (wait, undelivered)
     # a deviation teacher's gain of the answer its base did not take over the base's (outcome return); NaN: none
     gains: np.ndarray
+    deviated_to: np.ndarray  # that answer, the one played out (−1: none), so a label tells which way it went
 
     def save(self, path: Path) -> None:
         from ueta_sumo.fileio import atomic_path
@@ -176,6 +177,7 @@ class Demos:
         with np.load(path) as data:
             fields = {name: data[name] for name in data.files}
         fields.setdefault("gains", np.full(len(fields["actions"]), np.nan))  # (written before gains were)
+        fields.setdefault("deviated_to", np.full(len(fields["actions"]), -1))  # (and before this was)
         return cls(**fields)
 
     def held_out(self, n_days: int) -> np.ndarray:
@@ -281,9 +283,11 @@ def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher:
         if record.status == OrderStatus.DELIVERED:
             rows["eta"][row] = (record.t_delivered_s - t_decided) / TIME_SCALE_S
     actions, gains = np.array(rows["a"], dtype=np.int64), np.full(len(rows["a"]), np.nan)
+    deviated_to = np.full(len(actions), -1, dtype=np.int64)
     if deviation is not None:  # labelled now that the day's own outcome (the base's answers') is known
         played = actions
         actions, gains = deviation.labels(actions, float(episode_kpis(env.sim)["outcome_return"]))
+        deviated_to = np.array([-1 if dv is None else dv[0] for dv in deviation.deviations], dtype=np.int64)
         # a delivery time is the label of the candidate taken: a relabelled row's was not taken
         rows["eta"] = [math.nan if a != b else eta for a, b, eta in zip(actions, played, rows["eta"], strict=True)]
     rewards, dones = np.array(rows["r"]), np.array(rows["d"])
@@ -299,7 +303,7 @@ def _teacher_day(d: int, world: World, config: EnvConfig, gamma: float, teacher:
         if dones[t]:
             acc = 0.0
     return Demos(np.array(rows["c"]), np.array(rows["g"]), np.array(rows["m"]), actions, returns,
-                 running, np.array(rows["day"]), np.array(rows["eta"]), gains)  # fmt: skip
+                 running, np.array(rows["day"]), np.array(rows["eta"]), gains, deviated_to)  # fmt: skip
 
 
 def demos_made(scale_config: Any, settings: dict[str, Any]) -> dict[str, Any]:
