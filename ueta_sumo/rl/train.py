@@ -210,9 +210,8 @@ def teacher_base(teacher: str, teacher_model: str | None) -> Policy:
     deviation; its level on the validation days is the teacher's line on the learning curve."""
     if teacher == MODEL_TEACHER:
         assert teacher_model is not None  # (rl_config refuses it missing)
-        base = UetaPolicy(UetaModel.load(Path(teacher_model), "--teacher-model"), fallback=Wait())
-        base.name = f"UETA {Path(teacher_model).name} (the teacher's base)"
-        return base
+        return UetaPolicy(UetaModel.load(Path(teacher_model), "--teacher-model"), fallback=Wait(),
+                          name=f"UETA {Path(teacher_model).name} (the teacher's base)")  # fmt: skip
     return TEACHERS[teacher]()
 
 
