@@ -11,6 +11,7 @@ import json
 import math
 import os
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -286,8 +287,14 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
     return 0
 
 
+DEMO_SEEDS = "0-4"  # ueta run --demo: five evaluated days, enough to see every stage and its tables
+
+
 def cmd_run(args: argparse.Namespace) -> int:
-    """The main job on one scale: the world, UETA, every experiment, the ETA model, and dispatch on it."""
+    """The main job on one scale: the world, UETA, every experiment, the ETA model, and dispatch on it.
+
+    ``--demo`` is the first look (``make demo``): every stage end to end, on five days, the final
+    group only and a small ensemble; without it the full job (every group, ten days)."""
     from ueta_sumo.eta.pipeline import train_eta
     from ueta_sumo.experiments.evaluate import evaluate
     from ueta_sumo.experiments.runner import LearnedModels
@@ -296,28 +303,49 @@ def cmd_run(args: argparse.Namespace) -> int:
     from ueta_sumo.rl import require_rl
 
     require_rl()
+    from ueta_sumo.eta.ensemble import EnsembleConfig
     from ueta_sumo.rl.train import train_rl
 
     root, days = args.out, args.out / "days"
-    simulate_days(args.scale, args.seeds, days / args.scale, args.jobs, None, _seed_limit(args))
-    seeds = parse_seeds(args.seeds, limit=_seed_limit(args))
+    seeds_text = args.seeds or (DEMO_SEEDS if args.demo else "0-9")
+    groups = "final" if args.demo else "all"
+    seeds = parse_seeds(seeds_text, limit=_seed_limit(args))
+    stages: list[tuple[str, float]] = []
+    clock = time.perf_counter()
+
+    def done(stage: str) -> None:
+        nonlocal clock
+        stages.append((stage, time.perf_counter() - clock))
+        clock = time.perf_counter()
+
+    simulate_days(args.scale, seeds_text, days / args.scale, args.jobs, None, _seed_limit(args))
+    done(f"the evaluated days ({seeds_text}), made or reused")
     print("1/4 UETA: clone Pareto, then MaskablePPO on the outcome reward (a short run: --quick budget)")
     train_rl(args.scale, root / "ueta", days, quick=True, jobs=args.jobs)
-    print("2/4 dispatch on the historical average: experiments A-E, UETA included")
-    evaluate(select("all"), [args.scale], seeds, root / "eval", days, args.train_days, args.jobs,
+    done("1/4 UETA (its training and planning days included)")
+    print(f"2/4 dispatch on the historical average: experiment group(s) {groups}, UETA included")
+    evaluate(select(groups), [args.scale], seeds, root / "eval", days, args.train_days, args.jobs,
              models=LearnedModels(rl_model=root / "ueta"))  # fmt: skip
     print((root / "eval" / "tables.md").read_text())
+    done(f"2/4 experiments ({groups}) on the historical average")
     print("3/4 the GNN ETA ensemble against free flow and the historical average")
-    metrics = train_eta(args.scale, root / "eta", days, jobs=args.jobs)
+    small = EnsembleConfig.quick() if args.demo else None
+    metrics = train_eta(args.scale, root / "eta", days, jobs=args.jobs, test_seeds=seeds, ensemble_config=small)
     at = metrics[(metrics.regime == "peak") & (metrics.horizon_min == 10.0) & ~metrics.model.str.contains("indep")]
     print(at[["model", "level", "mae_s", "rmse_s", "nll", "picp90"]].to_string(index=False))
+    done("3/4 GNN ensemble: training and scoring")
     print("4/4 dispatch planning on the GNN ensemble: experiment A")
     evaluate(select("final"), [args.scale], seeds, root / "eval_gnn", days, args.train_days, args.jobs,
              models=LearnedModels(eta_model=root / "eta"))  # fmt: skip
     print((root / "eval_gnn" / "tables.md").read_text())
+    done("4/4 experiment A on the GNN ensemble")
     print(
         f"results in {root}: ueta/ (UETA model), eval/ (HA planner), eta/ (ETA model report), eval_gnn/ (GNN planner)"
     )
+    print("wall time by stage: " + "; ".join(f"{name} {s:.0f} s" for name, s in stages))
+    if args.demo:
+        print("this was the demo (five days, the final group, a small ensemble); the full job: "
+              "ueta run --scale small (make demo-full)")  # fmt: skip
     return 0
 
 
@@ -476,7 +504,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("run", help="the main job for one scale, end to end")
     p.add_argument("--scale", default="small", help=scale_help)
-    p.add_argument("--seeds", default="0-9", help="evaluated days (default 0-9)")
+    p.add_argument("--seeds", help=f"evaluated days (default 0-9; {DEMO_SEEDS} with --demo)")
+    p.add_argument("--demo", action="store_true",
+                   help="a first look in minutes: five days, the final group only, a small GNN ensemble")  # fmt: skip
     add_many_days(p)
     p.add_argument(
         "--train-days",

@@ -40,6 +40,11 @@ class EnsembleConfig:
     seed: int = 0
     horizons: tuple[int, ...] = (0, 1, 2, 3, 4, 6)  # slots ahead
 
+    @classmethod
+    def quick(cls) -> EnsembleConfig:
+        """A small ensemble for a first look (``train-eta --quick``, ``ueta run --demo``)."""
+        return cls(members=2, epochs=8, patience=3)
+
     def __post_init__(self) -> None:
         for name in ("members", "hidden", "layers", "epochs", "batch", "patience"):
             if getattr(self, name) < 1:

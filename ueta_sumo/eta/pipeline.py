@@ -17,6 +17,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -42,6 +43,9 @@ from ueta_sumo.pipeline import day_folder, make_days
 from ueta_sumo.roadnet import RoadNetwork, load_network
 from ueta_sumo.sumo.network import build_network, default_network_path
 from ueta_sumo.traffic.travel_times import travel_times_from_traces
+
+if TYPE_CHECKING:  # the ensemble's module imports torch (the learn extra): only where it trains
+    from ueta_sumo.eta.ensemble import EnsembleConfig
 
 
 @dataclass(frozen=True)
@@ -113,10 +117,14 @@ def train_eta(
     quick: bool = False,
     jobs: int = 2,
     train_seeds: Sequence[int] | None = None,
+    test_seeds: Sequence[int] | None = None,
+    ensemble_config: EnsembleConfig | None = None,
 ) -> pd.DataFrame:
     """Train the ensemble of ``scale``, evaluate every model on the test days, write everything to ``out``.
 
-    ``train_seeds`` replaces the default training days (1000–1009), e.g. to learn from more days.
+    ``train_seeds`` replaces the default training days (1000–1009), e.g. to learn from more days;
+    ``test_seeds`` the test days (0–9; ``ueta run --demo`` scores its own few); ``ensemble_config``
+    the ensemble's size and training budget (the default's, or the quick one's with ``quick``).
     """
     from ueta_sumo.eta import require_learn
 
@@ -131,9 +139,11 @@ def train_eta(
     torch.set_num_threads(max(1, jobs))
     config = load_config(scale)
     split = Split.default(quick)
+    if test_seeds is not None:
+        split = replace(split, test=tuple(sorted(set(test_seeds))))
     if train_seeds is not None:
         split = split.with_train(train_seeds)
-    eta_config = EnsembleConfig(members=2, epochs=8, patience=3) if quick else EnsembleConfig()
+    eta_config = ensemble_config or (EnsembleConfig.quick() if quick else EnsembleConfig())
     loaded = prepare_days(config, split, days_root, jobs)
     network, train, val, _ = loaded
     ha = historical(train, network)

@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 from scipy import sparse
 
@@ -62,9 +63,10 @@ def predict_days(
     return Predictions(mu, sigma)
 
 
-def _regime(slot: np.ndarray, slot_s: float, config: ScaleConfig) -> np.ndarray:
+def _regime(slot: np.ndarray, slot_s: float, config: ScaleConfig) -> npt.NDArray[np.bool_]:
+    """True where the slot's centre lies within the peak's half-width of its centre."""
     centre = (slot + 0.5) * slot_s
-    return np.abs(centre - config.profile.peak_center_s) <= config.profile.peak_width_s
+    return np.asarray(np.abs(centre - config.profile.peak_center_s) <= config.profile.peak_width_s, dtype=np.bool_)
 
 
 def incident_zone(days: Days, network: RoadNetwork, hops: int = 2) -> np.ndarray:

@@ -128,8 +128,9 @@ def plot_congestion_map(
     segments = np.stack([a + shift, b + shift], axis=1)
     fig, ax = plt.subplots(figsize=(7.2, 6.0))
     unsampled = np.isnan(ratio)
-    ax.add_collection(LineCollection(segments[unsampled], colors="lightgrey", linewidths=1.0))
-    lines = LineCollection(segments[~unsampled], cmap="RdYlGn_r", linewidths=2.2)
+    # LineCollection takes a sequence of (2, 2) segments: a list of the rows, not the 3-d array itself
+    ax.add_collection(LineCollection(list(segments[unsampled]), colors="lightgrey", linewidths=1.0))
+    lines = LineCollection(list(segments[~unsampled]), cmap="RdYlGn_r", linewidths=2.2)
     lines.set_array(ratio[~unsampled])
     lines.set_clim(1.0, max(3.0, float(np.nanpercentile(ratio, 95)) if (~unsampled).any() else 3.0))
     ax.add_collection(lines)
