@@ -159,9 +159,6 @@ def test_learned_planner_drives_the_dispatcher(tiny_days: list[Path], grid3: Roa
         [train_member(train_snaps, val_snaps, line_graph(grid3), config, seed=0)[0]], line_graph(grid3), config
     )
     planner = GnnPlanner(ensemble, ha, load_days(tiny_days[4:], grid3), grid3)  # type: ignore[arg-type]
-    tables = planner.tables_at(2)
-    assert np.all(tables.mean_s[:, 2:4] >= 0.5 * ha.mean_s[:, 2:4] - 1e-9)  # type: ignore[attr-defined]
-    assert np.all(tables.mean_s[:, 2:4] <= 1.5 * ha.mean_s[:, 2:4] + 1e-6)  # type: ignore[attr-defined]
     assert planner.paths_at(130.0) is planner.paths_at(170.0)  # one build per slot
     assert planner.paths_at(130.0) is not planner.paths_at(190.0)
 
@@ -172,6 +169,93 @@ def test_learned_planner_drives_the_dispatcher(tiny_days: list[Path], grid3: Roa
     while not done:
         _, _, done, _, _ = env.step(policy.act(env.decision()))
     assert env.sim is not None and env.sim.delivered > 0
+
+
+class _Scaled:
+    """A real ensemble whose μ is multiplied by ``factor``: drives predictions to the clip on both sides."""
+
+    def __init__(self, ensemble: Ensemble, factor: float) -> None:
+        self.ensemble, self.factor, self.config = ensemble, factor, ensemble.config
+
+    def predict_raw(self, snaps: Snapshots) -> tuple[np.ndarray, np.ndarray]:
+        mu, sigma = self.ensemble.predict_raw(snaps)
+        return self.factor * mu, sigma
+
+
+def _small_ensemble(tiny_days: list[Path], grid3: RoadNetwork) -> tuple[Ensemble, object]:
+    train_snaps, val_snaps, _, ha = _data(tiny_days, grid3)
+    config = EnsembleConfig(members=1, hidden=16, epochs=2, batch=4, horizons=(0, 1))
+    member = train_member(train_snaps, val_snaps, line_graph(grid3), config, seed=0)[0]
+    return Ensemble([member], line_graph(grid3), config), ha
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("factor", [0.01, 100.0])
+def test_learned_tables_are_clipped_to_the_history_or_what_was_seen_today(
+    tiny_days: list[Path], grid3: RoadNetwork, factor: float
+) -> None:
+    """Algorithm 1 l.17 per edge: μ within [0.5 × history, 1.5 × max(history, the last slot seen today)]."""
+    from ueta_sumo.eta.provider import GnnPlanner
+
+    ensemble, ha = _small_ensemble(tiny_days, grid3)
+    day = load_days(tiny_days[4:], grid3)
+    k = 2
+    tables = GnnPlanner(_Scaled(ensemble, factor), ha, day, grid3).tables_at(k)  # type: ignore[arg-type]
+    history = ha.mean_s[:, k : k + 2]  # type: ignore[attr-defined]
+    seen = day.observed[0, :, k - 1][:, None]
+    if factor < 1:  # every prediction far below: the lower clip, the history's half
+        np.testing.assert_allclose(tables.mean_s[:, k : k + 2], 0.5 * history, rtol=1e-9)
+    else:  # far above: the upper clip, lifted where today ran slower than the history (an incident)
+        incident = seen[:, 0] > history[:, 0]
+        assert incident.any(), "no edge ran above its history in the last slot: the incident branch is untested"
+        np.testing.assert_allclose(tables.mean_s[:, k], 1.5 * np.fmax(history[:, 0], seen[:, 0]), rtol=1e-9)
+        assert np.all(tables.mean_s[incident, k] > 1.5 * history[incident, 0])
+
+
+def _future_scrambled(days: object, t_s: float, network: RoadNetwork) -> object:
+    """``days`` (one day) with everything not known at ``t_s`` changed: traversals that end after it,
+    and every cell of a slot that has a traversal still running at ``t_s`` (its mean, count, variance)."""
+    from dataclasses import replace
+
+    from ueta_sumo.eta.dataset import censored_means
+
+    slot_s = days.slot_s  # type: ignore[attr-defined]
+    k = int(t_s // slot_s)
+    trav = days.traversals[0].copy()  # type: ignore[attr-defined]
+    later = trav.t_exit_s > t_s
+    assert later.any()
+    trav.loc[later, "t_exit_s"] += 500.0
+    mean, var, count = days.mean.copy(), days.var.copy(), days.count.copy()  # type: ignore[attr-defined]
+    mean[:, :, k - 1 :] = 999.0
+    var[:, :, k - 1 :] = 50.0
+    count[:, :, k - 1 :] = 7.0
+    edges = days.edges[0].copy()  # type: ignore[attr-defined]
+    edges.loc[edges.t_begin_s >= (k - 1) * slot_s, "mean_tt_s"] = 999.0
+    known = censored_means(trav, network.edge_index(), slot_s, mean.shape[1:])[None]
+    assert not np.array_equal(known[:, :, k - 1 :], days.observed[:, :, k - 1 :], equal_nan=True)  # type: ignore[attr-defined]
+    return replace(days, mean=mean, var=var, count=count, edges=(edges,), traversals=(trav,), known=known)  # type: ignore[type-var]
+
+
+@pytest.mark.sumo
+def test_no_planner_reads_a_traversal_that_ends_after_the_decision(
+    tiny_days: list[Path], grid3: RoadNetwork, training_day: Path
+) -> None:
+    """Tables believed at t are the same whatever happens after t: for the GNN (its features and its clip)
+    and for the history (which reads no trace of the evaluated day at all)."""
+    from ueta_sumo.eta.provider import GnnPlanner
+    from ueta_sumo.sim.world import load_world
+
+    ensemble, ha = _small_ensemble(tiny_days, grid3)
+    day = load_days(tiny_days[4:], grid3)
+    for k in (1, 2, 3):
+        t = k * day.slot_s
+        for model in (ensemble, _Scaled(ensemble, 100.0)):  # the clip's branch reads today's last slot too
+            a = GnnPlanner(model, ha, day, grid3).tables_at(k)  # type: ignore[arg-type]
+            b = GnnPlanner(model, ha, _future_scrambled(day, t, grid3), grid3).tables_at(k)  # type: ignore[arg-type]
+            np.testing.assert_array_equal(a.mean_s, b.mean_s, err_msg=f"μ believed at {t:.0f} s")
+            np.testing.assert_array_equal(a.std_s, b.std_s, err_msg=f"σ believed at {t:.0f} s")
+    one, other = (load_world(d, [training_day]) for d in tiny_days[3:5])
+    np.testing.assert_array_equal(one.planning.tt.mean_s, other.planning.tt.mean_s)
 
 
 def test_conformal_scale_hits_the_coverage_on_its_own_data() -> None:

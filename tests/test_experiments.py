@@ -12,10 +12,17 @@ import pytest
 from scipy import stats
 
 from ueta_sumo.env.dispatch_env import EnvConfig
-from ueta_sumo.errors import ConfigError, UetaError
+from ueta_sumo.errors import ConfigError, SimulationError, UetaError
 from ueta_sumo.experiments.evaluate import check_fingerprint, episode_keys, run_fingerprint
 from ueta_sumo.experiments.report import TESTED, paired_test, paired_tests, write_report
-from ueta_sumo.experiments.runner import read_episodes, run_episode, run_episodes, setting_world
+from ueta_sumo.experiments.runner import (
+    check_outcome,
+    play_episode,
+    read_episodes,
+    run_episode,
+    run_episodes,
+    setting_world,
+)
 from ueta_sumo.experiments.spec import (
     EXPERIMENTS,
     FINAL,
@@ -27,6 +34,7 @@ from ueta_sumo.experiments.spec import (
     with_ueta,
 )
 from ueta_sumo.sim.outcome import OutcomeConfig
+from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World
 
 
@@ -133,12 +141,28 @@ def test_run_is_resumable_and_the_report_is_complete(tmp_path: Path, simulated_d
 @pytest.mark.sumo
 @pytest.mark.parametrize("method", ["greedy", "pareto", "random", "ablation"])
 def test_every_method_is_scored_with_both_yardsticks(tiny_world: World, method: str) -> None:
-    """run_episode checks that the summed step credits equal the outcome return from the records."""
-    row = run_episode(tiny_world, EnvConfig(), method, seed=0)
-    assert row["delivered"] > 0
-    assert row["outcome_return"] <= row["delivered"] * OutcomeConfig().delivery
+    """The outcome return reported is the yardstick's formula applied to what happened, order by order."""
+    env, row = play_episode(tiny_world, EnvConfig(), method, seed=0)
+    assert env is not None and env.sim is not None and row["delivered"] > 0
+    w, by_hand = OutcomeConfig(), 0.0
+    for order, record in zip(tiny_world.orders, env.sim.records, strict=True):
+        if record.status == OrderStatus.DELIVERED:
+            late_min = (record.t_delivered_s - order.deadline_s) / 60.0
+            by_hand += w.delivery - w.click_to_door_per_min * (record.t_delivered_s - order.t_placed_s) / 60.0
+            by_hand -= (w.late_order + w.lateness_per_min * late_min) if late_min > 0 else 0.0
+        elif record.status == OrderStatus.REJECTED:
+            by_hand -= w.rejection
+        else:  # still open when the episode ended
+            by_hand -= w.undelivered
+    assert row["outcome_return"] == pytest.approx(by_hand, abs=1e-9)
     assert row["decision_ms_p50"] > 0 and row["env_step_ms_p50"] >= 0
     assert row["decisions"] == row["steps"]
+
+
+def test_step_credits_that_disagree_with_the_records_are_an_error() -> None:
+    check_outcome(3.0, 3.0 + 1e-9, "day_000")
+    with pytest.raises(SimulationError, match="day_000: the outcome return paid as step rewards"):
+        check_outcome(3.0, 2.5, "day_000")
 
 
 def test_resuming_refuses_episodes_made_with_another_planner(tmp_path: Path) -> None:

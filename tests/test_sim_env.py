@@ -23,7 +23,8 @@ from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.policies.heuristics import Pareto, RandomPolicy, make_policy
 from ueta_sumo.sim.kpis import episode_kpis, eta_metrics, gini
 from ueta_sumo.sim.outcome import OutcomeConfig
-from ueta_sumo.sim.simulator import OrderStatus
+from ueta_sumo.sim.realised import RealisedTimes
+from ueta_sumo.sim.simulator import DispatchSimulator, OrderStatus, SimParams
 from ueta_sumo.sim.world import World, load_world
 
 pytestmark = pytest.mark.sumo
@@ -389,3 +390,55 @@ def test_the_planned_outcome_of_an_insertion_is_the_yardstick_on_the_planned_rou
                 checked += 1
         _, _, done, _, _ = env.step(policy.act(decision))
     assert checked > 20
+
+
+@pytest.mark.parametrize(("end_s", "overtime_s"), [(150.0, 0.0), (100.0, 60.0)])
+def test_no_rider_acts_after_its_shift_and_overtime(tiny_world: World, end_s: float, overtime_s: float) -> None:
+    # every order given to rider 0 as it is placed, whatever its shift says: the simulator, not the
+    # kernel's planning, must stop the rider at its shift end plus the overtime
+    world = replace(tiny_world, riders=tuple(replace(r, shift_end_s=end_s) for r in tiny_world.riders))
+    sim = DispatchSimulator(world, RealisedTimes(world.truth, 0.0), SimParams(overtime_s=overtime_s), 0)
+    last = end_s + overtime_s
+    while not sim.done():
+        for k in sim.pending():
+            n = len(sim.riders[0].stops)
+            sim.assign(0, k, n + 1, n + 2, 0.0, 0.0)  # at the end of its plan (1-based positions)
+        sim.advance(min(sim.now + 30.0, sim.end_s))
+        sim.check_invariants()
+    assert sim.traversals and all(t.t_enter_s <= last for t in sim.traversals)
+    for record in sim.records:
+        for t in (record.t_picked_up_s, record.t_delivered_s):
+            assert np.isnan(t) or t <= last, f"rider {record.rider} acted at {t:.0f} s, after {last:.0f} s"
+    cut = sum(r.status in (OrderStatus.ASSIGNED, OrderStatus.PICKED_UP) for r in sim.records)
+    assert cut > 0  # the plan reached past the shift: those orders are undelivered
+    kpis = episode_kpis(sim)
+    assert kpis["undelivered"] == cut
+    assert 0 < kpis["utilisation"] <= 1.0
+
+
+def test_no_observation_depends_on_an_order_not_yet_placed(tiny_world: World) -> None:
+    # the first orders too heavy for any rider: they are rejected early, and rejected_so_far moves
+    heavy = tuple(replace(o, load=5) if k < 2 else o for k, o in enumerate(tiny_world.orders))
+    base = replace(tiny_world, orders=heavy)
+    last = max(base.orders, key=lambda o: o.t_placed_s)
+    t_cut = 0.8 * base.horizon_s
+    extra = replace(last, order_id="late", t_placed_s=t_cut, t_ready_s=t_cut + 60.0, deadline_s=t_cut + 600.0)
+    later = replace(base, orders=(*base.orders, extra))
+    config = EnvConfig(sim=SimParams(max_wait_s=30.0))
+
+    def before_cut(world: World) -> list[tuple[float, dict[str, np.ndarray]]]:
+        env = DispatchEnv(world, config)
+        obs, _ = env.reset(seed=0)
+        seen, done, policy = [], False, make_policy("greedy", 0)
+        while not done and env.decision().now_s < t_cut:
+            seen.append((env.decision().now_s, obs))
+            obs, _, done, _, _ = env.step(policy.act(env.decision()))
+        assert env._rejected > 0, "rejections before the cut, or rejected_so_far is never tested"
+        return seen
+
+    a, b = before_cut(base), before_cut(later)
+    assert len(a) == len(b) > 0
+    for (t_a, obs_a), (t_b, obs_b) in zip(a, b, strict=True):
+        assert t_a == t_b
+        for name in obs_a:
+            np.testing.assert_array_equal(obs_a[name], obs_b[name], err_msg=f"{name} at t = {t_a:.0f} s")

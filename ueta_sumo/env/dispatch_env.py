@@ -485,7 +485,7 @@ class DispatchEnv(gym.Env[Obs, int]):
                 idle,
                 stops.mean() / 10.0,
                 min(len(self._top), self.config.top_k) / self.config.top_k,
-                self._rejected / max(1, len(self._world.orders)),
+                self._rejected / max(1, sim.revealed()),  # of the orders known so far: no look at the day's total
                 congestion,
             ],
             dtype=np.float32,

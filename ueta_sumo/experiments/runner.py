@@ -18,7 +18,7 @@ from typing import Any
 
 from ueta_sumo.cluster import LOCAL, Backend
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
-from ueta_sumo.errors import ConfigError, ScenarioError
+from ueta_sumo.errors import ConfigError, ScenarioError, SimulationError
 from ueta_sumo.experiments.spec import Setting
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.policies.base import env_config_for
@@ -103,6 +103,14 @@ def play_episode(
         env.close()  # a live episode ends its SUMO run (libsumo allows one per process)
 
 
+def check_outcome(step_credits: float, from_records: float, day: str) -> None:
+    """The step credits and the return computed from the records are the same number, two ways; a
+    difference is a bug in the environment's credit (a real check: ``python -O`` keeps it)."""
+    if not abs(step_credits - from_records) <= 1e-6 * max(1.0, abs(step_credits)):
+        raise SimulationError(f"{day}: the outcome return paid as step rewards ({step_credits:.6f}) differs from "
+                              f"the one computed from the order records ({from_records:.6f})")  # fmt: skip
+
+
 def _play(env: DispatchEnv, policy: Any, config: EnvConfig, seed: int) -> dict[str, float]:
     env.reset(seed=seed)
     algorithm1, outcome, steps = 0.0, 0.0, 0
@@ -122,8 +130,7 @@ def _play(env: DispatchEnv, policy: Any, config: EnvConfig, seed: int) -> dict[s
     assert env.sim is not None
     # an epoch planner's work (reopt, ortools) is a decision of its own (taken out of the step times)
     kpis = episode_kpis(env.sim, decision_ms + env.epoch_plan_ms, env_step_ms, config.outcome)
-    # the step credits and the return computed from the records are the same number, two ways
-    assert abs(outcome - kpis["outcome_return"]) < 1e-6 * max(1.0, abs(outcome)), (outcome, kpis["outcome_return"])
+    check_outcome(outcome, kpis["outcome_return"], env.sim.world.name)
     fallbacks = float(getattr(policy, "fallbacks", 0))
     cut = [e.timed_out for e in env.reopt_stats]
     extra = {"reopt_cut_share": float(sum(cut)) / len(cut)} if cut else {}  # epochs the budget cut short

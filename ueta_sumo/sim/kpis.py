@@ -140,10 +140,12 @@ def episode_kpis(
     # the last delivery when every order is resolved (the simulator may have jumped past it)
     open_orders = any(r.status in (OrderStatus.ASSIGNED, OrderStatus.PICKED_UP) for r in records)
     end = sim.now if open_orders or not delivered else max(sim.world.horizon_s, float(t_del.max()))
-    shift = sum(
+    available = [
         max(0.0, min(rs.shift_end_s, end) - r.shift_start_s) for r, rs in zip(sim.world.riders, sim.riders, strict=True)
-    )
-    busy = sum(rs.busy_s for rs in sim.riders)
+    ]
+    shift = sum(available)
+    # a stop reached just before the shift's end is served after it: busy time counts only within the shift
+    busy = sum(min(rs.busy_s, a) for rs, a in zip(sim.riders, available, strict=True))
     kpis = {
         "orders": float(len(placed)),
         "delivered": float(len(delivered)),

@@ -18,6 +18,10 @@ mean the same for every method:
   it). No later insertion can move a leg's realised time: an insertion into the leg
   breaks it, and a broken leg is not scored.
 
+A rider works until its shift end plus the overtime (``SimParams.overtime_s``): it
+serves a stop it reaches by then and enters no edge after it; what it still has
+planned stays undelivered (as in the live world, where SUMO removes the taxi).
+
 Invariant (checked by :meth:`check_invariants`, and after every step in debug
 mode): every order is in exactly one state, and the state agrees with where the
 order is — in no rider's stops (future, pending, delivered, rejected), a pickup and
@@ -179,6 +183,10 @@ class DispatchSimulator:
     def pending(self) -> list[int]:
         """Indices of placed, unassigned orders, oldest first."""
         return list(self._pending)
+
+    def revealed(self) -> int:
+        """How many orders the dispatcher knows of so far (placed by now, whatever became of them)."""
+        return self._next_reveal
 
     def next_placement_s(self) -> float:
         """When the next order will be placed (inf when none is left)."""
@@ -343,6 +351,10 @@ class DispatchSimulator:
     def _move(self, rider: int, rs: RiderState, t_to_s: float, delivered: list[int]) -> None:
         planning = self.paths
         while rs.stops and rs.t_free_s < t_to_s:
+            if rs.t_free_s > rs.shift_end_s:
+                # the shift and its overtime are over: the rider goes home, as the live world removes it
+                # (device.taxi.end), and what it still carries or was to collect stays undelivered
+                break
             stop = rs.stops[0]
             if rs.edge == stop.location:
                 arrive = rs.t_free_s
