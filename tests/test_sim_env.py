@@ -15,11 +15,12 @@ from ueta_sumo.dispatch.domain import StopKind
 from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.route_sim import simulate_route
-from ueta_sumo.env.candidate_rules import pareto_pick
+from ueta_sumo.env.candidate_rules import pareto_pick, planned_outcome
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError, ScenarioError
+from ueta_sumo.policies.base import env_config_for
 from ueta_sumo.policies.heuristics import Pareto, RandomPolicy, make_policy
 from ueta_sumo.sim.kpis import episode_kpis, eta_metrics, gini
 from ueta_sumo.sim.outcome import OutcomeConfig
@@ -442,3 +443,31 @@ def test_no_observation_depends_on_an_order_not_yet_placed(tiny_world: World) ->
         assert t_a == t_b
         for name in obs_a:
             np.testing.assert_array_equal(obs_a[name], obs_b[name], err_msg=f"{name} at t = {t_a:.0f} s")
+
+
+@pytest.mark.parametrize("top_k", [1, 2, 16])
+def test_pareto_admit_waits_only_when_no_pending_order_is_worth_taking(tiny_world: World, top_k: int) -> None:
+    # a small K makes the old rule's stall likely: its top K are one hopeless order's insertions while
+    # another pending order has a good one further down; an order refused must not hold the others back
+    # every other order hopeless (due 30 s after it is ready, at a dear minute of lateness): the tiny day has
+    # orders worth refusing next to orders worth taking
+    tight = replace(tiny_world, orders=tuple(replace(o, deadline_s=o.t_ready_s + 30.0) if k % 2 == 0 else o
+                                             for k, o in enumerate(tiny_world.orders)))  # fmt: skip
+    config = EnvConfig(top_k=top_k, noise="high", outcome=OutcomeConfig(lateness_per_min=50.0))
+    policy = make_policy("pareto-admit", 0)
+    env = DispatchEnv(tight, env_config_for(policy, config))
+    hopeless = 0
+    for seed in range(3):
+        env.reset(seed=seed)
+        done = False
+        while not done:
+            decision = env.decision()
+            rows = _fresh(env, tight, 0)  # every insertion of every pending order, not only the K offered
+            worth = planned_outcome(rows, decision.outcome, decision.kernel_beta, decision.late_weight,
+                                    decision.deadline_s) > -decision.outcome.rejection  # fmt: skip
+            hopeless += bool((~worth).any())
+            action = policy.act(decision)
+            if action == decision.wait_action:
+                assert not worth.any(), f"it waited at {decision.now_s:.0f} s with a good insertion left"
+            _, _, done, _, _ = env.step(action)
+    assert hopeless > 0, "no insertion was worse than a refusal: the test checks nothing"

@@ -62,10 +62,10 @@ class Candidates:
     @classmethod
     def concat(cls, parts: Sequence[Candidates]) -> Candidates:
         """The rows of ``parts``, in that order."""
-        return cls(**{f.name: np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(cls)})
+        return cls(*(np.concatenate([getattr(p, name) for p in parts]) for name in _COLUMNS))
 
     def take(self, index: IntArray) -> Candidates:
-        return Candidates(**{f.name: getattr(self, f.name)[index] for f in fields(self)})
+        return Candidates(*(getattr(self, name)[index] for name in _COLUMNS))
 
     def best(self, k: int) -> Candidates:
         """The ``k`` best in the total order (all of them, sorted, when ``k == 0``)."""
@@ -126,3 +126,6 @@ def _rank_in_runs(keys: IntArray) -> IntArray:
     """Each element's position within its run of equal ``keys`` (sorted keys: its rank within its group)."""
     starts = np.flatnonzero(np.r_[True, keys[1:] != keys[:-1]])
     return np.arange(len(keys)) - np.repeat(starts, np.diff(np.r_[starts, len(keys)]))
+
+
+_COLUMNS = tuple(f.name for f in fields(Candidates))  # in field order (take and concat run every step)

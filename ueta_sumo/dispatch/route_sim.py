@@ -47,34 +47,47 @@ def simulate_route(route: Route, eta: LegEta, params: KernelParams) -> RoutePlan
     here = route.location
     load = route.onboard
     var = 0.0
-    out: dict[str, list[float]] = {k: [] for k in ("arr", "dep", "late", "slack", "mu", "sig", "asig")}
+    service_s, eta_one, dropoff = params.service_s, eta.eta_one, StopKind.DROPOFF
+    arr: list[float] = []
+    dep: list[float] = []
+    late: list[float] = []
+    slack: list[float] = []
+    mus: list[float] = []
+    sigs: list[float] = []
+    asig: list[float] = []
     loads: list[int] = []
-    for stop in route.stops:
-        mu, sig = eta.eta_one(here, stop.location, t)
+    for stop in route.stops:  # runs for every rider at every refresh: plain locals, no lookups
+        mu, sig = eta_one(here, stop.location, t)
         arrive = t + mu
         var += sig * sig
-        t = max(arrive, stop.ready_s) + params.service_s
+        t = max(arrive, stop.ready_s) + service_s
         load += stop.load
-        is_drop = stop.kind == StopKind.DROPOFF
-        out["arr"].append(arrive)
-        out["dep"].append(t)
-        out["late"].append(max(0.0, arrive - stop.deadline_s) if is_drop else 0.0)
-        out["slack"].append(stop.deadline_s - arrive if is_drop else math.inf)
-        out["mu"].append(mu)
-        out["sig"].append(sig)
-        out["asig"].append(math.sqrt(var))
+        is_drop = stop.kind == dropoff
+        arr.append(arrive)
+        dep.append(t)
+        late.append(max(0.0, arrive - stop.deadline_s) if is_drop else 0.0)
+        slack.append(stop.deadline_s - arrive if is_drop else math.inf)
+        mus.append(mu)
+        sigs.append(sig)
+        asig.append(math.sqrt(var))
         loads.append(load)
         here = stop.location
-    return RoutePlan(
-        tuple(out["arr"]),
-        tuple(out["dep"]),
-        tuple(loads),
-        tuple(out["late"]),
-        tuple(out["slack"]),
-        tuple(out["mu"]),
-        tuple(out["sig"]),
-        tuple(out["asig"]),
-    )
+    return RoutePlan(tuple(arr), tuple(dep), tuple(loads), tuple(late), tuple(slack), tuple(mus), tuple(sigs),
+                     tuple(asig))  # fmt: skip
+
+
+def tightest_slack(route: Route, eta: LegEta, params: KernelParams, cap_s: float) -> float:
+    """``min(cap_s, min over drop-offs of deadline − arrival)``: :func:`simulate_route`'s slack without the
+    rest of its plan (the same arithmetic, so the same number; the observation asks it for every busy rider)."""
+    t, here, out = route.t_start_s, route.location, cap_s
+    service_s, eta_one, dropoff = params.service_s, eta.eta_one, StopKind.DROPOFF
+    for stop in route.stops:
+        arrive = t + eta_one(here, stop.location, t)[0]
+        t = max(arrive, stop.ready_s) + service_s
+        if stop.kind == dropoff:
+            out = min(out, stop.deadline_s - arrive)
+        here = stop.location
+    return out
 
 
 def route_cost(plan: RoutePlan, params: KernelParams) -> float:

@@ -42,9 +42,9 @@ from ueta_sumo.dispatch.hindsight import HindsightConfig
 from ueta_sumo.dispatch.ortools_plan import OrtoolsConfig, solve_epoch
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.reopt import ReoptConfig, reoptimise
-from ueta_sumo.dispatch.route_sim import simulate_route
+from ueta_sumo.dispatch.route_sim import tightest_slack
 from ueta_sumo.env.candidate_cache import CandidateCache
-from ueta_sumo.env.candidate_rules import spread_with_pareto
+from ueta_sumo.env.candidate_rules import admissible, planned_outcome, spread_with_pareto
 from ueta_sumo.env.observation import (
     CANDIDATE_FEATURES,
     FEATURE_BOUND,
@@ -58,7 +58,7 @@ from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.sim.kpis import OPEN
 from ueta_sumo.sim.live import WORLDS, make_simulator
-from ueta_sumo.sim.outcome import MINUTE_S, OutcomeConfig
+from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.realised import RealisedTimes, noise_delta
 from ueta_sumo.sim.simulator import AdvanceEvents, DispatchSimulator, SimParams
 from ueta_sumo.sim.world import World, load_world, shortened
@@ -66,7 +66,7 @@ from ueta_sumo.sumo.live import REVEALS
 
 Obs = dict[str, npt.NDArray[np.float32]]
 REWARD_MODES = ("algorithm1", "outcome")
-CANDIDATE_RULES = ("best_cost", "spread")
+CANDIDATE_RULES = ("best_cost", "spread", "admissible")
 
 
 @dataclass(frozen=True)
@@ -74,7 +74,9 @@ class EnvConfig:
     """Everything that shapes an episode besides the world: one frozen group per concern."""
 
     top_k: int = 16
-    candidate_rule: str = "best_cost"  # the K best by ΔC, or "spread": Pareto's pick, then several orders' best riders
+    # the K best by ΔC; "spread": Pareto's pick, then several orders' best riders; "admissible": the K best of
+    # the insertions priced above a refusal (env/candidate_rules.py)
+    candidate_rule: str = "best_cost"
     riders_per_order: int = 3  # with "spread"
     dispatch_period_s: float = 30.0
     kernel: KernelParams = field(default_factory=KernelParams)
@@ -108,6 +110,9 @@ class EnvConfig:
         noise_delta(self.noise)
         if self.candidate_rule not in CANDIDATE_RULES:
             raise ConfigError("<env>", "candidate_rule", f"one of {', '.join(CANDIDATE_RULES)}", self.candidate_rule)
+        if self.candidate_rule == "admissible" and self.kernel.late_weight <= 0:
+            raise ConfigError("<env>", "kernel.late_weight", "a weight > 0 for the 'admissible' candidates (the "
+                              "planned outcome needs it)", self.kernel.late_weight)  # fmt: skip
         if self.riders_per_order < 1:
             raise ConfigError("<env>", "riders_per_order", "an integer >= 1", self.riders_per_order)
         if self.world not in WORLDS:
@@ -160,24 +165,12 @@ class Decision:
         return mask
 
     def planned_outcome(self) -> npt.NDArray[np.float64]:
-        """Each candidate's planned change of the outcome return if it is chosen, on the planner's μ.
-
-        The order's own credit (delivery, click-to-door, lateness and the refund if late) plus
-        what the insertion costs the rider's other orders in click-to-door (from ΔU) and in
-        lateness (from ΔC = Δμ + β Δσ + Ψ Δlateness). Not counted: the refund of another order
-        that the insertion makes late, which ΔC does not tell (the figure is then too high).
-        """
-        c, n, w = self.candidates, self.n_choices, self.outcome
+        """Each valid candidate's planned change of the outcome return if it is chosen
+        (:func:`~ueta_sumo.env.candidate_rules.planned_outcome`)."""
         if self.deadline_s is None or self.late_weight <= 0:
             raise ValueError("planned_outcome needs the orders' deadlines and a kernel lateness weight > 0")
-        added_late_s = c.added_lateness_s(self.kernel_beta, self.late_weight)[:n]
-        own_late = c.eta_mu_s[:n] > self.deadline_s[c.order[:n]]
-        return (
-            w.delivery
-            + w.click_to_door_per_min * c.delta_utility[:n] / MINUTE_S  # ΔU: minus the added click-to-door
-            - w.lateness_per_min * np.maximum(0.0, added_late_s) / MINUTE_S
-            - w.late_order * own_late
-        )
+        valid = self.candidates.take(np.arange(self.n_choices))
+        return planned_outcome(valid, self.outcome, self.kernel_beta, self.late_weight, self.deadline_s)
 
     @functools.cached_property
     def observation(self) -> Obs | None:
@@ -392,6 +385,9 @@ class DispatchEnv(gym.Env[Obs, int]):
             best = spread_with_pareto(
                 rows, self.config.top_k, self.config.riders_per_order, self.config.reward, sim.now
             )
+        elif self.config.candidate_rule == "admissible":
+            best = admissible(rows, self.config.top_k, self.config.outcome, self._kernel.beta,
+                              self._kernel.late_weight, self._deadline)  # fmt: skip
         else:
             best = rows.best(self.config.top_k)
         self.candidates_ms = 1e3 * (time.perf_counter() - started)
@@ -412,9 +408,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             route = sim.route(r)
             cached = self._slack.get(r)
             if cached is None or cached[0] != route:
-                plan = simulate_route(route, sim.paths, self._kernel)
-                drops = [sl for sl, st in zip(plan.slack_s, route.stops, strict=True) if st.kind == StopKind.DROPOFF]
-                cached = (route, min(min(drops, default=SLACK_CAP_S), SLACK_CAP_S))
+                cached = (route, tightest_slack(route, sim.paths, self._kernel, SLACK_CAP_S))
                 self._slack[r] = cached
             out[r] = cached[1]
         return out

@@ -7,7 +7,7 @@
   drops the β σ term; the mean-ETA term α μ stays. Only its *decision* changes; it is
   judged by the same yardsticks as the others (the thesis changed the yardstick instead).
 * :class:`Admission` — Pareto among the candidates the outcome yardstick prices above refusing
-  the order (``pareto-admit``); none left: wait.
+  the order (``pareto-admit``), offered the K best such (refused orders drop out); none left: wait.
 * :func:`Reopt` — Pareto's insertions, and at every epoch a relocate local search that
   moves planned, not-yet-picked-up orders between riders while the planned cost falls
   (``dispatch/reopt.py``; the environment runs it, ``EnvConfig.reopt``).
@@ -85,6 +85,10 @@ class Admission:
 
     name: str = "pareto-admit"
     pareto: Pareto = field(default_factory=Pareto)
+    # as a method, it is offered the K best admissible insertions (env/candidate_rules.py): an order it
+    # refuses drops out and the rest are ranked without it; where it only judges a set made for another
+    # policy (rl/gate.py), it filters that set the same way
+    candidate_rule: str = "admissible"
 
     def act(self, decision: Decision) -> int:
         worth = decision.planned_outcome() > -decision.outcome.rejection

@@ -67,7 +67,11 @@ def stream_normals(day_key: int, edge: int, bucket: int, n: int) -> tuple[float,
     A counter-based generator (SplitMix64 over the key, then Box–Muller): any element
     of any stream in O(1), without state shared between streams.
     """
-    h = _splitmix64(day_key & _MASK64)
+    return _keyed_normals(_splitmix64(day_key & _MASK64), edge, bucket, n)
+
+
+def _keyed_normals(h: int, edge: int, bucket: int, n: int) -> tuple[float, float]:
+    """:func:`stream_normals` from the day key's hash ``h`` (computed once per episode)."""
     for part in (edge, bucket, n):
         h = _splitmix64(h ^ (part & _MASK64))
     h2 = _splitmix64(h)
@@ -88,13 +92,14 @@ class CommonDraws:
     def __post_init__(self) -> None:
         if not self.bucket_s > 0:
             raise ConfigError("<realised>", "bucket_s", "a bucket width > 0 s", self.bucket_s)
+        self._day_hash = _splitmix64(self.day_key & _MASK64)
 
     def next(self, edge: int, t_enter_s: float) -> tuple[float, float, int]:
         """The normals of the next traversal of ``edge`` entered at ``t_enter_s``, and its index n in its cell."""
         cell = (edge, int(t_enter_s // self.bucket_s))
         n = self._seen.get(cell, 0)
         self._seen[cell] = n + 1
-        z0, z1 = stream_normals(self.day_key, edge, cell[1], n)
+        z0, z1 = _keyed_normals(self._day_hash, edge, cell[1], n)
         return z0, z1, n
 
 

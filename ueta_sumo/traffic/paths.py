@@ -156,13 +156,14 @@ class SlotPaths:
         """:meth:`eta` for one query, in plain floats (same arithmetic; for loops over stops)."""
         if u == v:
             return 0.0, 0.0
-        k0, k1, w = self.tt.slot_weights_one(t_s)
+        tt = self.tt
+        k0, k1, w = tt.slot_weights_one(t_s)
         a, b = int(self.graph.to_node[u]), int(self.graph.from_node[v])
-        mean_s, std_s = self.tt.mean_s, self.tt.std_s
-        m0 = float(self.time_s[k0, a, b] + mean_s[v, k0])
-        m1 = float(self.time_s[k1, a, b] + mean_s[v, k1])
-        q0 = float(self.var_s2[k0, a, b] + std_s[v, k0] ** 2)
-        q1 = float(self.var_s2[k1, a, b] + std_s[v, k1] ** 2)
+        time_s, var_s2, mean_s, std_s = self.time_s, self.var_s2, tt.mean_s, tt.std_s
+        m0 = float(time_s[k0, a, b] + mean_s[v, k0])
+        m1 = float(time_s[k1, a, b] + mean_s[v, k1])
+        q0 = float(var_s2[k0, a, b] + std_s[v, k0] ** 2)
+        q1 = float(var_s2[k1, a, b] + std_s[v, k1] ** 2)
         return (1.0 - w) * m0 + w * m1, math.sqrt((1.0 - w) * q0 + w * q1)
 
     def path(self, u: int, v: int, t_s: float) -> list[int]:

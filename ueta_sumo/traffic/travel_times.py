@@ -16,6 +16,7 @@ than one second per second; :func:`enforce_fifo` makes sure of it.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -49,11 +50,12 @@ class TravelTimes:
     slot_s: float
     free_flow_s: FloatArray
 
-    @property
+    # cached: read in every per-event lookup (slot_weights_one), several times per traversal
+    @functools.cached_property
     def n_edges(self) -> int:
         return int(self.mean_s.shape[0])
 
-    @property
+    @functools.cached_property
     def n_slots(self) -> int:
         return int(self.mean_s.shape[1])
 
