@@ -399,9 +399,9 @@ def test_a_config_error_crosses_from_a_worker_unchanged() -> None:
 
     from ueta_sumo.errors import ConfigError
 
-    error = ConfigError("<reopt>", "budget_ms", "a time > 0 ms", 0.0)
+    error = ConfigError("<reopt>", "max_evaluations", "an integer >= 1", 0)
     again = pickle.loads(pickle.dumps(error))
-    assert isinstance(again, ConfigError) and str(again) == str(error) and again.field == "budget_ms"
+    assert isinstance(again, ConfigError) and str(again) == str(error) and again.field == "max_evaluations"
 
 
 @pytest.mark.sumo

@@ -16,7 +16,8 @@ from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.errors import ConfigError, SimulationError
 from ueta_sumo.experiments.runner import EpisodeKey, LearnedModels, play_episode, run_and_store
 from ueta_sumo.experiments.spec import FINAL, for_live_world, select
-from ueta_sumo.sim.simulator import OrderStatus
+from ueta_sumo.sim.kpis import episode_kpis
+from ueta_sumo.sim.simulator import OrderStatus, SimParams
 
 pytestmark = pytest.mark.sumo
 
@@ -48,12 +49,33 @@ def test_riders_collect_after_the_ready_time_and_deliver_in_sumo(tiny_world) -> 
 
 
 def test_the_live_world_differs_from_the_replay_but_is_scored_the_same_way(tiny_world) -> None:  # type: ignore[no-untyped-def]
-    _, live = play_episode(tiny_world, LIVE, "pareto", 0)
-    _, replay = play_episode(tiny_world, EnvConfig(debug=True), "pareto", 0)
+    live_env, live = play_episode(tiny_world, LIVE, "pareto", 0)
+    replay_env, replay = play_episode(tiny_world, EnvConfig(debug=True), "pareto", 0)
+    assert live_env is not None and replay_env is not None and live_env.sim and replay_env.sim
     assert set(live) - {"riders_left_sumo", "traffic_tt_change", "orders_dropped_by_sumo"} == set(replay)  # live extras
-    assert live["orders"] == replay["orders"]
-    # SUMO's drive (its routes, lights, no U-turns on the grid) is not the replay's drawn one
-    assert live["mean_click_to_door_s"] != replay["mean_click_to_door_s"]
+    # scored the same way: each world's row is the one KPI code applied to that world's records
+    for env, row in ((live_env, live), (replay_env, replay)):
+        again = episode_kpis(env.sim)
+        for key, value in again.items():
+            if "_ms_" not in key and key != "decisions":  # the policy's timings are the runner's to pass
+                assert row[key] == pytest.approx(value, nan_ok=True), key
+    # but not the same world: live riders draw no replay travel time, their legs take what SUMO made of them
+    assert replay_env.sim.traversals and not live_env.sim.traversals
+    live_legs = {round(leg.realised_s, 3) for leg in live_env.sim.legs}
+    replay_legs = {round(leg.realised_s, 3) for leg in replay_env.sim.legs}
+    assert live_legs and replay_legs and live_legs != replay_legs
+
+
+def test_no_live_rider_acts_after_its_shift_and_overtime(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    """As in the replay (tests/test_sim_env.py): SUMO removes the taxi at shift end + overtime."""
+    end_s = 260.0  # a plan or two fits in the shift as planned; driven in SUMO, some run past it
+    world = replace(tiny_world, riders=tuple(replace(r, shift_end_s=end_s) for r in tiny_world.riders))
+    env, _ = play_episode(world, replace(LIVE, sim=SimParams(overtime_s=0.0)), "greedy", 0)
+    assert env is not None and env.sim is not None
+    assert any(r.rider >= 0 for r in env.sim.records), "nothing was assigned: the test checks nothing"
+    for record in env.sim.records:
+        for t in (record.t_picked_up_s, record.t_delivered_s):
+            assert math.isnan(t) or t <= end_s + 1.0, f"rider {record.rider} acted at {t:.0f} s"  # a step of SUMO
 
 
 def test_a_policy_told_at_the_ready_time_assigns_nothing_before_it(tiny_world) -> None:  # type: ignore[no-untyped-def]

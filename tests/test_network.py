@@ -12,6 +12,7 @@ from ueta_sumo.roadnet import RoadNetwork, load_network
 from ueta_sumo.sumo.network import build_network, command_file
 
 DATA = Path(__file__).parent / "data"
+GRID3 = DATA / "grid3.net.xml"
 
 
 @pytest.mark.sumo
@@ -39,9 +40,22 @@ def test_committed_test_grid_is_what_its_recorded_command_makes(tmp_path: Path, 
     np.testing.assert_allclose(rebuilt.length_m, grid3.length_m)
 
 
-def test_free_flow_is_length_over_speed(grid3: RoadNetwork) -> None:
-    np.testing.assert_allclose(grid3.free_flow_s, grid3.length_m / grid3.speed_mps)
-    assert (grid3.free_flow_s > 0).all()
+def test_free_flow_is_each_edges_lane_length_over_its_speed_limit_as_the_file_says(grid3: RoadNetwork) -> None:
+    # read the committed file with a plain XML parser, not the project's reader (sumolib)
+    import xml.etree.ElementTree as ET
+
+    written = {
+        edge.get("id"): (float(lane.get("length", "nan")), float(lane.get("speed", "nan")))
+        for edge in ET.parse(GRID3).getroot().iter("edge")
+        if edge.get("function") != "internal"
+        for lane in edge.iter("lane")
+    }
+    assert len(written) == grid3.n_edges
+    for k, edge_id in enumerate(grid3.edge_ids):
+        length, speed = written[edge_id]
+        assert grid3.free_flow_s[k] == pytest.approx(length / speed, rel=1e-9), edge_id
+    # by hand: A0A1 is 189.60 m at 13.89 m/s (200 m blocks less the junctions)
+    assert grid3.free_flow_s[grid3.edge_index()["A0A1"]] == pytest.approx(189.60 / 13.89)
 
 
 def test_missing_network_names_the_file(tmp_path: Path) -> None:

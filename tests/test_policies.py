@@ -9,7 +9,18 @@ from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.env.dispatch_env import Decision
 from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.policies.base import kernel_beta_of, non_dominated, reward_score
-from ueta_sumo.policies.heuristics import Ablation, Admission, EtaGreedy, Fallback, Greedy, Pareto, RandomPolicy, Wait
+from ueta_sumo.policies.heuristics import (
+    Ablation,
+    Admission,
+    EtaGreedy,
+    Fallback,
+    Greedy,
+    Ortools,
+    Pareto,
+    RandomPolicy,
+    Reopt,
+    Wait,
+)
 
 
 def decision(rows: list[tuple[float, float, float, float, float, float]], beta: float = 0.5) -> Decision:
@@ -80,8 +91,8 @@ def test_eta_greedy_and_fallback() -> None:
 
 def test_every_policy_waits_when_there_is_nothing() -> None:
     empty = Decision(Candidates.empty(), 0.0, RewardConfig(), 0.5, 16)
-    for policy in (Greedy(), Pareto(), Ablation(), EtaGreedy(), RandomPolicy(seed=1)):
-        assert policy.act(empty) == 16
+    for policy in (Greedy(), Pareto(), Ablation(), Admission(), Reopt(), Ortools(), EtaGreedy(), RandomPolicy(seed=1)):
+        assert policy.act(empty) == 16, policy.name
 
 
 def test_pareto_admit_refuses_what_the_yardstick_prices_below_a_refusal() -> None:

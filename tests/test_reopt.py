@@ -21,7 +21,7 @@ from ueta_sumo.errors import ConfigError
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths
 
-NO_CLOCK = ReoptConfig(budget_ms=1e9)  # the deterministic limit only: max_passes
+UNBOUNDED = ReoptConfig(max_evaluations=10**9)  # only max_passes and convergence end the search
 
 
 @pytest.fixture(scope="module")
@@ -61,7 +61,7 @@ def test_reopt_keeps_every_constraint_and_never_raises_the_cost(
     w = random_workload(paths.tt.n_edges, int(rng.integers(1, 5)), int(rng.integers(1, 5)), 4, rng, t_now_s=120.0)
     routes, orders = assigned(w, rng, paths)
     params = KernelParams(beta=beta, service_s=30.0)
-    config = ReoptConfig(budget_ms=1e9, neighbours=neighbours)
+    config = ReoptConfig(max_evaluations=10**9, neighbours=neighbours)
     result = reoptimise(routes, orders, paths, params, config)
     # the plan's cost never rises; the result's figures are the reference's
     assert result.cost_after_s <= result.cost_before_s + 1e-6
@@ -105,23 +105,26 @@ def test_a_poorly_placed_order_moves_to_the_rider_next_to_it(grid3: RoadNetwork,
     order = Order("o", pickup, dropoff, 0.0, 0.0, 900.0)
     near_rider = Route(pickup, 120.0, 0, 2, 1e9)
     far_rider = Route(far, 120.0, 0, 2, 1e9).insert(order, 1, 2)
-    result = reoptimise([far_rider, near_rider], {"o": order}, paths, KernelParams(), NO_CLOCK)
+    result = reoptimise([far_rider, near_rider], {"o": order}, paths, KernelParams(), UNBOUNDED)
     assert [m.to_rider for m in result.moves] == [1]
     assert not result.routes[0].stops and [s.order_id for s in result.routes[1].stops] == ["o", "o"]
 
 
-def test_the_budget_cuts_the_search_and_says_so(paths: SlotPaths) -> None:
+def test_the_work_budget_cuts_the_search_the_same_way_every_time(paths: SlotPaths) -> None:
     rng = np.random.default_rng(3)
     w = random_workload(paths.tt.n_edges, 4, 4, 4, rng, t_now_s=120.0)
     routes, orders = assigned(w, rng, paths)
-    ticks = iter(np.arange(0.0, 100.0, 0.01))  # a clock that moves 10 ms at every look
-
-    result = reoptimise(routes, orders, paths, KernelParams(), ReoptConfig(budget_ms=15.0), clock=lambda: next(ticks))
-    assert result.passes == 1 and result.timed_out
+    free = reoptimise(routes, orders, paths, KernelParams(), UNBOUNDED)
+    assert free.passes >= 2 and not free.cut_short  # the instance needs more than one pass
+    budget = free.evaluations - 1  # one order short of what the search wanted
+    cut = reoptimise(routes, orders, paths, KernelParams(), ReoptConfig(max_evaluations=budget))
+    assert cut.cut_short and cut.passes < free.passes and cut.evaluations <= budget
+    again = reoptimise(routes, orders, paths, KernelParams(), ReoptConfig(max_evaluations=budget))
+    assert again == cut  # no clock in it: the same plans, moves and counts
 
 
 @pytest.mark.parametrize(
-    ("field", "value"), [("budget_ms", 0.0), ("max_passes", 0), ("min_gain_s", -1.0), ("neighbours", -1)]
+    ("field", "value"), [("max_evaluations", 0), ("max_passes", 0), ("min_gain_s", -1.0), ("neighbours", -1)]
 )
 def test_bad_reopt_config_is_a_clear_error(field: str, value: float) -> None:
     with pytest.raises(ConfigError, match=f"field '{field}'"):
@@ -135,7 +138,7 @@ def test_the_property_workloads_exercise_moves(paths: SlotPaths) -> None:
         rng = np.random.default_rng(seed)
         w = random_workload(paths.tt.n_edges, int(rng.integers(1, 5)), int(rng.integers(1, 5)), 4, rng, t_now_s=120.0)
         routes, orders = assigned(w, rng, paths)
-        result = reoptimise(routes, orders, paths, KernelParams(), NO_CLOCK)
+        result = reoptimise(routes, orders, paths, KernelParams(), UNBOUNDED)
         moved += bool(result.moves) and result.cost_after_s < result.cost_before_s
     assert moved >= 10
 

@@ -7,8 +7,14 @@ import pandas as pd
 import pytest
 
 from ueta_sumo.fileio import atomic_path, write_text_atomic
-from ueta_sumo.report.congestion import congestion_figures, plot_congestion_map, ratio_by_interval
+from ueta_sumo.report.congestion import (
+    congestion_figures,
+    congestion_map_figure,
+    plot_congestion_map,
+    ratio_by_interval,
+)
 from ueta_sumo.roadnet import RoadNetwork
+from ueta_sumo.scenario.conditions import Incident
 
 
 def synthetic_edges(network: RoadNetwork, factors: list[float]) -> pd.DataFrame:
@@ -39,9 +45,25 @@ def test_unsampled_intervals_do_not_count(grid3: RoadNetwork) -> None:
     assert ratio_by_interval(edges, grid3)["edges"].iloc[0] == grid3.n_edges - 20
 
 
-def test_map_is_written(grid3: RoadNetwork, tmp_path: Path) -> None:
+def test_the_map_shows_each_edges_ratio_and_the_incidents(grid3: RoadNetwork, tmp_path: Path) -> None:
+    from matplotlib.collections import LineCollection
+
+    edges = synthetic_edges(grid3, [1.0, 2.0])
+    unsampled = list(grid3.edge_ids[:3])
+    edges.loc[(edges.t_begin_s == 60.0) & edges.edge_id.isin(unsampled), ["n", "mean_tt_s"]] = [0, np.nan]
+    incident = Incident(grid3.edge_ids[5], 30.0, 90.0, "incident", 0.2)
+    fig = congestion_map_figure(edges, grid3, 60.0, "a day", [incident])
+    ax = fig.axes[0]
+    grey, coloured = (c for c in ax.collections if isinstance(c, LineCollection))
+    assert len(grey.get_segments()) == 3 and len(coloured.get_segments()) == grid3.n_edges - 3
+    expected = 2.0 * (1 + np.arange(3, grid3.n_edges) / 100)  # interval 1: 2 × free flow, edge i slowed by i %
+    np.testing.assert_allclose(coloured.get_array(), expected)
+    assert fig.axes[1].get_ylabel() == "travel time / free flow"  # the colour bar
+    assert "interval from 1 min" in ax.get_title() and "incidents" in ax.get_title()
+    outline = [line for line in ax.lines if line.get_linewidth() == 5.0]
+    assert len(outline) == 1 and outline[0].get_color() == "black"  # active in the interval drawn
     out = tmp_path / "plots" / "map.png"
-    plot_congestion_map(synthetic_edges(grid3, [1.0, 2.0]), grid3, 60.0, "test", out)
+    plot_congestion_map(edges, grid3, 60.0, "a day", out, [incident])
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

@@ -17,7 +17,7 @@ import torch
 from gymnasium.utils.env_checker import check_env
 
 from ueta_sumo.env.dispatch_env import EnvConfig
-from ueta_sumo.env.observation import CANDIDATE_FEATURES, GLOBAL_FEATURES
+from ueta_sumo.env.observation import CANDIDATE_FEATURES, GLOBAL_FEATURES, TIME_SCALE_S
 from ueta_sumo.errors import UetaError
 from ueta_sumo.policies.heuristics import Admission, Pareto, make_policy
 from ueta_sumo.rl.gate import Gate
@@ -25,6 +25,7 @@ from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, save_model
 from ueta_sumo.rl.train import agreement, clone, collect_demos
 from ueta_sumo.rl.training_env import DayPoolEnv
 from ueta_sumo.sim.kpis import episode_kpis
+from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, with_fleet
 
 K = 16
@@ -168,15 +169,29 @@ def test_the_training_env_draws_days_and_labels_deliveries(simulated_day: Path, 
     config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
     env = DayPoolEnv([simulated_day], [training_day], config)
     check_env(env, skip_render_check=True)
-    env.reset(seed=0)
+    obs, _ = env.reset(seed=0)
     policy = make_policy("greedy", 0)
-    labels, done = [], False
+    labels, done, chosen = [], False, {}
     while not done:
-        _, _, done, _, info = env.step(policy.act(env.decision()))
+        decision = env.decision()
+        action = policy.act(decision)
+        if action < decision.n_choices:  # what the label of this order must say, once it is delivered
+            chosen[int(decision.candidates.order[action])] = (obs, action, decision.now_s)
+        obs, _, done, _, info = env.step(action)
         labels += info["eta_labels"]
-    delivered = env.env.sim.delivered  # type: ignore[union-attr]
-    assert delivered > 0 and len(labels) == delivered
-    assert all(target > 0 and 0 <= action < K for _, action, target in labels)
+    sim = env.env.sim
+    assert sim is not None and sim.delivered > 0 and len(labels) == sim.delivered
+    expected = []
+    for order, (seen, action, t_decided) in chosen.items():
+        if sim.records[order].status == OrderStatus.DELIVERED:  # the time from the decision to the door [10 min]
+            expected.append((seen, action, (sim.records[order].t_delivered_s - t_decided) / TIME_SCALE_S))
+    assert sorted(t for *_, t in labels) == pytest.approx(sorted(t for *_, t in expected))
+    by_target = {round(t, 9): (seen, a) for seen, a, t in expected}
+    for seen, action, target in labels:  # each label carries the observation and action of its decision
+        want_seen, want_action = by_target[round(target, 9)]
+        assert action == want_action and 0 <= action < K
+        for name in seen:
+            np.testing.assert_array_equal(seen[name], want_seen[name])
 
 
 @pytest.mark.sumo

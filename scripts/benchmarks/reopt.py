@@ -1,11 +1,12 @@
-"""Benchmark of ``reopt``: its time per epoch, and its quality against the time budget.
+"""Benchmark of ``reopt``: its time per epoch, and its quality against the work budget.
 
-    python scripts/benchmarks/reopt.py --scale main --days runs/days [--seeds 3000-3001] [--budgets 10,50,200]
+    python scripts/benchmarks/reopt.py --scale main --days runs/days [--seeds 3000-3001] [--budgets 100,400,1600]
 
 Plays Pareto and ``reopt`` at each budget on benchmark days (seeds 3000…, made with
 SUMO if missing: neither evaluated days 0–9 nor training days, so the curve cannot
 tune anything that is evaluated), planning on days 1000–1009, in this process, one
-after the other. Per budget: the re-optimisation's wall time per epoch (p50, p99),
+after the other. Per budget (orders priced per epoch, ``ReoptConfig.max_evaluations``):
+the re-optimisation's wall time per epoch (p50, p99),
 the share of epochs the budget cut short, the planned cost it saved, the outcome return
 and on-time rate against Pareto on the same days, and the wall time per day; and the
 OR-Tools baseline's wall time per day (``--no-ortools`` skips it). The last line is JSON.
@@ -36,7 +37,7 @@ def main() -> None:
     parser.add_argument("--scale", default="main")
     parser.add_argument("--days", type=Path, default=Path("runs/days"))
     parser.add_argument("--seeds", default="3000-3001", help="benchmark days (default 3000-3001)")
-    parser.add_argument("--budgets", default="10,50,200", help="per-epoch budgets in ms")
+    parser.add_argument("--budgets", default="100,400,1600", help="per-epoch budgets, orders priced")
     parser.add_argument("--no-ortools", action="store_true", help="do not time the OR-Tools baseline")
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
@@ -50,14 +51,14 @@ def main() -> None:
     base = EnvConfig()
     pareto = {s: play_episode(worlds[s], base, "pareto", s)[1] for s in seeds}
     result: dict[str, object] = {"scale": config.name, "seeds": seeds, "budgets": {}}
-    for budget in [float(b) for b in args.budgets.split(",")]:
+    for budget in [int(b) for b in args.budgets.split(",")]:
         ms, cut, saved, d_outcome, d_on_time, wall = [], [], [], [], [], 0.0
         for s in seeds:
             started = time.perf_counter()
-            env, kpis = play_episode(worlds[s], EnvConfig(reopt=ReoptConfig(budget_ms=budget)), "pareto", s)
+            env, kpis = play_episode(worlds[s], EnvConfig(reopt=ReoptConfig(max_evaluations=budget)), "pareto", s)
             wall += time.perf_counter() - started
             ms += [e.ms for e in env.reopt_stats]
-            cut += [e.timed_out for e in env.reopt_stats]
+            cut += [e.cut_short for e in env.reopt_stats]
             saved += [e.saved_s for e in env.reopt_stats]
             d_outcome.append(kpis["outcome_return"] - pareto[s]["outcome_return"])
             d_on_time.append(kpis["on_time_rate"] - pareto[s]["on_time_rate"])
@@ -70,8 +71,11 @@ def main() -> None:
             "on_time_minus_pareto": float(np.mean(d_on_time)),
             "wall_s_per_day": wall / len(seeds),
         }
-        result["budgets"][f"{budget:g}"] = row  # type: ignore[index]
-        print(f"{config.name} budget {budget:g} ms: " + ", ".join(f"{k} {v:.3g}" for k, v in row.items()), flush=True)
+        result["budgets"][str(budget)] = row  # type: ignore[index]
+        print(
+            f"{config.name} budget {budget} orders priced: " + ", ".join(f"{k} {v:.3g}" for k, v in row.items()),
+            flush=True,
+        )
     if not args.no_ortools:  # at its default time limit per epoch (OrtoolsConfig)
         walls, d_on_time = [], []
         for s in seeds:

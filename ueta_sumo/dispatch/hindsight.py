@@ -8,7 +8,7 @@ problem over all the day's orders and riders is solved with OR-Tools' routing so
 (by the planned outcome) of: the kernel's cheapest insertion of the orders in ready-time
 order; a yardstick-aware insertion (each order at the best of its few cheapest insertions
 by the outcome return, or left out when that is worth less than its rejection); and that
-plan improved by ``reopt``'s relocate search for a quarter of the budget. At main, OR-Tools
+plan improved by ``reopt``'s relocate search, to convergence. At main, OR-Tools
 alone, from the cheapest insertion, did not improve it within a minute (about 40
 local-search moves a second on 1,500 nodes).
 
@@ -179,16 +179,16 @@ def solve_day(
     loc = problem.locations()
     objective = outcome_objective(outcome)
     # the start: yardstick-aware insertion, then the relocate search of ``reopt`` on the day's tables
-    # (a quarter of the budget); OR-Tools improves from there with the rest
+    # (to convergence, not cut by time); OR-Tools improves from there within the time limit
     starts = [cheapest_insertions(routes, by_ready, paths, params), value_insertions(routes, by_ready, paths, params,
                                                                                        outcome)]  # fmt: skip
-    relocate = ReoptConfig(budget_ms=250.0 * config.time_limit_s, max_passes=1000)
+    relocate = ReoptConfig(max_evaluations=10**9, max_passes=1000)  # to convergence: the day is planned once
     starts.append(list(reoptimise(starts[-1], {o.order_id: o for o in orders}, paths, params, relocate).routes))
     values = [planned_outcome(s, orders, paths, params, outcome) for s in starts]
     best_value = max(values)
     source = values.index(best_value)  # 0 cheapest insertion, 1 yardstick-aware, 2 relocated, 3+ OR-Tools
     best = current = starts[source]
-    budget_ms = 750.0 * config.time_limit_s / (1 + config.refine)
+    budget_ms = 1000.0 * config.time_limit_s / (1 + config.refine)
     timed_by: list[Route] | None = None
     solves = 0
     for _ in range(1 + config.refine):

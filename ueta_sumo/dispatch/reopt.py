@@ -1,4 +1,4 @@
-"""Re-optimisation of the riders' plans within an epoch's time budget (the ``reopt`` method).
+"""Re-optimisation of the riders' plans within an epoch's work budget (the ``reopt`` method).
 
 Insertion places each order once. Here, at every epoch, an order that is planned but
 not yet picked up may move to another rider or to other positions: a *relocate*
@@ -7,19 +7,22 @@ fast kernel prices the best insertion of the order into every route (its own,
 shortened, included), and the move is made when it lowers the summed planned cost
 ``Σ_r C(π_r)`` (μ + βσ + Ψ·lateness, the kernel's cost) by more than ``min_gain_s``.
 Passes repeat until no move improves, ``max_passes`` is reached or the budget is spent.
+The budget is work, not time: ``max_evaluations`` orders priced per epoch, summed over
+the passes (a pass that would take the sum past it is not started; the first always
+runs), so the same day gives the same plans on any machine, however busy. The wall
+time is reported beside it (``ReoptEpoch.ms``).
 An order is offered to the ``neighbours`` riders nearest its pickup (a granular
 neighbourhood: far riders almost never win and would cost most of the time).
 
 Only improving moves are made, so the plan's cost never rises above what plain
 insertion left; picked-up orders (a drop-off without its pickup in the route) are
-never touched. The search is deterministic; the wall-time budget only cuts it short
-(``timed_out`` says when it did), so results depend on the machine only then.
+never touched. The search is deterministic, its budget included (``cut_short`` says when the
+budget ended it).
 """
 
 from __future__ import annotations
 
-import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -32,19 +35,22 @@ from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.traffic.paths import SlotPaths
 
+MAX_EVALUATIONS = 400
+
 
 @dataclass(frozen=True)
 class ReoptConfig:
     """Budget and acceptance of the relocate search, per epoch."""
 
-    budget_ms: float = 50.0  # wall time per epoch (default for main)
-    max_passes: int = 8  # passes over the movable orders (the deterministic limit)
+    # orders priced per epoch, over all passes: about 50 ms at main on one core of a 2-core machine
+    max_evaluations: int = MAX_EVALUATIONS
+    max_passes: int = 8  # passes over the movable orders
     min_gain_s: float = 1.0  # a move must lower the planned cost by more than this
     neighbours: int = 8  # an order may move to the riders nearest its pickup (0: every rider)
 
     def __post_init__(self) -> None:
-        if not self.budget_ms > 0:
-            raise ConfigError("<reopt>", "budget_ms", "a time > 0 ms", self.budget_ms)
+        if self.max_evaluations < 1:
+            raise ConfigError("<reopt>", "max_evaluations", "an integer >= 1", self.max_evaluations)
         if self.max_passes < 1:
             raise ConfigError("<reopt>", "max_passes", "an integer >= 1", self.max_passes)
         if self.neighbours < 0:
@@ -67,9 +73,9 @@ class ReoptResult:
     moves: tuple[Move, ...]
     cost_before_s: float
     cost_after_s: float
-    evaluations: int  # orders tried
+    evaluations: int  # orders priced
     passes: int
-    timed_out: bool
+    cut_short: bool  # the work budget ended the search (not convergence, not max_passes)
 
 
 def without(route: Route, order_id: str) -> Route:
@@ -99,7 +105,6 @@ def reoptimise(
     paths: SlotPaths,
     params: KernelParams,
     config: ReoptConfig,
-    clock: Callable[[], float] = time.perf_counter,
 ) -> ReoptResult:
     """Relocate not-yet-picked-up orders between and within routes while the planned cost falls.
 
@@ -113,17 +118,10 @@ def reoptimise(
     current = list(routes)
     costs = route_costs(current, paths, params)[0]
     before = float(costs.sum())
-    deadline = clock() + config.budget_ms / 1e3
     moves: list[Move] = []
-    evaluations, passes, timed_out = 0, 0, False
+    evaluations, passes, cut_short = 0, 0, False
     n = len(current)
-    last_pass_s = 0.0
     while passes < config.max_passes:
-        started = clock()
-        if passes and started + last_pass_s > deadline:  # the next pass would not end within the budget
-            timed_out = True
-            break
-        passes += 1
         candidates = [(r, o) for r, route in enumerate(current) for o in movable_orders(route)]
         reduced = [without(current[r], o) for r, o in candidates]
         reduced_cost, reduced_last = route_costs(reduced, paths, params)
@@ -134,6 +132,10 @@ def reoptimise(
         shortened_cost = reduced_cost[keep]
         if not movable:
             break
+        if passes and evaluations + len(movable) > config.max_evaluations:  # the pass would overrun the budget
+            cut_short = True
+            break
+        passes += 1
         evaluations += len(movable)
         allowed = np.zeros((n + len(movable), len(movable)), dtype=np.bool_)
         allowed[:n] = nearest_rider_mask(current, [orders[o] for _, o in movable], paths, config.neighbours)
@@ -164,8 +166,7 @@ def reoptimise(
             costs[target] = costs[target] - gain if target == r else costs[target] + found.delta_cost[row]
             touched |= {r, target}
             moves.append(Move(order_id, r, target, gain))
-        last_pass_s = clock() - started
         if not touched:
             break
     after = float(route_costs(current, paths, params)[0].sum())  # recomputed, not accumulated
-    return ReoptResult(tuple(current), tuple(moves), before, after, evaluations, passes, timed_out)
+    return ReoptResult(tuple(current), tuple(moves), before, after, evaluations, passes, cut_short)

@@ -131,7 +131,7 @@ class ReoptEpoch(NamedTuple):
 
     moves: int
     saved_s: float
-    timed_out: bool
+    cut_short: bool  # the work budget ended the search
     ms: float
 
 
@@ -339,7 +339,7 @@ class DispatchEnv(gym.Env[Obs, int]):
                 sim.replan(result.routes)
             saved = result.cost_before_s - result.cost_after_s
             ms = 1e3 * (time.perf_counter() - started)
-            self.reopt_stats.append(ReoptEpoch(len(result.moves), saved, result.timed_out, ms))
+            self.reopt_stats.append(ReoptEpoch(len(result.moves), saved, result.cut_short, ms))
         if self.config.ortools is not None and (sim.pending() or any(route.stops for route in routes)):
             routes = [sim.route(r) for r in range(len(sim.riders))]  # as re-optimised, if reopt ran too
             pending = [self._world.orders[k] for k in sim.pending()]

@@ -132,7 +132,7 @@ def _play(env: DispatchEnv, policy: Any, config: EnvConfig, seed: int) -> dict[s
     kpis = episode_kpis(env.sim, decision_ms + env.epoch_plan_ms, env_step_ms, config.outcome)
     check_outcome(outcome, kpis["outcome_return"], env.sim.world.name)
     fallbacks = float(getattr(policy, "fallbacks", 0))
-    cut = [e.timed_out for e in env.reopt_stats]
+    cut = [e.cut_short for e in env.reopt_stats]
     extra = {"reopt_cut_share": float(sum(cut)) / len(cut)} if cut else {}  # epochs the budget cut short
     if isinstance(env.sim, LiveSimulator):
         env.sim.close()  # SUMO writes the background's traversals when it ends

@@ -91,6 +91,8 @@ class Admission:
     candidate_rule: str = "admissible"
 
     def act(self, decision: Decision) -> int:
+        if decision.n_choices == 0:  # nothing to price (and no deadlines needed to say so)
+            return decision.wait_action
         worth = decision.planned_outcome() > -decision.outcome.rejection
         return self.pareto.choose(decision, np.flatnonzero(worth))
 

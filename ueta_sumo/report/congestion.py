@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -19,6 +20,9 @@ import pandas as pd
 from ueta_sumo.fileio import atomic_path
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.scenario.conditions import Incident
+
+if TYPE_CHECKING:  # matplotlib is imported where a figure is drawn
+    from matplotlib.figure import Figure
 
 
 def ratio_frame(edges: pd.DataFrame, network: RoadNetwork) -> pd.DataFrame:
@@ -117,6 +121,19 @@ def plot_congestion_map(
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
+    fig = congestion_map_figure(edges, network, t_begin_s, title, incidents)
+    with atomic_path(out) as tmp:
+        fig.savefig(tmp, dpi=120)
+    plt.close(fig)
+
+
+def congestion_map_figure(
+    edges: pd.DataFrame, network: RoadNetwork, t_begin_s: float, title: str, incidents: Sequence[Incident] = ()
+) -> Figure:
+    """The figure of :func:`plot_congestion_map`, not yet saved: its first axes hold two line collections,
+    the unsampled edges (grey) and the sampled ones (coloured by their ratio, in the network's edge order)."""
+    import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
 
     sampled = ratio_frame(edges, network)
@@ -149,6 +166,4 @@ def plot_congestion_map(
     note = "; outlined: incidents (speed share, window)" if incidents else ""
     ax.set_title(f"{title}\ninterval from {t_begin_s / 60:.0f} min (grey: no traversal{note})", fontsize=8)
     fig.tight_layout()
-    with atomic_path(out) as tmp:
-        fig.savefig(tmp, dpi=120)
-    plt.close(fig)
+    return fig

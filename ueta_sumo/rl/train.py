@@ -911,8 +911,8 @@ def keep_best(out: Path, selection: str = "best") -> dict[str, Any]:
 
 def write_checkpoint_model(out: Path, steps: int, dest: Path) -> None:
     """Write checkpoint ``ppo_<steps>_steps`` of the run in ``out`` (its policy, with the normalisation saved
-    beside it) as a model folder ``dest``, which ``ueta evaluate --rl-model`` reads. ``scripts/export_checkpoint.py``
-    does it for any curve point, the clone's (the first) for instance."""
+    beside it) as a model folder ``dest``, which ``ueta evaluate --rl-model`` reads.
+    ``scripts/studies/export_checkpoint.py`` does it for any curve point, the clone's (the first) for instance."""
     import pickle
 
     from stable_baselines3.common.save_util import load_from_zip_file

@@ -13,6 +13,10 @@ With a SUMO dispatcher (``dispatcher`` one of ``BUILTIN_DISPATCHERS``) the simul
 to picked up to delivered as SUMO reports it. Such an order is never rejected (SUMO's
 algorithms keep every request); one still open at the end counts as undelivered.
 
+A rider's work ends at its shift end plus the overtime, as in the replay: SUMO's taxi
+device would finish the customers on board after ``device.taxi.end``, but a pickup or
+delivery past that time is not counted (the order stays undelivered).
+
 What differs from the replay, by construction: a rider's position is the edge SUMO
 has it on (its anchor is "now", or the end of the stop it is serving); a leg's realised
 time runs from when the rider left its previous stop (or was sent from where it was)
@@ -38,6 +42,7 @@ WORLDS = ("replay", "sumo")
 # methods that move assigned orders between riders, which SUMO's taxi dispatch cannot express
 REPLAY_ONLY_METHODS = ("reopt", "ortools")
 _CHUNK_S = 30.0  # past the horizon, how often a live advance checks whether the day is over
+_STEP_S = 1.0  # SUMO's step: an event is dated to the step it happened in
 
 
 class LiveSimulator(DispatchSimulator):
@@ -176,6 +181,10 @@ class LiveSimulator(DispatchSimulator):
         r = self._rider_index[event.rider_id]
         rs, record, order = self.riders[r], self.records[k], self.world.orders[k]
         kind = StopKind.PICKUP if event.kind == "pickup" else StopKind.DROPOFF
+        if event.t_s > self.world.riders[r].shift_end_s + self.params.overtime_s + _STEP_S:
+            # SUMO's taxi device lets a taxi finish what it carries past its end time; the replay's rider
+            # goes home at shift end + overtime: past it, nothing a rider does counts (it stays undelivered)
+            return
         if self.passive:
             self._apply_passive(event, k, r, delivered)
             return
