@@ -165,6 +165,31 @@ def test_step_credits_that_disagree_with_the_records_are_an_error() -> None:
         check_outcome(3.0, 2.5, "day_000")
 
 
+@pytest.mark.sumo
+def test_episodes_made_on_other_inputs_are_made_again(
+    tmp_path: Path, fresh_scenario: Path, training_day: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from ueta_sumo.sumo.run import simulate_scenario
+
+    simulate_scenario(fresh_scenario)
+    keys = [k for k in episode_keys(select("final"), ["tiny"], [0]) if k.method in ("greedy", "pareto")]
+    days, planning, out = {("tiny", 0): fresh_scenario}, {"tiny": [training_day]}, tmp_path / "episodes"
+    run_episodes(keys, days, planning, EnvConfig(), out, jobs=1, show_progress=False)
+    before = {k.file_name: json.loads((out / k.file_name).read_text()) for k in keys}
+    run_episodes(keys, days, planning, EnvConfig(), out, jobs=1, show_progress=False)  # nothing changed: kept
+    assert {k.file_name: json.loads((out / k.file_name).read_text()) for k in keys} == before
+    assert "made again" not in capsys.readouterr().out
+    # every order due a minute after it is ready: the day's results cannot stay what they were
+    orders = pd.read_csv(fresh_scenario / "orders.csv")
+    orders["deadline_s"] = orders.t_ready_s + 60.0
+    orders.to_csv(fresh_scenario / "orders.csv", index=False)
+    run_episodes(keys, days, planning, EnvConfig(), out, jobs=1, show_progress=False)
+    assert f"{len(keys)} episode(s) made on other inputs than now are made again" in capsys.readouterr().out
+    after = {k.file_name: json.loads((out / k.file_name).read_text()) for k in keys}
+    assert all(after[n]["on_time_rate"] < before[n]["on_time_rate"] for n in after)
+    assert all(after[n]["inputs"]["day/orders.csv"] != before[n]["inputs"]["day/orders.csv"] for n in after)
+
+
 def test_resuming_refuses_episodes_made_with_another_planner(tmp_path: Path) -> None:
     folder = tmp_path / "episodes"
     made = run_fingerprint(EnvConfig(), [1000, 1001, 1002], None, tmp_path)

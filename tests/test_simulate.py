@@ -9,7 +9,7 @@ import pytest
 
 from ueta_sumo.errors import ScenarioError, SimulationError
 from ueta_sumo.roadnet import RoadNetwork
-from ueta_sumo.sumo.run import _run_libsumo, simulate_scenario
+from ueta_sumo.sumo.run import _run_libsumo, simulate_scenario, traces_complete
 from ueta_sumo.sumo.tools import binary
 from ueta_sumo.sumo.traces import EDGE_COLUMNS, TRAVERSAL_COLUMNS, edge_intervals, read_traversals
 
@@ -73,6 +73,28 @@ def test_orders_naming_unknown_edges_stop_the_run(fresh_scenario: Path) -> None:
     frame.to_csv(path, index=False)
     with pytest.raises(ScenarioError, match=r"orders\.csv: field 'dropoff_edge'"):
         simulate_scenario(fresh_scenario)
+
+
+def test_traces_of_other_inputs_are_made_again(fresh_scenario: Path, training_day: Path) -> None:
+    import re
+    import shutil
+
+    first = simulate_scenario(fresh_scenario)
+    routes = fresh_scenario / "background.rou.xml"
+    text = routes.read_text()
+    vehicles = re.findall(r"<vehicle .*?</vehicle>", text, flags=re.S)
+    assert len(vehicles) > 10
+    for vehicle in vehicles[len(vehicles) // 2 :]:  # the routes edited: half the cars gone
+        text = text.replace(vehicle, "")
+    routes.write_text(text)
+    assert not traces_complete(fresh_scenario / "traces")
+    edited = simulate_scenario(fresh_scenario)
+    assert edited.vehicles_loaded < first.vehicles_loaded  # simulated again, on the edited routes
+    # another day's traces copied in (seed 1000's, of its own inputs): not this day's
+    shutil.rmtree(fresh_scenario / "traces")
+    shutil.copytree(training_day / "traces", fresh_scenario / "traces")
+    assert not traces_complete(fresh_scenario / "traces")
+    assert simulate_scenario(fresh_scenario).seed == 0
 
 
 def test_failing_sumo_run_is_one_error_and_leaves_no_traces(fresh_scenario: Path) -> None:

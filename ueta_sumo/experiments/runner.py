@@ -2,7 +2,10 @@
 
 Each finished episode is one JSON file ``episodes/<setting>__<scale>__<method>__<seed>.json``
 written atomically; a rerun skips the episodes that have one, so an interrupted
-evaluation resumes without recomputing anything.
+evaluation resumes without recomputing anything. Each file records the sha256 of every
+input its result depends on (:func:`episode_inputs`: the day's tables, manifest and
+traces, the planning days' traces, the models): one whose inputs have changed since
+(an edited ``orders.csv``, another ``policy.json``) is made again, and the run says so.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from ueta_sumo.experiments.spec import Setting
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.policies.base import env_config_for
 from ueta_sumo.policies.heuristics import make_policy
+from ueta_sumo.scenario.manifest import file_sha256
 from ueta_sumo.sim.hindsight import play_hindsight
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.live import LiveSimulator
@@ -52,6 +56,13 @@ class EpisodeKey:
     def file_name(self) -> str:
         method = f"{self.method}-{self.variant}" if self.variant else self.method
         return f"{self.setting.name}__{self.scale}__{method}__{self.seed}.json"
+
+
+# the files of a day an episode reads (the scenario's, then its traces), and of the models
+DAY_FILES = ("scenario.toml", "orders.csv", "riders.csv", "incidents.csv", "background.rou.xml",
+             "conditions.add.xml", "traces/edges.parquet", "traces/traversals.parquet")  # fmt: skip
+RL_FILES, ETA_FILES = ("policy.pt", "policy.json"), ("ensemble.pt", "ensemble.json")
+INPUTS = "inputs"  # the episode file's field: {what: sha256}
 
 
 @dataclass(frozen=True)
@@ -166,6 +177,25 @@ def play_sumo_dispatcher(world: World, config: EnvConfig, algorithm: str, seed: 
             "traffic_tt_change": sim.traffic_change()}  # fmt: skip
 
 
+def episode_inputs(day: Path, training: Sequence[Path], method: str, models: LearnedModels) -> dict[str, str]:
+    """The sha256 of every file an episode of ``method`` on ``day`` depends on, by a name that says which:
+    the day's files, each planning day's traces, and the models the method reads."""
+    files = {f"day/{name}": day / name for name in DAY_FILES if (day / name).exists()}
+    files |= {f"planning day {t.name}/traces/edges.parquet": t / "traces" / "edges.parquet" for t in training}
+    if models.rl_model is not None and method == "ueta":
+        files |= {f"--rl-model/{name}": models.rl_model / name for name in RL_FILES}
+    if models.eta_model is not None:
+        files |= {f"--eta-model/{name}": models.eta_model / name for name in ETA_FILES}
+    return {name: file_sha256(path) for name, path in files.items()}
+
+
+def changed_input(recorded: object, now: dict[str, str]) -> str | None:
+    """The first input whose sha256 differs from the one recorded (None: the same inputs)."""
+    if not isinstance(recorded, dict):
+        return "every input (the episode was made before inputs were recorded)"
+    return next((name for name in sorted({*recorded, *now}) if recorded.get(name) != now.get(name)), None)
+
+
 def setting_config(base: EnvConfig, setting: Setting, world: World) -> EnvConfig:
     return replace(base, noise=setting.noise, horizon_s=world.horizon_s * setting.horizon_fraction)
 
@@ -213,10 +243,12 @@ def store_row(out: Path, key: EpisodeKey, row: dict[str, Any]) -> None:
 
 
 def run_and_store(
-    day: Path, training: tuple[Path, ...], key: EpisodeKey, base: EnvConfig, out: Path, models: LearnedModels
-) -> EpisodeKey:
-    """One episode (in a local worker process); its result file is written atomically when it finishes."""
-    store_row(out, key, episode_row(day, training, key, base, models))
+    day: Path, training: tuple[Path, ...], key: EpisodeKey, base: EnvConfig, out: Path, models: LearnedModels,
+    inputs: dict[str, str] | None = None,
+) -> EpisodeKey:  # fmt: skip
+    """One episode (in a local worker process); its result file, with the ``inputs`` it was made from, is
+    written atomically when it finishes."""
+    store_row(out, key, {**episode_row(day, training, key, base, models), INPUTS: inputs or {}})
     return key
 
 
@@ -241,6 +273,7 @@ def _run_episodes_on_ray(
     models: LearnedModels,
     jobs: int,
     backend: Backend,
+    inputs: dict[EpisodeKey, dict[str, str]],
 ) -> Iterator[EpisodeKey]:
     """The episodes on Ray: each world's files put once into the object store, rows written here."""
     from ueta_sumo.cluster import connect, pack_days, pack_folder, run_on_ray
@@ -266,7 +299,7 @@ def _run_episodes_on_ray(
         key = todo[index]
         if key.file_name in written:  # a result that arrives twice is written once
             continue
-        store_row(out, key, row)
+        store_row(out, key, {**row, INPUTS: inputs[key]})
         written.add(key.file_name)
         yield key
 
@@ -288,11 +321,22 @@ def run_episodes(
 
     models = models or LearnedModels()
     out.mkdir(parents=True, exist_ok=True)
-    todo = sorted((k for k in keys if _read_episode(out / k.file_name) is None), key=lambda k: (k.scale, k.seed))
+    inputs = {k: episode_inputs(days[(k.scale, k.seed)], training[k.scale], k.method, models) for k in keys}
+    todo, remade = [], []
+    for k in keys:
+        row = _read_episode(out / k.file_name)
+        changed = None if row is None else changed_input(row.get(INPUTS), inputs[k])
+        if row is None or changed is not None:
+            todo.append(k)
+        if changed is not None:
+            remade.append(f"{out / k.file_name} ({changed})")
+    if remade:
+        print(f"{len(remade)} episode(s) made on other inputs than now are made again, e.g. {remade[0]}")
+    todo.sort(key=lambda k: (k.scale, k.seed))
     if backend.is_ray:
-        finished = _run_episodes_on_ray(todo, days, training, base, out, models, jobs, backend)
+        finished = _run_episodes_on_ray(todo, days, training, base, out, models, jobs, backend, inputs)
     else:
-        tasks = [(days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, models) for k in todo]
+        tasks = [(days[(k.scale, k.seed)], tuple(training[k.scale]), k, base, out, models, inputs[k]) for k in todo]
         finished = run_parallel(run_and_store, tasks, jobs)
     with tqdm(total=len(keys), initial=len(keys) - len(todo), desc="episodes", unit="ep",
               disable=not show_progress) as bar:  # fmt: skip
@@ -316,5 +360,6 @@ def read_episodes(out: Path, keys: Sequence[EpisodeKey]) -> list[dict[str, float
         row = _read_episode(out / k.file_name)
         if row is None:
             raise ScenarioError(f"{out / k.file_name}: missing or not a readable episode result; rerun to remake it")
+        row.pop(INPUTS, None)  # what it was made from, not a result
         rows.append(row)
     return rows

@@ -21,6 +21,7 @@ from ueta_sumo.roadnet import RoadNetwork, load_network
 from ueta_sumo.scenario.conditions import INCIDENTS, read_conditions
 from ueta_sumo.scenario.manifest import (
     BACKGROUND,
+    MANIFEST,
     ORDERS,
     RIDERS,
     Scenario,
@@ -54,6 +55,14 @@ class DaySummary:
     teleports: int
     traversals: int
     files_sha256: dict[str, str] = field(default_factory=dict)  # the trace files as written (empty: an older day)
+    inputs_sha256: dict[str, str] = field(default_factory=dict)  # what SUMO ran on (sim_inputs; empty: an older day)
+
+
+def sim_inputs(folder: Path) -> dict[str, str]:
+    """The sha256 of every file of the day that SUMO's run depends on: its manifest (seeds, the network's
+    sha256, the scale config), the background routes and the conditions it loads."""
+    names = [MANIFEST, BACKGROUND] + ([CONDITIONS_ADDITIONAL] if (folder / CONDITIONS_ADDITIONAL).exists() else [])
+    return {name: file_sha256(folder / name) for name in names}
 
 
 def check_background_edges(routes: Path, network: RoadNetwork) -> None:
@@ -123,13 +132,25 @@ def conditions_file(folder: Path, network: RoadNetwork, horizon_s: float) -> Pat
 
 
 def traces_complete(traces_dir: Path) -> bool:
-    """Every trace file is there and is the file that was written: its sha256 is the one in
-    ``summary.json`` (a day made before the hashes were recorded: its Parquet footers read)."""
+    """Every trace file is there and is the file that was written (its sha256 is the one in
+    ``summary.json``; a day made before the hashes were recorded: its Parquet footers read), and the
+    traces are of the day's own inputs as they are now (:func:`sim_inputs`; a day made before those were
+    recorded: of its seed and scale). Anything else means "simulate it again"."""
     import pyarrow.parquet as pq
 
     try:
-        recorded = json.loads((traces_dir / SUMMARY_FILE).read_text()).get("files_sha256") or {}
-    except (OSError, json.JSONDecodeError, AttributeError):
+        summary = json.loads((traces_dir / SUMMARY_FILE).read_text())
+        recorded = summary.get("files_sha256") or {}
+        inputs = summary.get("inputs_sha256") or {}
+        folder = traces_dir.parent
+        if inputs:
+            if inputs != sim_inputs(folder):
+                return False
+        else:
+            manifest = load_scenario(folder).manifest
+            if (summary.get("seed"), summary.get("scale")) != (manifest.seed, manifest.scale):
+                return False
+    except (OSError, json.JSONDecodeError, AttributeError, ScenarioError):
         return False
     for name in (EDGES_FILE, TRAVERSALS_FILE):
         path = traces_dir / name
@@ -148,7 +169,8 @@ def simulate_scenario(folder: Path, progress: Progress | None = None, force: boo
     """Run one scenario headless and write ``<folder>/traces/`` atomically.
 
     An existing complete ``traces/`` is kept (the run resumes) unless ``force``; an
-    incomplete one (a file missing or truncated) is made again.
+    incomplete one (a file missing or truncated), or one of other inputs (an edited
+    ``background.rou.xml`` or ``scenario.toml``, another day's traces), is made again.
     """
     scenario = load_scenario(folder)
     network = load_network(scenario.network_path)
@@ -206,7 +228,8 @@ def simulate_scenario(folder: Path, progress: Progress | None = None, force: boo
     with atomic_dir(scenario.traces_dir) as tmp:
         write_parquet_atomic(tmp / EDGES_FILE, edges)
         write_parquet_atomic(tmp / TRAVERSALS_FILE, traversals)
-        summary = replace(summary, files_sha256={n: file_sha256(tmp / n) for n in (EDGES_FILE, TRAVERSALS_FILE)})
+        summary = replace(summary, files_sha256={n: file_sha256(tmp / n) for n in (EDGES_FILE, TRAVERSALS_FILE)},
+                          inputs_sha256=sim_inputs(folder))  # fmt: skip
         write_text_atomic(tmp / SUMMARY_FILE, json.dumps(asdict(summary), indent=2) + "\n")
     return summary
 
