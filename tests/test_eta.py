@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -120,7 +121,16 @@ def test_small_end_to_end_beats_free_flow_and_round_trips(
     np.testing.assert_allclose(again.predict(val_snaps)[0], ensemble.predict(val_snaps)[0])
     with pytest.raises(ScenarioError, match="expected a model for this network"):
         Ensemble.load(tmp_path / "model", line_graph(square()), N_FEATURES)
-    (tmp_path / "model" / "ensemble.pt").write_bytes(b"not a checkpoint")
+    checkpoint = tmp_path / "model" / "ensemble.pt"
+    flipped = bytearray(checkpoint.read_bytes())
+    flipped[len(flipped) // 2] ^= 0x01
+    checkpoint.write_bytes(bytes(flipped))
+    with pytest.raises(ScenarioError, match=r"ensemble\.pt: not the file that was written"):
+        Ensemble.load(tmp_path / "model", line_graph(grid3), N_FEATURES)
+    described = json.loads((tmp_path / "model" / "ensemble.json").read_text())
+    described.pop("weights_sha256")  # written before the checksum: the file itself is read
+    (tmp_path / "model" / "ensemble.json").write_text(json.dumps(described))
+    checkpoint.write_bytes(b"not a checkpoint")
     with pytest.raises(ScenarioError, match="not a readable ensemble checkpoint"):
         Ensemble.load(tmp_path / "model", line_graph(grid3), N_FEATURES)
     with pytest.raises(ScenarioError, match="checkpoint not found"):

@@ -155,7 +155,16 @@ def test_a_saved_model_loads_with_weights_only_and_a_corrupt_one_is_a_clear_erro
     # the same weights saved again are the same bytes (an evaluation tells a model by its file's sha256)
     save_model(tmp_path / "again", loaded.policy, meta())
     assert (tmp_path / "again" / "policy.pt").read_bytes() == (tmp_path / "policy.pt").read_bytes()
-    (tmp_path / "policy.pt").write_bytes(b"not a checkpoint")
+    weights = tmp_path / "policy.pt"
+    flipped = bytearray(weights.read_bytes())
+    flipped[len(flipped) // 2] ^= 0x01  # one bit: torch would load it, with one weight changed
+    weights.write_bytes(bytes(flipped))
+    with pytest.raises(UetaError, match=r"policy\.pt: --rl-model: not the file that was written"):
+        UetaModel.load(tmp_path)
+    described = json.loads((tmp_path / "policy.json").read_text())
+    described.pop("weights_sha256")  # a model written before the checksum: the file itself is read
+    (tmp_path / "policy.json").write_text(json.dumps(described))
+    weights.write_bytes(b"not a checkpoint")
     with pytest.raises(UetaError, match=r"policy\.pt: corrupt"):
         UetaModel.load(tmp_path)
     with pytest.raises(UetaError, match="expected a folder written by `ueta train-rl`"):

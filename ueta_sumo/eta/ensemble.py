@@ -23,6 +23,7 @@ from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.eta.dataset import Snapshots
 from ueta_sumo.eta.model import EdgeGNN, batched_edge_index, cell_beta_nll
 from ueta_sumo.fileio import atomic_path, write_text_atomic
+from ueta_sumo.scenario.manifest import file_sha256
 
 CHECKPOINT = "ensemble.pt"
 
@@ -51,6 +52,16 @@ class EnsembleConfig:
                 raise ConfigError("<eta>", name, "an integer >= 1", getattr(self, name))
         if not 0.0 <= self.beta_nll <= 1.0:
             raise ConfigError("<eta>", "beta_nll", "a number in [0, 1]", self.beta_nll)
+
+
+def _recorded_sha256(folder: Path) -> str:
+    """``weights_sha256`` of the folder's ensemble.json ("" when there is none: an older model, or no file)."""
+    try:
+        meta = json.loads((folder / "ensemble.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return ""
+    value = meta.get("weights_sha256", "") if isinstance(meta, dict) else ""
+    return value if isinstance(value, str) else ""
 
 
 def _tensors(s: Snapshots, idx: np.ndarray) -> tuple[torch.Tensor, ...]:
@@ -161,7 +172,9 @@ class Ensemble:
         }
         with atomic_path(folder / CHECKPOINT) as tmp:
             torch.save(payload, tmp)
-        meta = {"config": asdict(self.config), "scale": self.scale, **extra}
+        # checked when it is read: a damaged or replaced checkpoint must not load without a word
+        meta = {"config": asdict(self.config), "scale": self.scale, **extra,
+                "weights_sha256": file_sha256(folder / CHECKPOINT)}  # fmt: skip
         write_text_atomic(folder / "ensemble.json", json.dumps(meta, indent=2, default=str) + "\n")
         return folder / CHECKPOINT
 
@@ -169,6 +182,11 @@ class Ensemble:
     def load(cls, folder: Path, edge_index: torch.Tensor, in_dim: int) -> Ensemble:
         """Load safely; a missing, corrupt or mismatched checkpoint raises ScenarioError naming it."""
         path = folder / CHECKPOINT
+        recorded = _recorded_sha256(folder)
+        if recorded and path.is_file() and file_sha256(path) != recorded:
+            raise ScenarioError(f"{path}: not the file that was written (its sha256 differs from field "
+                                "'weights_sha256' of ensemble.json): damaged or replaced; restore it or "
+                                "train again")  # fmt: skip
         try:
             payload = torch.load(path, weights_only=True)
         except FileNotFoundError as exc:

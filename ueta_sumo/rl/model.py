@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -21,6 +21,7 @@ import torch
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, FEATURE_BOUND, GLOBAL_FEATURES, TIME_SCALE_S
 from ueta_sumo.errors import UetaError
 from ueta_sumo.rl.network import CandidatePolicy, FrozenPolicy
+from ueta_sumo.scenario.manifest import file_sha256
 
 WEIGHTS, META = "policy.pt", "policy.json"
 CLIP_OBS = 10.0
@@ -38,6 +39,7 @@ class ModelMeta:
     epsilon: float = 1e-8  # added to the variance before dividing (VecNormalize's epsilon at training)
     inject: bool = False  # the ETA head's predictions feed the next observations (trained with λ_η > 0)
     contested_only: bool = False  # it decides where Pareto and pareto-admit differ, and follows them elsewhere
+    weights_sha256: str = ""  # policy.pt's sha256 when it was written, checked when it is read ("": an older model)
 
 
 def spaces(top_k: int) -> tuple[gym.spaces.Dict, gym.spaces.Discrete]:
@@ -70,6 +72,7 @@ def save_model(folder: Path, policy: CandidatePolicy, meta: ModelMeta) -> None:
     # one), so the same weights would differ byte for byte, and an evaluation tells a model by its bytes
     with atomic_path(folder / WEIGHTS) as tmp, tmp.open("wb") as fh:
         torch.save({k: v.detach().cpu() for k, v in policy.state_dict().items()}, fh)
+    meta = replace(meta, weights_sha256=file_sha256(folder / WEIGHTS))
     write_text_atomic(folder / META, json.dumps(asdict(meta), indent=2, default=str) + "\n")
 
 
@@ -97,6 +100,10 @@ class UetaModel:
             meta = ModelMeta(**json.loads(meta_path.read_text()))
         except (json.JSONDecodeError, TypeError) as exc:
             raise UetaError(f"{meta_path}: not a UETA model description ({exc})") from None
+        if meta.weights_sha256 and file_sha256(weights_path) != meta.weights_sha256:
+            raise UetaError(f"{weights_path}: {flag}: not the file that was written (its sha256 differs from "
+                            f"field 'weights_sha256' of {META}): damaged or replaced; restore it or "
+                            "train again")  # fmt: skip
         torch.set_num_threads(1)  # it acts in numpy (FrozenPolicy); torch threads would only crowd the workers
         try:
             state = torch.load(weights_path, map_location="cpu", weights_only=True)
