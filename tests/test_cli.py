@@ -135,6 +135,8 @@ def test_missing_rl_stack_is_one_line(
         (["train-rl", "--scale", "small", "--out", "x", "--train-days", "0"], "field 'train_days'"),
         (["train-rl", "--scale", "small", "--out", "x", "--val-days", "0"], "field 'val_days'"),
         (["train-rl", "--scale", "small", "--out", "x", "--anchor", "-1"], "field 'anchor'"),
+        (["evaluate", "--out", "x", "--train-days", "200000"], "at most 10000 days"),
+        (["train-rl", "--scale", "small", "--out", "x", "--train-days", "200000"], "at most 10000 days"),
     ],
 )
 def test_bad_ranges_are_one_line_errors(
@@ -144,6 +146,23 @@ def test_bad_ranges_are_one_line_errors(
     assert main(argv) == 2
     assert message in one_line_error(capsys)
     assert not (tmp_path / "x").exists()
+
+
+def test_more_jobs_than_cores_run_on_the_cores(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import argparse
+    import os
+
+    from ueta_sumo.cli import check_common
+
+    monkeypatch.setattr(os, "cpu_count", lambda: 2)
+    args = argparse.Namespace(command="evaluate", jobs=1000, backend="local")
+    check_common(args)
+    assert args.jobs == 2 and "this machine has 2 cores; running 2 processes" in capsys.readouterr().err
+    args = argparse.Namespace(command="evaluate", jobs=1000, backend="ray")  # a cluster's cores are its own
+    check_common(args)
+    assert args.jobs == 1000
 
 
 def test_train_rl_hands_its_options_to_the_training(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:

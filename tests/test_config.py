@@ -58,13 +58,26 @@ def test_unknown_scale_names_the_choices() -> None:
         ("traces", "interval_s", 1, "traces.interval_s"),
         (None, "horizon_s", 10, "horizon_s"),
         ("profile", "peak_center_s", 10_000, "profile.peak_center_s"),
+        # beyond any city: each of these made SUMO, randomTrips or the order generator run for ever
+        ("traffic", "vehicles_per_hour_peak", 1e12, "traffic.vehicles_per_hour_peak"),
+        ("traffic", "vehicles_per_hour_peak", 1e-9, "traffic.vehicles_per_hour_peak"),
+        ("traffic", "min_distance_m", 1e9, "traffic.min_distance_m"),
+        ("traffic", "min_distance_m", 5_000.0, "traffic.min_distance_m"),  # longer than the 3x3 grid's diagonal
+        ("orders", "orders_per_hour_peak", 1e12, "orders.orders_per_hour_peak"),
+        ("orders", "orders_per_hour_peak", 1e-9, "orders.orders_per_hour_peak"),
+        ("orders", "layout_seed", -5, "orders.layout_seed"),
+        ("orders", "load", 5, "orders.load"),  # above the riders' capacity 2
+        ("riders", "count", 10**12, "riders.count"),
+        ("riders", "capacity", 99999999999999999999, "riders.capacity"),
+        ("conditions", "surges_per_day", 1e6, "conditions.surges_per_day"),
+        ("conditions", "surge_vehicles_per_hour", 1e9, "conditions.surge_vehicles_per_hour"),
     ],
 )
 def test_out_of_range_values_name_file_and_field(
     tmp_path: Path, section: str | None, key: str, value: object, field: str
 ) -> None:
     doc = tiny_doc()
-    (doc[section] if section else doc)[key] = value
+    (doc.setdefault(section, {}) if section else doc)[key] = value
     path = tmp_path / "bad.toml"
     import tomli_w
 

@@ -528,6 +528,20 @@ def check_common(args: argparse.Namespace) -> None:
         value = getattr(args, name, None)
         if value is not None and value < 1:
             raise ConfigError(f"--{name.replace('_', '-')}", name, "an integer >= 1", value)
+    from ueta_sumo.pipeline import MAX_SEEDS
+
+    for name in ("train_days", "val_days"):  # each is that many days to make, as --seeds is
+        value = getattr(args, name, None)
+        if value is not None and value > MAX_SEEDS and not getattr(args, "many_days", False):
+            raise ConfigError(f"--{name.replace('_', '-')}", name,
+                              f"at most {MAX_SEEDS} days (--many-days lifts the cap)", value)  # fmt: skip
+    cores = os.cpu_count() or 1
+    jobs = getattr(args, "jobs", None)
+    if jobs is not None and jobs > cores and getattr(args, "backend", "local") != "ray":
+        # a process per job: more than the cores only share them, and each holds its own worlds in memory
+        print(f"--jobs {jobs}: this machine has {cores} cores; running {cores} processes (--backend ray for more)",
+              file=sys.stderr)  # fmt: skip
+        args.jobs = cores
     for name in ("eta_lambda", "beta", "anchor"):
         value = getattr(args, name, None)
         if value is not None and not (math.isfinite(value) and value >= 0):

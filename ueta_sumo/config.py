@@ -40,6 +40,12 @@ def _fraction(name: str, value: float) -> None:
     _require(0.0 <= value <= 1.0, name, "a number in [0, 1]", value)
 
 
+def _within(name: str, value: float, lo: float, hi: float, what: str) -> None:
+    """A rate or size a user can break: finite, at least ``lo`` and at most ``hi`` (beyond any real city: a
+    larger value would only make SUMO, randomTrips or the order generator run for ever)."""
+    _require(math.isfinite(value) and lo <= value <= hi, name, f"{what} in [{lo:g}, {hi:g}]", value)
+
+
 @dataclass(frozen=True)
 class NetworkConfig:
     """A ``netgenerate`` grid: ``grid_x × grid_y`` junctions, ``block_m`` apart."""
@@ -102,10 +108,10 @@ class TrafficConfig:
     time_to_teleport_s: float = 300.0
 
     def __post_init__(self) -> None:
-        _positive("vehicles_per_hour_peak", self.vehicles_per_hour_peak)
-        _require(self.fringe_factor >= 0, "fringe_factor", "a number >= 0", self.fringe_factor)
-        _require(self.min_distance_m >= 0, "min_distance_m", "a length >= 0 m", self.min_distance_m)
-        _positive("time_to_teleport_s", self.time_to_teleport_s)
+        _within("vehicles_per_hour_peak", self.vehicles_per_hour_peak, 1.0, 200_000.0, "vehicles per hour")
+        _within("fringe_factor", self.fringe_factor, 0.0, 1e6, "a number")
+        _within("min_distance_m", self.min_distance_m, 0.0, 100_000.0, "a length [m]")
+        _within("time_to_teleport_s", self.time_to_teleport_s, 1.0, 86_400.0, "a time [s]")
 
 
 @dataclass(frozen=True)
@@ -120,12 +126,14 @@ class OrdersConfig:
     load: int = 1
 
     def __post_init__(self) -> None:
-        _positive("orders_per_hour_peak", self.orders_per_hour_peak)
-        _require(self.restaurants >= 1, "restaurants", "an integer >= 1", self.restaurants)
+        _within("orders_per_hour_peak", self.orders_per_hour_peak, 1.0, 100_000.0, "orders per hour")
+        _within("restaurants", self.restaurants, 1, 100_000, "an integer")
+        _within("layout_seed", self.layout_seed, 0, 2**32 - 1, "an integer")
         lo, hi = self.prep_time_s
         _require(0 <= lo <= hi, "prep_time_s", "[min, max] with 0 <= min <= max", self.prep_time_s)
-        _require(self.sla_s > hi, "sla_s", f"a target > the longest preparation time {hi} s", self.sla_s)
-        _require(self.load >= 1, "load", "an integer >= 1", self.load)
+        _require(math.isfinite(hi) and math.isfinite(self.sla_s) and self.sla_s > hi, "sla_s",
+                 f"a finite target > the longest preparation time {hi} s", self.sla_s)  # fmt: skip
+        _within("load", self.load, 1, 1_000, "an integer")
 
 
 @dataclass(frozen=True)
@@ -138,8 +146,8 @@ class RidersConfig:
     shift_end_s: float = -1.0
 
     def __post_init__(self) -> None:
-        _require(self.count >= 1, "count", "an integer >= 1", self.count)
-        _require(self.capacity >= 1, "capacity", "an integer >= 1", self.capacity)
+        _within("count", self.count, 1, 100_000, "an integer")
+        _within("capacity", self.capacity, 1, 1_000, "an integer")
         _require(self.shift_start_s >= 0, "shift_start_s", "a time >= 0 s", self.shift_start_s)
         _require(
             self.shift_end_s == -1.0 or self.shift_end_s > self.shift_start_s,
@@ -203,7 +211,8 @@ class ConditionsConfig:
         _range("rain_order_factor", self.rain_order_factor, 0.5, 3.0)
         _range("surge_duration_s", self.surge_duration_s, 60.0, 86400.0, " s")
         _require(0.1 <= self.rain_headway_s <= 5.0, "rain_headway_s", "a headway in [0.1, 5] s", self.rain_headway_s)
-        _positive("surge_vehicles_per_hour", self.surge_vehicles_per_hour)
+        _within("surges_per_day", self.surges_per_day, 0.0, 100.0, "a number")
+        _within("surge_vehicles_per_hour", self.surge_vehicles_per_hour, 1.0, 20_000.0, "vehicles per hour")
         _require(
             self.rerouting_period_s == 0 or self.rerouting_period_s >= 1,
             "rerouting_period_s",
@@ -247,6 +256,19 @@ class ScaleConfig:
             "profile.peak_center_s",
             f"a time within the horizon (<= {self.horizon_s} s)",
             self.profile.peak_center_s,
+        )
+        _require(
+            self.orders.load <= self.riders.capacity,
+            "orders.load",
+            f"at most riders.capacity ({self.riders.capacity}): no rider could carry an order",
+            self.orders.load,
+        )
+        diagonal = math.hypot(self.network.grid_x - 1, self.network.grid_y - 1) * self.network.block_m
+        _require(
+            self.traffic.min_distance_m < 0.9 * diagonal,
+            "traffic.min_distance_m",
+            f"less than 90% of the grid's diagonal ({0.9 * diagonal:.0f} m): no trips are that long",
+            self.traffic.min_distance_m,
         )
         _require(
             self.riders.shift_start_s < self.horizon_s,
