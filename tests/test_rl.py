@@ -930,3 +930,18 @@ def test_the_seed_evaluated_is_the_best_on_validation_days_and_a_bad_record_is_a
     (tmp_path / SELECTED).write_text("{")
     with pytest.raises(UetaError, match=r"selected.json: field 'model'"):
         resolve_model(tmp_path)
+
+
+def test_a_checkpoint_is_unpickled_only_if_it_is_the_one_the_run_wrote(tmp_path: Path) -> None:
+    from ueta_sumo.rl.train import check_checkpoint, record_checkpoint
+
+    zipped, stats = tmp_path / "ppo_256_steps.zip", tmp_path / "ppo_vecnormalize_256_steps.pkl"
+    zipped.write_bytes(b"model " * 100)
+    stats.write_bytes(b"stats " * 100)
+    with pytest.raises(UetaError, match=r"ppo_256_steps\.sha256\.json: missing"):
+        check_checkpoint(zipped, stats)  # a checkpoint nothing vouches for (an older run, a copied one)
+    record_checkpoint(zipped, stats)
+    check_checkpoint(zipped, stats)
+    stats.write_bytes(b"stats " * 99 + b"evil! ")  # a pickle that is not the one written
+    with pytest.raises(UetaError, match=r"vecnormalize_256_steps\.pkl: not the file this run wrote"):
+        check_checkpoint(zipped, stats)

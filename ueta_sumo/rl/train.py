@@ -78,6 +78,7 @@ from ueta_sumo.rl.model import META, WEIGHTS, ModelMeta, UetaModel, make_policy_
 from ueta_sumo.rl.network import CandidatePolicy
 from ueta_sumo.rl.rollout import DeviationTeacher, RolloutTeacher
 from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
+from ueta_sumo.scenario.manifest import file_sha256
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, load_world, with_fleet
@@ -616,6 +617,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         resumed_at = checkpoint_steps(checkpoints[-1])
         started -= cut_curve_at(curve_path, resumed_at)  # the curve's clock goes on from where it stopped
         stats = checkpoints[-1].with_name(checkpoints[-1].stem.replace("ppo_", "ppo_vecnormalize_") + ".pkl")
+        check_checkpoint(checkpoints[-1], stats)  # before anything of it is unpickled
         if stats.exists():
             norm = VecNormalize.load(str(stats), norm.venv)
         venv = InjectVecEnv(norm)
@@ -714,6 +716,8 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
                 write_validation(out / "checkpoints" / f"ppo_validation_{self.num_timesteps}_steps.json", each)
                 norm.save(str(out / "checkpoints" / f"ppo_vecnormalize_{self.num_timesteps}_steps.pkl"))
                 model.save(out / "checkpoints" / f"ppo_{self.num_timesteps}_steps.zip")
+                record_checkpoint(out / "checkpoints" / f"ppo_{self.num_timesteps}_steps.zip",
+                                  out / "checkpoints" / f"ppo_vecnormalize_{self.num_timesteps}_steps.pkl")  # fmt: skip
                 append_curve(curve_path, self.num_timesteps, time.perf_counter() - started, level, pareto_level)
             return True
 
@@ -909,6 +913,36 @@ def keep_best(out: Path, selection: str = "best") -> dict[str, Any]:
     return kept | ({"rule": "paired", "tests": tests} if selection == "paired" else {})
 
 
+def _checkpoint_record(zipped: Path) -> Path:
+    return zipped.with_name(zipped.stem + ".sha256.json")
+
+
+def record_checkpoint(zipped: Path, stats: Path) -> None:
+    """Write the sha256 of a checkpoint's files (SB3's zip and VecNormalize's pickle) beside them."""
+    from ueta_sumo.fileio import write_text_atomic
+
+    digests = {p.name: file_sha256(p) for p in (zipped, stats) if p.is_file()}
+    write_text_atomic(_checkpoint_record(zipped), json.dumps(digests, indent=2) + "\n")
+
+
+def check_checkpoint(zipped: Path, stats: Path) -> None:
+    """Refuse a checkpoint whose files are not those the run wrote (:func:`record_checkpoint`), before SB3 and
+    pickle read them: both can run code from a crafted file. This catches a damaged, swapped or edited
+    checkpoint; it cannot stop someone who rewrites the record too (a training folder is trusted data)."""
+    record = _checkpoint_record(zipped)
+    try:
+        digests = json.loads(record.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        raise UetaError(
+            f"{record}: missing or unreadable: the checkpoint {zipped.name} is not resumed (nothing "
+            f"says it is the one this run wrote); delete {zipped.parent} to start over"
+        ) from None
+    for path in (zipped, stats):
+        if path.is_file() and digests.get(path.name) != file_sha256(path):
+            raise UetaError(f"{path}: not the file this run wrote (its sha256 differs from {record.name}); it is "
+                            f"not unpickled: delete {zipped.parent} to start over")  # fmt: skip
+
+
 def write_checkpoint_model(out: Path, steps: int, dest: Path) -> None:
     """Write checkpoint ``ppo_<steps>_steps`` of the run in ``out`` (its policy, with the normalisation saved
     beside it) as a model folder ``dest``, which ``ueta evaluate --rl-model`` reads.
@@ -923,6 +957,7 @@ def write_checkpoint_model(out: Path, steps: int, dest: Path) -> None:
         if not path.is_file():
             raise UetaError(f"{path}: missing (a finished run's checkpoint and its normalisation are needed)")
     last_meta = json.loads((out / LAST / META).read_text())
+    check_checkpoint(zipped, stats)
     _, params, _ = load_from_zip_file(zipped, device="cpu")
     with stats.open("rb") as fh:
         rms = pickle.load(fh).obs_rms["global"]
