@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 
 from ueta_sumo.config import ScaleConfig, load_config
+from ueta_sumo.days import make_scenario
 from ueta_sumo.roadnet import RoadNetwork, load_network
-from ueta_sumo.scenario.build import make_scenario
 from ueta_sumo.sumo.run import simulate_scenario
 
 DATA = Path(__file__).parent / "data"

@@ -16,10 +16,10 @@ import pytest
 
 from ueta_sumo.cli import main
 from ueta_sumo.config import ScaleConfig
+from ueta_sumo.days import make_scenario
 from ueta_sumo.errors import ScenarioError, UetaError
 from ueta_sumo.fileio import atomic_dir, folder_lock
 from ueta_sumo.pipeline import parse_seeds
-from ueta_sumo.scenario.build import make_scenario
 from ueta_sumo.scenario.manifest import load_scenario
 from ueta_sumo.scenario.tables import read_day_tables
 

@@ -16,9 +16,9 @@ import tomli_w
 
 from tests.day_digest import day_digest, routes_digest
 from ueta_sumo.config import CONDITION_PRESETS, ConditionsConfig, ScaleConfig, config_from_dict, load_config
+from ueta_sumo.days import derive_seeds, make_scenario
 from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.roadnet import RoadNetwork
-from ueta_sumo.scenario.build import derive_seeds, make_scenario
 from ueta_sumo.scenario.conditions import INCIDENTS, DayConditions, Incident, draw_conditions, read_conditions
 from ueta_sumo.scenario.generate import generate_orders, generate_riders
 from ueta_sumo.sumo.network import default_network_path

@@ -14,6 +14,7 @@ torch = pytest.importorskip("torch", reason="the learn extra (torch, torch-geome
 
 from tests.hand_graphs import square  # noqa: E402
 from ueta_sumo.config import ScaleConfig  # noqa: E402
+from ueta_sumo.days import make_scenario  # noqa: E402
 from ueta_sumo.errors import ScenarioError  # noqa: E402
 from ueta_sumo.eta.dataset import DYNAMIC_FEATURES, STATIC_FEATURES, Snapshots, historical, load_days, snapshots  # noqa: E402
 from ueta_sumo.eta.ensemble import Ensemble, EnsembleConfig, train_member  # noqa: E402
@@ -21,7 +22,6 @@ from ueta_sumo.eta.metrics import gaussian_metrics  # noqa: E402
 from ueta_sumo.eta.model import SIGMA_FLOOR_S, EdgeGNN, batched_edge_index, cell_beta_nll, line_graph  # noqa: E402
 from ueta_sumo.eta.scoring import edge_rows, predict_days, trip_sigma  # noqa: E402
 from ueta_sumo.roadnet import RoadNetwork  # noqa: E402
-from ueta_sumo.scenario.build import make_scenario  # noqa: E402
 from ueta_sumo.sumo.run import simulate_scenario  # noqa: E402
 
 N_FEATURES = len(STATIC_FEATURES) + len(DYNAMIC_FEATURES)

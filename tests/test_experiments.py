@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 from scipy import stats
 
+from ueta_sumo.dispatch.outcome import OutcomeConfig
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.errors import ConfigError, SimulationError, UetaError
 from ueta_sumo.experiments.evaluate import check_fingerprint, episode_keys, run_fingerprint
@@ -33,7 +34,6 @@ from ueta_sumo.experiments.spec import (
     select,
     with_ueta,
 )
-from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World
 

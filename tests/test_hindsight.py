@@ -10,6 +10,7 @@ import pytest
 
 from tests.hand_graphs import hand_sized_instance
 from ueta_sumo.dispatch.domain import Order, Route, StopKind
+from ueta_sumo.dispatch.outcome import OutcomeConfig
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
@@ -17,7 +18,6 @@ from ueta_sumo.experiments.report import tables_markdown
 from ueta_sumo.experiments.runner import run_episode
 from ueta_sumo.experiments.spec import BOUND, select, with_bound
 from ueta_sumo.roadnet import RoadNetwork
-from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World
 from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths

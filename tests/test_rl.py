@@ -19,6 +19,7 @@ from gymnasium.utils.env_checker import check_env
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, GLOBAL_FEATURES, TIME_SCALE_S
 from ueta_sumo.errors import UetaError
+from ueta_sumo.methods import make_method
 from ueta_sumo.policies.heuristics import Admission, Pareto, make_policy
 from ueta_sumo.rl.gate import Gate
 from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, save_model, spaces
@@ -312,7 +313,7 @@ def test_the_contested_demonstrations_are_the_teachers_refusals(tiny_world: Worl
 @pytest.mark.sumo
 def test_a_contested_only_model_is_asked_only_the_contested_decisions(tiny_world: World) -> None:
     from ueta_sumo.env.dispatch_env import DispatchEnv
-    from ueta_sumo.policies.ueta import UetaPolicy
+    from ueta_sumo.rl.policy import UetaPolicy
 
     calls = []
 
@@ -417,8 +418,8 @@ def test_the_model_teacher_plays_the_model_and_labels_the_other_answer_played_ou
     the label exactly where it beats the day's own outcome."""
     from ueta_sumo.env.dispatch_env import DispatchEnv
     from ueta_sumo.policies.heuristics import Wait
-    from ueta_sumo.policies.ueta import UetaPolicy
     from ueta_sumo.rl.gate import skip_agreed
+    from ueta_sumo.rl.policy import UetaPolicy
     from ueta_sumo.rl.rollout import played_out
 
     torch.manual_seed(0)
@@ -643,7 +644,7 @@ def test_an_injected_eta_is_clipped_to_the_planners_range_and_read_by_the_next_o
 
 def test_eta_greedy_falls_back_to_the_heads_soonest_delivery() -> None:
     from ueta_sumo.errors import ConfigError
-    from ueta_sumo.policies.ueta import HeadEtaGreedy, UetaPolicy, make_fallback
+    from ueta_sumo.rl.policy import HeadEtaGreedy, UetaPolicy, make_fallback
 
     class Broken(UetaModel):
         def evaluate(self, obs, with_eta=True):  # type: ignore[no-untyped-def,override]
@@ -903,10 +904,10 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
 def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     from ueta_sumo.cli import main
     from ueta_sumo.policies.heuristics import Greedy, Wait
-    from ueta_sumo.policies.ueta import HeadEtaGreedy
+    from ueta_sumo.rl.policy import HeadEtaGreedy
 
     save_model(tmp_path, make_policy_net(K, 32), meta())
-    kinds = {name: type(make_policy("ueta", 0, tmp_path, name).fallback) for name in ("greedy", "eta-greedy", "wait")}
+    kinds = {name: type(make_method("ueta", 0, tmp_path, name).fallback) for name in ("greedy", "eta-greedy", "wait")}
     assert kinds == {"greedy": Greedy, "eta-greedy": HeadEtaGreedy, "wait": Wait}
     with pytest.raises(SystemExit):
         main(["evaluate", "--scales", "small", "--out", str(tmp_path / "e"), "--rl-model", str(tmp_path),

@@ -7,9 +7,9 @@ import pandas as pd
 import pytest
 
 from ueta_sumo.config import ScaleConfig
+from ueta_sumo.days import make_scenario
 from ueta_sumo.errors import ScenarioError
 from ueta_sumo.roadnet import RoadNetwork
-from ueta_sumo.scenario.build import make_scenario
 from ueta_sumo.scenario.generate import arrival_times, generate_orders, restaurant_edges
 from ueta_sumo.scenario.manifest import load_scenario
 from ueta_sumo.scenario.tables import read_orders, read_riders

@@ -13,6 +13,7 @@ from gymnasium.utils.env_checker import check_env
 from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.domain import StopKind
 from ueta_sumo.dispatch.kernel import fast_candidates
+from ueta_sumo.dispatch.outcome import OutcomeConfig
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.env.candidate_rules import pareto_pick, planned_outcome
@@ -23,7 +24,6 @@ from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.policies.base import env_config_for
 from ueta_sumo.policies.heuristics import Pareto, RandomPolicy, make_policy
 from ueta_sumo.sim.kpis import episode_kpis, eta_metrics, gini
-from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.realised import RealisedTimes
 from ueta_sumo.sim.simulator import DispatchSimulator, OrderStatus, SimParams
 from ueta_sumo.sim.world import World, load_world

@@ -9,9 +9,9 @@ import pytest
 
 from tests.hand_graphs import random_table, square
 from ueta_sumo.dispatch.domain import Order, Rider
+from ueta_sumo.dispatch.outcome import OutcomeConfig
 from ueta_sumo.experiments.report import holm
 from ueta_sumo.sim.kpis import episode_kpis
-from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.realised import CommonDraws, RealisedTimes
 from ueta_sumo.sim.simulator import DispatchSimulator, OrderStatus, SimParams
 from ueta_sumo.sim.world import World

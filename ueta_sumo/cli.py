@@ -51,7 +51,7 @@ def cmd_network(args: argparse.Namespace) -> int:
 
 
 def cmd_scenario(args: argparse.Namespace) -> int:
-    from ueta_sumo.scenario.build import make_scenario
+    from ueta_sumo.days import make_scenario
     from ueta_sumo.scenario.manifest import load_scenario
 
     config = load_config(args.scale)

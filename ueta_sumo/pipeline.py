@@ -15,6 +15,7 @@ import pandas as pd
 
 from ueta_sumo.cluster import LOCAL, Backend
 from ueta_sumo.config import ScaleConfig, config_to_dict
+from ueta_sumo.days import make_scenario
 from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.fileio import folder_lock, write_csv_atomic, write_text_atomic
 from ueta_sumo.fingerprints import first_difference
@@ -25,7 +26,6 @@ from ueta_sumo.report.congestion import (
     plot_ratio_over_day,
 )
 from ueta_sumo.roadnet import RoadNetwork
-from ueta_sumo.scenario.build import make_scenario
 from ueta_sumo.scenario.conditions import DayConditions, read_conditions
 from ueta_sumo.scenario.manifest import MANIFEST, TRACES, file_sha256, load_scenario
 from ueta_sumo.sumo.run import EDGES_FILE, DaySummary, read_summary, simulate_scenario, traces_complete

@@ -30,8 +30,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import emit
 
 from ueta_sumo.env.dispatch_env import EnvConfig
-from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE, play_episode
+from ueta_sumo.experiments.runner import play_episode
 from ueta_sumo.pipeline import day_folder
+from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sim.simulator import Traversal
 from ueta_sumo.sim.world import load_world
 

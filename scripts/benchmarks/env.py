@@ -24,10 +24,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import emit, scale_network
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
-from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
+from ueta_sumo.methods import make_method
 from ueta_sumo.pipeline import day_folder, make_days
 from ueta_sumo.policies.base import Policy, env_config_for
-from ueta_sumo.policies.heuristics import Greedy, Pareto, RandomPolicy, make_policy
+from ueta_sumo.policies.heuristics import Greedy, Pareto, RandomPolicy
+from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sim.world import load_world
 from ueta_sumo.sumo.network import default_network_path
 
@@ -69,7 +70,7 @@ def main() -> None:
     result: dict[str, object] = {"scale": args.scale, "episodes": args.episodes}
     policies: list[tuple[str, Policy]] = [("random", RandomPolicy(seed=0)), ("greedy", Greedy()), ("pareto", Pareto())]
     if args.rl_model:
-        policies.append(("ueta", make_policy("ueta", 0, args.rl_model)))
+        policies.append(("ueta", make_method("ueta", 0, args.rl_model)))
     for name, policy in policies:
         env = DispatchEnv(world, env_config_for(policy, EnvConfig()))
         measure(env, policy, seed=99)  # warm-up: numba's cached kernel is loaded on first use

@@ -25,9 +25,10 @@ from common import emit, scale_network
 from ueta_sumo.cluster import LOCAL, Backend, connect
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.experiments.evaluate import episode_keys
-from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE, run_episodes
+from ueta_sumo.experiments.runner import run_episodes
 from ueta_sumo.experiments.spec import select
 from ueta_sumo.pipeline import day_folder, make_days, parse_seeds
+from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sumo.network import default_network_path
 
 # timing columns, and reopt's share of epochs its wall-clock budget cut short (machine-dependent too)

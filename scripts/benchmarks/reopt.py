@@ -26,8 +26,9 @@ from common import emit, scale_network
 
 from ueta_sumo.dispatch.reopt import ReoptConfig
 from ueta_sumo.env.dispatch_env import EnvConfig
-from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE, play_episode
+from ueta_sumo.experiments.runner import play_episode
 from ueta_sumo.pipeline import day_folder, make_days, parse_seeds
+from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sim.world import load_world
 from ueta_sumo.sumo.network import default_network_path
 

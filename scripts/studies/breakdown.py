@@ -31,10 +31,9 @@ import pandas as pd
 from scipy import stats
 from tqdm import tqdm
 
+from ueta_sumo.dispatch.outcome import OutcomeConfig
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.experiments.runner import (
-    PLANNING_DAYS,
-    TRAINING_SEED_BASE,
     build_world,
     play_episode,
     setting_config,
@@ -43,7 +42,7 @@ from ueta_sumo.experiments.runner import (
 from ueta_sumo.experiments.spec import FINAL, TIGHT
 from ueta_sumo.fileio import atomic_path, write_csv_atomic
 from ueta_sumo.pipeline import day_folder, parse_seeds
-from ueta_sumo.sim.outcome import OutcomeConfig
+from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sim.simulator import OrderStatus
 
 SLOT_S = 900.0

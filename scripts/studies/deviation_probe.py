@@ -31,11 +31,11 @@ from tqdm import tqdm
 
 from ueta_sumo.config import load_config
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
-from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.pipeline import day_folder, parse_seeds
 from ueta_sumo.rl.rollout import DeviationTeacher
 from ueta_sumo.rl.train import RLConfig
+from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.world import World, load_world, with_fleet
 

@@ -28,12 +28,12 @@ from deviation_probe import FLEETS  # the probe's fleets, by the names in its ro
 
 from ueta_sumo.config import load_config
 from ueta_sumo.env.dispatch_env import DispatchEnv
-from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.pipeline import day_folder
 from ueta_sumo.rl.gate import Gate
 from ueta_sumo.rl.model import UetaModel
 from ueta_sumo.rl.train import RLConfig
+from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sim.world import load_world, with_fleet
 
 

@@ -24,10 +24,11 @@ import pandas as pd
 
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.experiments.report import holm, paired_test
-from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE, setting_world
+from ueta_sumo.experiments.runner import setting_world
 from ueta_sumo.experiments.spec import FINAL, TIGHT, Setting
 from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.pipeline import day_folder, parse_seeds
+from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sim.live import LiveSimulator
 from ueta_sumo.sim.realised import RealisedTimes
 from ueta_sumo.sim.world import World, load_world

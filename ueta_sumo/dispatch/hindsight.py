@@ -51,11 +51,11 @@ from ueta_sumo.dispatch.ortools_plan import (
     solve_pdp,
     transit_matrix,
 )
+from ueta_sumo.dispatch.outcome import MINUTE_S, OutcomeConfig
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.reopt import ReoptConfig, reoptimise
 from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.errors import ConfigError
-from ueta_sumo.sim.outcome import MINUTE_S, OutcomeConfig
 from ueta_sumo.traffic.paths import SlotPaths
 
 POINT = 30_000  # integer cost units per point of the outcome return (a second of click-to-door is 10 at 0.02/min)

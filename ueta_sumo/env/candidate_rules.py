@@ -17,9 +17,9 @@ import numpy as np
 import numpy.typing as npt
 
 from ueta_sumo.dispatch.candidates import Candidates
+from ueta_sumo.dispatch.outcome import MINUTE_S, OutcomeConfig
 from ueta_sumo.dispatch.pareto import best_on_front, non_dominated
 from ueta_sumo.env.reward import RewardConfig
-from ueta_sumo.sim.outcome import MINUTE_S, OutcomeConfig
 
 
 def planned_outcome(

@@ -40,6 +40,7 @@ from ueta_sumo.dispatch.candidates import Candidates
 from ueta_sumo.dispatch.domain import Route, StopKind
 from ueta_sumo.dispatch.hindsight import HindsightConfig
 from ueta_sumo.dispatch.ortools_plan import OrtoolsConfig, solve_epoch
+from ueta_sumo.dispatch.outcome import OutcomeConfig
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.reopt import ReoptConfig, reoptimise
 from ueta_sumo.dispatch.route_sim import tightest_slack
@@ -58,7 +59,6 @@ from ueta_sumo.env.reward import RewardConfig
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.sim.kpis import OPEN
 from ueta_sumo.sim.live import WORLDS, make_simulator
-from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.realised import RealisedTimes, noise_delta
 from ueta_sumo.sim.simulator import AdvanceEvents, DispatchSimulator, SimParams
 from ueta_sumo.sim.world import World, load_world, shortened

@@ -14,7 +14,7 @@ candidates with (ΔC is linear in Δσ, so the environment re-prices it exactly)
 method's *decision* weights — the Ablation's β = 0 — live in the policy and its kernel.
 
 This is the thesis's reward, built from *planned* quantities at dispatch time; the
-primary yardstick is the outcome return (:mod:`ueta_sumo.sim.outcome`).
+primary yardstick is the outcome return (:mod:`ueta_sumo.dispatch.outcome`).
 """
 
 from __future__ import annotations

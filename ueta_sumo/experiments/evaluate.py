@@ -20,8 +20,6 @@ from ueta_sumo.errors import ScenarioError, UetaError
 from ueta_sumo.experiments.report import write_report
 from ueta_sumo.experiments.runner import (
     HINDSIGHT,
-    PLANNING_DAYS,
-    TRAINING_SEED_BASE,
     EpisodeKey,
     LearnedModels,
     read_episodes,
@@ -32,6 +30,7 @@ from ueta_sumo.fileio import write_text_atomic
 from ueta_sumo.fingerprints import refuse_if_made_otherwise
 from ueta_sumo.pipeline import day_folder, make_days, simulate_folders
 from ueta_sumo.scenario.manifest import file_sha256, load_scenario
+from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sumo.network import build_network, default_network_path
 
 PACKAGES = ("ueta_sumo", "eclipse-sumo", "libsumo", "numpy", "scipy", "pandas", "numba", "gymnasium")

@@ -1,6 +1,6 @@
 """From episode results to the files a reader opens: CSVs, paired tests, tables and plots.
 
-The **outcome return** (:mod:`ueta_sumo.sim.outcome`) is the primary yardstick and
+The **outcome return** (:mod:`ueta_sumo.dispatch.outcome`) is the primary yardstick and
 comes first everywhere; Algorithm 1's reward (``reward``, from planned quantities)
 is reported next to it as the thesis's column. Paired tests compare methods on the
 same days (and the same common random numbers); their p values are Holm-corrected

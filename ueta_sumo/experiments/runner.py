@@ -24,8 +24,8 @@ from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.errors import ConfigError, ScenarioError, SimulationError
 from ueta_sumo.experiments.spec import Setting
 from ueta_sumo.fileio import write_text_atomic
+from ueta_sumo.methods import make_method
 from ueta_sumo.policies.base import env_config_for
-from ueta_sumo.policies.heuristics import make_policy
 from ueta_sumo.scenario.manifest import file_sha256
 from ueta_sumo.sim.hindsight import play_hindsight
 from ueta_sumo.sim.kpis import episode_kpis
@@ -34,8 +34,6 @@ from ueta_sumo.sim.realised import RealisedTimes, noise_delta
 from ueta_sumo.sim.world import World, load_world, with_fleet
 from ueta_sumo.workers import run_parallel
 
-TRAINING_SEED_BASE = 1000  # training days are seeds 1000, 1001, ... — never an evaluated seed
-PLANNING_DAYS = 10  # the history behind the planning tables: days 1000–1009, the ETA model's training days
 # SUMO's own dispatchers (live world only), by method name
 SUMO_METHODS = {f"sumo-{name}": name for name in ("greedy", "greedyClosest", "greedyShared", "routeExtension")}
 HINDSIGHT = "hindsight"  # the reference with perfect information (``ueta bound``; replay world only)
@@ -104,7 +102,7 @@ def play_episode(
         if config.world != "sumo":
             raise ConfigError("--methods", "method", f"{method!r} only in the live world (--world sumo)", method)
         method, config = method.removesuffix(READY_SUFFIX), replace(config, reveal="ready")
-    policy = make_policy(method, seed, rl_model, rl_fallback)
+    policy = make_method(method, seed, rl_model, rl_fallback)
     # policies read what they need from the Decision; no observation is encoded they would not use
     config = replace(env_config_for(policy, config), observe=False)
     env = DispatchEnv(world, config)

@@ -22,7 +22,6 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 import numpy.typing as npt
@@ -171,12 +170,11 @@ class Fallback:
         return self.fallback.act(decision)
 
 
-METHODS = ("greedy", "pareto", "pareto-admit", "reopt", "ortools", "ueta", "random", "ablation")
+HEURISTICS = ("greedy", "pareto", "pareto-admit", "reopt", "ortools", "random", "ablation")
 
 
-def make_policy(name: str, seed: int, rl_model: Path | None = None, rl_fallback: str = "greedy") -> Policy:
-    """A policy by its method name (the CLI boundary); ``ueta`` needs a trained model (``rl_model``) and
-    falls back on ``rl_fallback`` when it cannot act."""
+def make_policy(name: str, seed: int) -> Policy:
+    """A heuristic by its method name (``ueta``, a trained model, is ``ueta_sumo.methods.make_method``'s)."""
     from ueta_sumo.errors import ConfigError
 
     if name == "greedy":
@@ -198,13 +196,4 @@ def make_policy(name: str, seed: int, rl_model: Path | None = None, rl_fallback:
         return RandomPolicy(seed=seed)
     if name == "eta_greedy":
         return EtaGreedy()
-    if name == "ueta":
-        if rl_model is None:
-            raise ConfigError("--rl-model", "rl_model", "a folder written by `ueta train-rl` for method 'ueta'")
-        from ueta_sumo.rl import require_rl
-
-        require_rl()
-        from ueta_sumo.policies.ueta import UetaPolicy  # torch only when UETA is asked for
-
-        return UetaPolicy.from_folder(rl_model, rl_fallback)
-    raise ConfigError("--methods", "method", f"one of {', '.join(METHODS)}", name)
+    raise ConfigError("--methods", "method", f"one of {', '.join((*HEURISTICS, 'ueta'))}", name)

@@ -9,7 +9,7 @@ open: take the late insertion, take another, or hold the order back. Everywhere 
 A model trained with ``contested_only`` (``ueta train-rl --contested-only``) decides
 only the contested decisions; at the others it takes the heuristics' shared choice, in
 training (:func:`skip_agreed`, in the training environment and in the teacher's play)
-and in evaluation (:class:`~ueta_sumo.policies.ueta.UetaPolicy`). An episode is then
+and in evaluation (:class:`~ueta_sumo.rl.policy.UetaPolicy`). An episode is then
 about a quarter as many steps, each of which matters: PPO's credit of a delivery
 reaches back over fewer steps, and the clone is fitted to the decisions that differ.
 """

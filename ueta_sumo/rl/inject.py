@@ -4,7 +4,7 @@ sb3 chooses the actions and steps the vectorised environment; between the two, t
 wrapper runs the policy's joint ETA head on the observation the actions were chosen
 from and hands each environment the prediction for its chosen candidate
 (:meth:`~ueta_sumo.env.dispatch_env.DispatchEnv.inject`). Evaluation does the same
-through :class:`~ueta_sumo.policies.ueta.UetaPolicy`, from the same forward pass.
+through :class:`~ueta_sumo.rl.policy.UetaPolicy`, from the same forward pass.
 """
 
 from __future__ import annotations

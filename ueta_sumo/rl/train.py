@@ -69,21 +69,19 @@ import torch
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, TIME_SCALE_S
 from ueta_sumo.errors import ConfigError, UetaError
-from ueta_sumo.experiments.runner import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.policies.base import Policy
 from ueta_sumo.policies.heuristics import Admission, Pareto, Wait
-from ueta_sumo.policies.ueta import UetaPolicy
 from ueta_sumo.rl.gate import Gate, skip_agreed
 from ueta_sumo.rl.model import META, WEIGHTS, ModelMeta, UetaModel, make_policy_net, normalise_global, save_model
 from ueta_sumo.rl.network import CandidatePolicy
+from ueta_sumo.rl.policy import UetaPolicy
 from ueta_sumo.rl.rollout import DeviationTeacher, RolloutTeacher
 from ueta_sumo.rl.training_env import DayPoolEnv, EtaLabel
+from ueta_sumo.seeds import PLANNING_DAYS, RL_TRAIN_SEED_BASE, RL_VAL_SEED_BASE, TRAINING_SEED_BASE
 from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, load_world, with_fleet
 
-RL_TRAIN_SEED_BASE = 2000
-RL_VAL_SEED_BASE = 2100
 DEMOS = "demos.npz"  # the teacher's play: what the anchor reads, and what a run started again clones from
 DEMOS_MADE = "demos.json"  # the settings the teacher's play depends on (demos are reused only where they match)
 # (the seed is not one of them: the teachers are deterministic, so training seeds may share one play)

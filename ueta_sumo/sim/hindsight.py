@@ -15,11 +15,10 @@ import math
 from dataclasses import replace
 
 import numpy as np
-from gymnasium.utils import seeding
 
 from ueta_sumo.dispatch.hindsight import HindsightConfig, solve_day
+from ueta_sumo.dispatch.outcome import OutcomeConfig
 from ueta_sumo.sim.kpis import episode_kpis
-from ueta_sumo.sim.outcome import OutcomeConfig
 from ueta_sumo.sim.realised import RealisedTimes
 from ueta_sumo.sim.simulator import DispatchSimulator, SimParams
 from ueta_sumo.sim.world import World, shortened
@@ -35,8 +34,9 @@ class HindsightSimulator(DispatchSimulator):
 
 def episode_key_of(seed: int) -> int:
     """The key of the common random numbers that the environment draws for an episode of ``seed``."""
-    rng, _ = seeding.np_random(seed)
-    return int(rng.integers(0, 2**63 - 1))
+    # gymnasium's Env.reset(seed) seeds np_random as Generator(PCG64(SeedSequence(seed))), which is
+    # numpy's default_rng(seed): the same key, without importing gymnasium into the core (a test holds it)
+    return int(np.random.default_rng(seed).integers(0, 2**63 - 1))
 
 
 def truth_world(world: World) -> World:

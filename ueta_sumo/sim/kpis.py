@@ -21,7 +21,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ueta_sumo.sim.outcome import OUTCOME_TERMS, OutcomeConfig
+from ueta_sumo.dispatch.outcome import OUTCOME_TERMS, OutcomeConfig
 from ueta_sumo.sim.simulator import DispatchSimulator, OrderStatus
 
 SIGMA_FLOOR_S = 1.0  # σ below this is treated as this in the NLL and the intervals

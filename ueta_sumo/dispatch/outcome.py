@@ -11,11 +11,12 @@ The weights are fixed once, from the product's point of view, not tuned to any
 method's result: a delivery is worth 1; a late delivery is refunded (−1) and each
 minute late costs a tenth more; a 25-minute click-to-door costs half a delivery; a
 rejected or undelivered order costs two (the delivery lost, and as much again for the
-customer turned away). Per-minute lateness alone would carry about 1% of the mass:
-late orders here are mostly a minute or two late, and the refund is what makes
-lateness weigh (about 7% at main). The report
-gives each term's share of the total mass, so a reader sees that lateness and delay
-weigh in.
+customer turned away). How much each term weighs depends on the world, so the report
+gives each term's share of the total mass (``outcome_share_*``): a reader sees whether
+lateness, delay or refusals decide a ranking.
+
+It lives in ``dispatch/`` because planners price candidates with it too (the hindsight
+reference's objective, pareto-admit's planned outcome); the simulator scores with it.
 
 The environment pays the same terms as step rewards (``reward_mode="outcome"``): a
 delivered or rejected order's credit arrives at the step in which it happens, the

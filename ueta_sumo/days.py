@@ -1,4 +1,8 @@
-"""Composition root of a scenario: background demand, orders, riders and manifest in one folder."""
+"""Making a day: background demand (SUMO's tools), orders, riders and manifest in one scenario folder.
+
+It stands above `scenario/` (what a day is: its tables, conditions and manifest) and `sumo/` (which
+runs SUMO's tools on it), composing both; neither imports it.
+"""
 
 from __future__ import annotations
 
