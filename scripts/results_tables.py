@@ -3,9 +3,10 @@
     .venv/bin/python scripts/results_tables.py [--raw docs/results/raw] [--readme README.md] [--check]
 
 Reads only committed files: ``docs/results/raw/table1_<scale>/`` (``summary.csv`` and ``stats.csv`` of
-``ueta evaluate --experiment final --scales <scale>``, see ``docs/results/raw/README.md``). A scale whose
-folder is missing is left out with a line naming the command that makes it. The README's block lies
-between ``<!-- results:begin -->`` and ``<!-- results:end -->``; the rest of the README is kept as it is.
+``ueta evaluate --experiment final,admission --scales <scale> --with-bound``, see
+``docs/results/raw/README.md``). A scale whose folder is missing is left out with a line naming the
+command that makes it. The README's block lies between ``<!-- results:begin -->`` and
+``<!-- results:end -->``; the rest of the README is kept as it is.
 ``--check`` writes nothing and fails when either file is not what the raw files give (CI-friendly).
 """
 
@@ -45,14 +46,15 @@ def _load(raw: Path, scale: str) -> tuple[pd.DataFrame, pd.DataFrame] | None:
     folder = raw / f"table1_{scale}"
     if not (folder / "summary.csv").is_file() or not (folder / "stats.csv").is_file():
         return None
-    summary = pd.read_csv(folder / "summary.csv")
-    return summary[summary.experiment == "final"], pd.read_csv(folder / "stats.csv")
+    summary = pd.read_csv(folder / "summary.csv")  # the final group, and the admission group's pareto-admit
+    summary = summary[summary.experiment.isin(["final", "admission"])].drop_duplicates(["setting", "method"])
+    return summary, pd.read_csv(folder / "stats.csv")
 
 
 def _holm_vs_pareto(stats: pd.DataFrame, setting: str, method: str, metric: str = "outcome_return") -> float:
-    rows = stats[(stats.setting == setting) & (stats.method == method) & (stats.baseline == "pareto")
-                 & (stats.metric == metric)]  # fmt: skip
-    return float(rows.wilcoxon_p_holm.iloc[0]) if len(rows) else math.nan
+    at = stats[(stats.setting == setting) & (stats.metric == metric)]
+    rows = at[((at.method == method) & (at.baseline == "pareto")) | ((at.method == "pareto") & (at.baseline == method))]
+    return float(rows.wilcoxon_p_holm.iloc[0]) if len(rows) else math.nan  # either way round: the test is symmetric
 
 
 def _missing(scale: str) -> str:
