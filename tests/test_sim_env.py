@@ -471,3 +471,18 @@ def test_pareto_admit_waits_only_when_no_pending_order_is_worth_taking(tiny_worl
                 assert not worth.any(), f"it waited at {decision.now_s:.0f} s with a good insertion left"
             _, _, done, _, _ = env.step(action)
     assert hopeless > 0, "no insertion was worse than a refusal: the test checks nothing"
+
+
+@pytest.mark.parametrize("max_wait_s", [60.0, 150.0])
+def test_an_unassigned_order_is_rejected_in_the_first_epoch_after_its_wait(
+    tiny_world: World, max_wait_s: float
+) -> None:
+    heavy = replace(tiny_world, orders=tuple(replace(o, load=5) for o in tiny_world.orders))  # nobody can carry them
+    sim = DispatchSimulator(heavy, RealisedTimes(heavy.truth, 0.0), SimParams(max_wait_s=max_wait_s), 0)
+    period, rejected_at = 30.0, {}
+    while not sim.done():
+        events = sim.advance(min(sim.now + period, sim.end_s))
+        rejected_at.update(dict.fromkeys(events.rejected, sim.now))
+    assert set(rejected_at) == set(range(len(heavy.orders)))
+    for k, order in enumerate(heavy.orders):
+        assert order.t_placed_s + max_wait_s < rejected_at[k] <= order.t_placed_s + max_wait_s + period, k
