@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +35,7 @@ from ueta_sumo.experiments.spec import (
     select,
     with_ueta,
 )
+from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World
 
@@ -155,6 +157,23 @@ def test_every_method_is_scored_with_both_yardsticks(tiny_world: World, method: 
         else:  # still open when the episode ended
             by_hand -= w.undelivered
     assert row["outcome_return"] == pytest.approx(by_hand, abs=1e-9)
+    # on time: delivered by the deadline, over every order placed (rejected and undelivered ones are not)
+    on_time = sum(r.status == OrderStatus.DELIVERED and r.t_delivered_s <= o.deadline_s
+                  for o, r in zip(tiny_world.orders, env.sim.records, strict=True))  # fmt: skip
+    assert row["on_time_rate"] == on_time / len(tiny_world.orders)
+    late = [r.t_delivered_s - o.deadline_s for o, r in zip(tiny_world.orders, env.sim.records, strict=True)
+            if r.status == OrderStatus.DELIVERED]  # fmt: skip
+    assert row["mean_lateness_s"] == pytest.approx(np.mean(np.maximum(0.0, late)))
+    # the same records against deadlines that every other delivery misses by 30 s: on time drops exactly so
+    delivered = [k for k, r in enumerate(env.sim.records) if r.status == OrderStatus.DELIVERED]
+    missed = set(delivered[::2])
+    env.sim.world = replace(tiny_world, orders=tuple(
+        replace(o, deadline_s=env.sim.records[k].t_delivered_s - 30.0) if k in missed else o
+        for k, o in enumerate(tiny_world.orders)))  # fmt: skip
+    kept = sum(
+        env.sim.records[k].t_delivered_s <= tiny_world.orders[k].deadline_s for k in delivered if k not in missed
+    )
+    assert episode_kpis(env.sim)["on_time_rate"] == pytest.approx(kept / len(tiny_world.orders))
     assert row["decision_ms_p50"] > 0 and row["env_step_ms_p50"] >= 0
     assert row["decisions"] == row["steps"]
 

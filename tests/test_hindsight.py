@@ -51,7 +51,7 @@ def test_the_day_model_finds_the_optimum_of_a_hand_sized_instance(grid3: RoadNet
     """Capacity 1: every plan is a sequence of whole orders per rider, so brute force is small."""
     pytest.importorskip("ortools")
     from ueta_sumo.dispatch.hindsight import outcome_objective
-    from ueta_sumo.dispatch.ortools_plan import cheapest_insertions, pdp_problem, solve_pdp, transit_matrix
+    from ueta_sumo.dispatch.ortools_plan import SearchLimit, cheapest_insertions, pdp_problem, solve_pdp, transit_matrix
 
     paths = SlotPaths.build(EdgeGraph.from_network(grid3), TravelTimes.free_flow(grid3))  # static: exact here
     orders, riders = hand_sized_instance(grid3, seed, ready_max_s=300, deadline_after_s=(900, 1200), capacity=1)
@@ -59,7 +59,8 @@ def test_the_day_model_finds_the_optimum_of_a_hand_sized_instance(grid3: RoadNet
     loc = problem.locations()
     eta, _ = paths.eta(loc[:, None], loc[None, :], np.zeros((len(loc), len(loc))))
     params = KernelParams(beta=0.0, service_s=SERVICE_S)
-    plan = solve_pdp(problem, transit_matrix(problem, eta), outcome_objective(OutcomeConfig()), 2000,
+    limit = SearchLimit(solutions=2000, time_cap_ms=10_000)
+    plan = solve_pdp(problem, transit_matrix(problem, eta), outcome_objective(OutcomeConfig()), limit,
                      cheapest_insertions(riders, orders, paths, params))  # fmt: skip
     assert plan is not None
     assert sorted(s.order_id for r in plan for s in r.stops) == sorted(o.order_id for o in orders for _ in (0, 1))

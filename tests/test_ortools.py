@@ -64,7 +64,7 @@ def test_the_model_finds_the_optimum_of_a_hand_sized_instance(grid3: RoadNetwork
     paths = SlotPaths.build(EdgeGraph.from_network(grid3), TravelTimes.free_flow(grid3))  # static: exact here
     orders, riders = hand_sized_instance(grid3, seed, ready_max_s=120, deadline_after_s=(100, 400), capacity=2)
     plan = solve_epoch(riders, orders, {o.order_id: o for o in orders}, paths, 0.0, PARAMS,
-                       OrtoolsConfig(time_limit_ms=2000))  # fmt: skip
+                       OrtoolsConfig(solution_limit=2000))  # fmt: skip
     assert plan is not None
     assert sorted(s.order_id for r in plan for s in r.stops) == sorted(o.order_id for o in orders for _ in (0, 1))
     optimum = brute_force(riders, orders, paths)
@@ -98,3 +98,19 @@ def test_a_missing_ortools_is_one_line_naming_the_extra(monkeypatch: pytest.Monk
     monkeypatch.setattr(importlib, "import_module", without_ortools)
     with pytest.raises(UetaError, match=r"needs the 'ortools' extra: pip install -e '\.\[ortools\]'"):
         make_policy("ortools", 0)
+
+
+def test_the_epoch_search_is_limited_by_work_so_it_repeats_exactly(grid3: RoadNetwork) -> None:
+    """OR-Tools stops after a number of solutions, not a wall time: the same epoch gives the same plans however
+    busy the machine (the time cap is a guard); fewer solutions allowed never plan better."""
+    pytest.importorskip("ortools")
+    from ueta_sumo.dispatch.ortools_plan import OrtoolsConfig, solve_epoch
+
+    paths = SlotPaths.build(EdgeGraph.from_network(grid3), TravelTimes.free_flow(grid3))
+    orders, riders = hand_sized_instance(grid3, 3, ready_max_s=120, deadline_after_s=(100, 400), capacity=2)
+    by_id = {o.order_id: o for o in orders}
+    runs = [solve_epoch(riders, orders, by_id, paths, 0.0, PARAMS, OrtoolsConfig(solution_limit=n))
+            for n in (1, 1, 400, 400)]  # fmt: skip
+    assert all(r is not None for r in runs)
+    assert runs[0] == runs[1] and runs[2] == runs[3]
+    assert objective(runs[2], paths, 0.0) <= objective(runs[0], paths, 0.0)  # type: ignore[arg-type]

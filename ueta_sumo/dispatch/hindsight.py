@@ -45,6 +45,7 @@ from ueta_sumo.dispatch.kernel import fast_candidates
 from ueta_sumo.dispatch.ortools_plan import (
     PdpProblem,
     RoutingObjective,
+    SearchLimit,
     cheapest_insertions,
     pdp_problem,
     require_ortools,
@@ -194,7 +195,9 @@ def solve_day(
     for _ in range(1 + config.refine):
         t_left = _node_times(problem, paths, timed_by)
         eta, _ = paths.eta(loc[:, None], loc[None, :], np.broadcast_to(t_left[:, None], (len(loc), len(loc))))
-        found = solve_pdp(problem, transit_matrix(problem, eta), objective, budget_ms, current)
+        # the whole day is cut by time, not by solutions: its budget is the user's --time-limit (see HindsightConfig)
+        limit = SearchLimit(solutions=2**62, time_cap_ms=budget_ms)
+        found = solve_pdp(problem, transit_matrix(problem, eta), objective, limit, current)
         solves += 1
         if found is None:
             break

@@ -23,7 +23,7 @@ cheapest in travel), plus Ψ per second late. ``ortools`` is an optional depende
 from __future__ import annotations
 
 import importlib
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -43,21 +43,45 @@ def require_ortools() -> None:
         raise UetaError("the 'ortools' method needs the 'ortools' extra: pip install -e '.[ortools]'") from None
 
 
+# about what 200 ms of search found per epoch at main on one core of a 2-core machine (the time limit it replaces)
+EPOCH_SOLUTIONS = 100
 DELIVERY_WEIGHT = 1  # per second from now until a drop-off (the riders' travel has weight 1 too)
 SHIFT_PENALTY_PER_S = 100  # per second of a route past its rider's shift (against Ψ = 2 for lateness)
+
+
+@dataclass(frozen=True)
+class SearchLimit:
+    """When OR-Tools' local search stops: after ``solutions`` solutions (work: the same plans on any machine),
+    or at ``time_cap_ms`` of wall time, a guard that should never bind (an evaluation reports the share of
+    epochs that reached it, ``ortools_cut_share``: where it is above 0, that method's results depend on the
+    machine)."""
+
+    solutions: int
+    time_cap_ms: float
+
+    def __post_init__(self) -> None:
+        if self.solutions < 1:
+            raise ConfigError("<ortools>", "solution_limit", "an integer >= 1", self.solutions)
+        if not self.time_cap_ms > 0:
+            raise ConfigError("<ortools>", "time_cap_ms", "a time > 0 ms", self.time_cap_ms)
 
 
 @dataclass(frozen=True)
 class OrtoolsConfig:
     """The solver's budget and the price of leaving an order for later (service and Ψ are the kernel's)."""
 
-    time_limit_ms: float = 200.0  # solver wall time per epoch
+    solution_limit: int = EPOCH_SOLUTIONS  # solutions the search may find per epoch (a deterministic limit)
+    time_cap_ms: float = 5_000.0  # a guard per epoch; a solve it cuts is counted (ortools_cut_share)
     drop_penalty_s: float = 3600.0  # per node: leaving a pending order (two nodes) unplanned costs twice this
 
     def __post_init__(self) -> None:
-        for name in ("time_limit_ms", "drop_penalty_s"):
-            if not getattr(self, name) > 0:
-                raise ConfigError("<ortools>", name, "a number > 0", getattr(self, name))
+        SearchLimit(self.solution_limit, self.time_cap_ms)
+        if not self.drop_penalty_s > 0:
+            raise ConfigError("<ortools>", "drop_penalty_s", "a number > 0", self.drop_penalty_s)
+
+    @property
+    def limit(self) -> SearchLimit:
+        return SearchLimit(self.solution_limit, self.time_cap_ms)
 
 
 @dataclass(frozen=True)
@@ -168,8 +192,9 @@ def solve_pdp(
     problem: PdpProblem,
     transit: np.ndarray,
     objective: RoutingObjective,
-    time_limit_ms: float,
+    limit: SearchLimit,
     initial: Sequence[Route],
+    on_solution: Callable[[], None] | None = None,
 ) -> list[Route] | None:
     """New routes for every rider from OR-Tools' routing solver, or None if it found none.
 
@@ -245,10 +270,13 @@ def solve_pdp(
     search = pywrapcp.DefaultRoutingSearchParameters()
     search.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PARALLEL_CHEAPEST_INSERTION
     search.local_search_metaheuristic = routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
-    search.time_limit.FromMilliseconds(max(1, int(time_limit_ms)))
+    search.solution_limit = limit.solutions  # the deterministic limit
+    search.time_limit.FromMilliseconds(max(1, int(limit.time_cap_ms)))  # a guard
     node_of_stop = {(node.stop.order_id, node.stop.kind): k for k, node in enumerate(nodes) if node.stop is not None}
     initial_routes = [[manager.NodeToIndex(node_of_stop[(s.order_id, s.kind)]) for s in route.stops]
                       for route in initial]  # fmt: skip
+    if on_solution is not None:  # (a benchmark counts the solutions a time budget finds)
+        model.AddAtSolutionCallback(on_solution)
     model.CloseModelWithParameters(search)
     start_from = model.ReadAssignmentFromRoutes(initial_routes, True)
     solution = (
@@ -293,4 +321,4 @@ def solve_epoch(
     eta, _ = paths.eta(loc[:, None], loc[None, :], np.full((n, n), now_s))
     transit = transit_matrix(problem, eta)
     initial = cheapest_insertions(routes, pending, paths, params)
-    return solve_pdp(problem, transit, RoutingObjective.of_epoch(params, config), config.time_limit_ms, initial)
+    return solve_pdp(problem, transit, RoutingObjective.of_epoch(params, config), config.limit, initial)

@@ -143,6 +143,9 @@ def _play(env: DispatchEnv, policy: Any, config: EnvConfig, seed: int) -> dict[s
     fallbacks = float(getattr(policy, "fallbacks", 0))
     cut = [e.cut_short for e in env.reopt_stats]
     extra = {"reopt_cut_share": float(sum(cut)) / len(cut)} if cut else {}  # epochs the budget cut short
+    if config.ortools is not None and env.epoch_plan_ms:  # epochs whose search the time guard, not its limit, ended
+        guard = 0.95 * config.ortools.time_cap_ms
+        extra["ortools_cut_share"] = float(sum(ms >= guard for ms in env.epoch_plan_ms)) / len(env.epoch_plan_ms)
     if isinstance(env.sim, LiveSimulator):
         env.sim.close()  # SUMO writes the background's traversals when it ends
         extra["riders_left_sumo"] = float(len(env.sim.run.left))
