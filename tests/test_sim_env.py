@@ -414,6 +414,7 @@ def test_no_rider_acts_after_its_shift_and_overtime(tiny_world: World, end_s: fl
     assert cut > 0  # the plan reached past the shift: those orders are undelivered
     kpis = episode_kpis(sim)
     assert kpis["undelivered"] == cut
+    assert kpis["outcome_undelivered"] == pytest.approx(-OutcomeConfig().undelivered * cut)  # each costs its price
     assert 0 < kpis["utilisation"] <= 1.0
 
 
