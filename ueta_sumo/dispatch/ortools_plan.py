@@ -43,8 +43,9 @@ def require_ortools() -> None:
         raise UetaError("the 'ortools' method needs the 'ortools' extra: pip install -e '.[ortools]'") from None
 
 
-# about what 200 ms of search found per epoch at main on one core of a 2-core machine (the time limit it replaces)
-EPOCH_SOLUTIONS = 100
+# what 200 ms of search (the time limit it replaces) found per epoch at main, day 0, on one core of a 2-core
+# machine: 8 on average over 209 epochs (median 2, p90 16; scripts/benchmarks/reopt.py times the method)
+EPOCH_SOLUTIONS = 8
 DELIVERY_WEIGHT = 1  # per second from now until a drop-off (the riders' travel has weight 1 too)
 SHIFT_PENALTY_PER_S = 100  # per second of a route past its rider's shift (against Ψ = 2 for lateness)
 
