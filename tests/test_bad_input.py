@@ -140,6 +140,9 @@ def test_a_damaged_episode_result_is_run_again_and_named_when_read(tmp_path: Pat
     assert _read_episode(path) == {"outcome_return": 1.0, "method": key.method}
     path.write_text('{"outcome_return": 1.0, "meth')  # truncated by hand or by a full disk
     assert _read_episode(path) is None  # so run_episodes runs it again
+    for damaged in ("abc", None, [1.0]):  # a yardstick that is not a number: run again, never left out of a table
+        path.write_text(json.dumps({"outcome_return": damaged, "method": key.method}))
+        assert _read_episode(path) is None
     with pytest.raises(ScenarioError, match=rf"{key.file_name}: missing or not a readable episode result"):
         read_episodes(tmp_path, [key])
 
@@ -411,3 +414,30 @@ def test_a_day_folder_holding_another_seed_is_refused(tmp_path: Path, tiny_confi
     make_scenario(tiny_config, GRID3, 7, day_folder(tmp_path, 5))  # day_005 holds seed 7
     with pytest.raises(ScenarioError, match=r"field 'scenario.seed': expected 5 \(the folder's\), got 7"):
         make_days(tiny_config, GRID3, [5], tmp_path, jobs=1, show_progress=False)
+
+
+def test_a_repeated_column_of_a_day_table_is_one_line(fresh_scenario: Path) -> None:
+    from ueta_sumo.scenario.tables import read_orders
+
+    path = fresh_scenario / "orders.csv"
+    lines = path.read_text().splitlines()
+    path.write_text("\n".join([lines[0] + ",load"] + [line + ",9" for line in lines[1:]]) + "\n")
+    with pytest.raises(ScenarioError, match=r"orders\.csv: field 'load': expected one column of that name, got 2"):
+        read_orders(path)
+
+
+@pytest.mark.parametrize(
+    ("field", "value"),
+    [("global_var", [-1.0] * 7), ("global_mean", [0.0] * 3), ("global_mean", [float("nan")] * 7)],
+)
+def test_a_model_with_a_broken_normalisation_is_refused(tmp_path: Path, field: str, value: list[float]) -> None:
+    pytest.importorskip("torch")
+    from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, save_model
+
+    meta = ModelMeta(16, "spread", 3, 32, (0.0,) * 7, (1.0,) * 7, {})
+    save_model(tmp_path, make_policy_net(16, 32), meta)
+    described = json.loads((tmp_path / "policy.json").read_text())
+    described[field] = value
+    (tmp_path / "policy.json").write_text(json.dumps(described))
+    with pytest.raises(UetaError, match=rf"policy\.json: field '{field}': expected 7"):
+        UetaModel.load(tmp_path)

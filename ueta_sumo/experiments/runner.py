@@ -352,7 +352,9 @@ def _read_episode(path: Path) -> dict[str, float | str] | None:
         row = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError):
         return None
-    return row if isinstance(row, dict) and "outcome_return" in row else None
+    if not isinstance(row, dict) or not isinstance(row.get("outcome_return"), int | float):
+        return None  # a result without a number for the yardstick is no result: run again, not dropped later
+    return row
 
 
 def read_episodes(out: Path, keys: Sequence[EpisodeKey]) -> list[dict[str, float | str]]:

@@ -100,6 +100,17 @@ class UetaModel:
             meta = ModelMeta(**json.loads(meta_path.read_text()))
         except (json.JSONDecodeError, TypeError) as exc:
             raise UetaError(f"{meta_path}: not a UETA model description ({exc})") from None
+        n = len(GLOBAL_FEATURES)
+        for name in ("global_mean", "global_var"):  # the normalisation of the global features it was trained with
+            values = getattr(meta, name)
+            numbers = isinstance(values, list | tuple) and len(values) == n
+            fine = numbers and all(
+                isinstance(v, int | float) and math.isfinite(v) and (name == "global_mean" or v >= 0) for v in values
+            )
+            if not fine:
+                what = "finite numbers" if name == "global_mean" else "finite variances >= 0"
+                raise UetaError(f"{meta_path}: field '{name}': expected {n} {what} (one per global feature), "
+                                f"got {values!r}")  # fmt: skip
         if meta.weights_sha256 and file_sha256(weights_path) != meta.weights_sha256:
             raise UetaError(f"{weights_path}: {flag}: not the file that was written (its sha256 differs from "
                             f"field 'weights_sha256' of {META}): damaged or replaced; restore it or "

@@ -61,6 +61,13 @@ def read_table(path: Path, columns: tuple[Column, ...]) -> pd.DataFrame:
         frame = pd.read_csv(path, dtype=str, keep_default_na=False)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise ScenarioError(f"{path}: not a readable CSV table: {exc}") from None
+    with path.open(encoding="utf-8") as fh:  # pandas renames a repeated column (load, load.1): read the header
+        header = [name.strip() for name in fh.readline().rstrip("\r\n").split(",")]
+    repeated = sorted({name for name in header if header.count(name) > 1})
+    if repeated:
+        raise ScenarioError(
+            f"{path}: field '{repeated[0]}': expected one column of that name, got {header.count(repeated[0])}"
+        )
     missing = [c.name for c in columns if c.name not in frame.columns]
     if missing:
         raise ScenarioError(
