@@ -206,6 +206,25 @@ def test_ctrl_c_stops_the_workers_at_once_and_quietly(fresh: bool) -> None:
     assert not [p for p in workers if _is_worker(p)], "no worker outlives the run"
 
 
+@pytest.mark.parametrize("fresh", [False, True])
+def test_a_killed_run_takes_its_workers_with_it(fresh: bool) -> None:
+    """SIGKILL leaves the parent no time to stop anything: the workers must die with it by themselves."""
+    child = subprocess.Popen([sys.executable, "-c", INTERRUPTIBLE.format(fresh=fresh)], start_new_session=True,
+                             stderr=subprocess.DEVNULL)  # fmt: skip
+    time.sleep(4)
+    workers = [p for p in _children_of(child.pid) if _is_worker(p)]
+    assert len(workers) >= 2, "the workers had started"
+    child.kill()
+    child.wait(timeout=10)
+    deadline = time.monotonic() + 10
+    while any(_is_worker(p) for p in workers) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    left = [p for p in workers if _is_worker(p)]
+    for p in left:  # do not leave them to the next test
+        os.kill(p, signal.SIGKILL)
+    assert not left, "a worker outlived a killed run"
+
+
 def _children_of(pid: int) -> list[int]:
     out = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout.split()
     return [int(p) for p in out]

@@ -9,7 +9,8 @@ Two shapes, one function (:func:`run_parallel`):
   Ctrl-C or on another task's error. Results come back through a pipe per task, so
   a killed worker cannot leave a shared queue locked.
 * a pool (episodes): workers that keep what they loaded between tasks. They ignore
-  SIGINT; on Ctrl-C or on a task's error the parent terminates them and cancels the rest.
+  SIGINT; on Ctrl-C or on a task's error the parent terminates them and cancels the rest;
+  killed outright, the parent takes them with it (Linux: ``PR_SET_PDEATHSIG``).
 
 Either way the parent raises the task's error (a :class:`UetaError` as the same
 one-line message) or ``KeyboardInterrupt``, and a worker never prints a traceback.
@@ -40,7 +41,10 @@ PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 
 
 def _worker_signals() -> None:
+    """A pool worker: Ctrl-C is the parent's to handle, and the worker dies with its parent (a SIGKILL to
+    the run must not leave idle workers holding their worlds in memory)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _die_with_parent()
 
 
 def _die_with_parent() -> None:
