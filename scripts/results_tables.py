@@ -98,6 +98,10 @@ def results_md(raw: Path) -> str:
         for setting, fleet in FLEETS:
             if (loaded[0].setting == setting).any():
                 out += [f"### {fleet} fleet", "", *table(*loaded, setting), ""]
+        figure = raw.parent / f"table1_{scale}.png"  # the run's plots/final.png, copied by reproduce.sh
+        if figure.is_file():
+            out += [f"![Table I at {scale}: each method's mean ± std over the days, both fleets]"
+                    f"(results/{figure.name})", ""]  # fmt: skip
     return "\n".join(out).rstrip() + "\n"
 
 
