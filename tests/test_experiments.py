@@ -271,3 +271,35 @@ def test_ueta_joins_every_group_and_is_tested_against_pareto_and_pareto_admit_wh
     assert ("ueta", "pareto-admit") in admission.comparisons
     assert ("ueta", "pareto-admit") not in final.comparisons  # not where pareto-admit does not run
     assert with_ueta(groups) == groups  # idempotent
+
+
+@pytest.mark.sumo
+def test_calibrate_measures_each_day_and_says_which_bands_hold(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from ueta_sumo.cli import main
+    from ueta_sumo.experiments.calibrate import BANDS
+    from ueta_sumo.scenario.tables import read_orders
+
+    from .conftest import TINY_TOML
+
+    out, days = tmp_path / "cal", tmp_path / "days"
+    assert main(["calibrate", "--scale", str(TINY_TOML), "--seeds", "4000-4002", "--days", str(days),
+                 "--out", str(out), "--jobs", "1"]) == 0  # fmt: skip
+    table = pd.read_csv(out / "calibration.csv")
+    assert table.seed.tolist() == [4000, 4001, 4002]
+    for row in table.itertuples():
+        orders = read_orders(days / "tiny" / f"day_{row.seed}" / "orders.csv")
+        assert row.orders == len(orders)
+        assert row.median_prep_s == pytest.approx((orders.t_ready_s - orders.t_placed_s).median())
+        riders = pd.read_csv(days / "tiny" / f"day_{row.seed}" / "riders.csv")
+        hours = float((riders.shift_end_s - riders.shift_start_s).sum()) / 3600
+        assert row.riders == len(riders) and row.orders_per_rider_hour == pytest.approx(len(orders) / hours)
+        assert 0 <= row.pareto_rejected_share <= 1 and 0 <= row.pareto_on_time <= 1
+    # the tiny grid is no delivery world: its trips are a few hundred metres, so that band is out
+    md = (out / "calibration.md").read_text()
+    assert md.count("\n| ") == len(BANDS) + 1  # the header and a row per band
+    assert "`median_pickup_dropoff_m` | " in md and "| ≥ 1500 | **out** |" in md
+    assert main(["calibrate", "--scale", str(TINY_TOML), "--seeds", "0-2", "--days", str(days),
+                 "--out", str(out)]) == 2  # fmt: skip
+    assert "expected calibration days" in capsys.readouterr().err

@@ -287,6 +287,21 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_calibrate(args: argparse.Namespace) -> int:
+    """Measure a scale's world against real operations on calibration days (Pareto only)."""
+    from ueta_sumo.experiments.calibrate import calibrate
+    from ueta_sumo.pipeline import parse_seeds
+
+    config = load_config(args.scale)
+    seeds = parse_seeds(args.seeds, limit=_seed_limit(args))
+    if any(s < 1000 for s in seeds):  # never the evaluated days: a world is tuned on days no method is compared on
+        raise UetaError(f"--seeds: field 'seeds': expected calibration days (4000… by convention), got {args.seeds}")
+    calibrate(config, _network_for(config, None), seeds, args.days, args.out, jobs=args.jobs)
+    print((args.out / "calibration.md").read_text())
+    print(f"one row a day in {args.out / 'calibration.csv'}")
+    return 0
+
+
 DEMO_SEEDS = "0-4"  # ueta run --demo: five evaluated days, enough to see every stage and its tables
 
 
@@ -501,6 +516,15 @@ def build_parser() -> argparse.ArgumentParser:
                    "side by side)")  # fmt: skip
     add_backend(p)
     p.set_defaults(func=cmd_train_rl)
+
+    p = sub.add_parser("calibrate", help="measure a scale's world against real operations (Pareto only)")
+    p.add_argument("--scale", required=True, help=scale_help)
+    p.add_argument("--seeds", default="4000-4019", help="calibration days (default 4000-4019; never 0-999)")
+    add_many_days(p)
+    p.add_argument("--days", type=Path, default=Path("runs/days"), help="where days are made (default runs/days)")
+    p.add_argument("--out", type=Path, required=True, help="folder for calibration.csv and calibration.md")
+    p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel (default 2)")
+    p.set_defaults(func=cmd_calibrate)
 
     p = sub.add_parser("run", help="the main job for one scale, end to end")
     p.add_argument("--scale", default="small", help=scale_help)
