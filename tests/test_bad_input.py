@@ -460,3 +460,26 @@ def test_a_model_with_a_broken_normalisation_is_refused(tmp_path: Path, field: s
     (tmp_path / "policy.json").write_text(json.dumps(described))
     with pytest.raises(UetaError, match=rf"policy\.json: field '{field}': expected 7"):
         UetaModel.load(tmp_path)
+
+
+def test_a_scale_named_like_a_committed_one_neither_runs_on_nor_replaces_its_grid(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from ueta_sumo.cli import main
+    from ueta_sumo.config import CONFIG_DIR
+    from ueta_sumo.sumo.network import default_network_path
+
+    custom = tmp_path / "custom.toml"
+    text = (CONFIG_DIR / "small.toml").read_text()
+    assert "block_m = 200" in text
+    custom.write_text(text.replace("block_m = 200", "block_m = 300"))  # name = "small", another grid
+    committed = default_network_path("small")
+    before = committed.read_bytes()
+    for argv in (["network", "--scale", str(custom)],
+                 ["scenario", "--scale", str(custom), "--seed", "0", "--out", str(tmp_path / "day")]):  # fmt: skip
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert (
+            "small.net.xml: field 'network': made by netgenerate with --grid.length 200, scale 'small' asks 300" in err
+        )
+    assert committed.read_bytes() == before and not (tmp_path / "day").exists()

@@ -26,23 +26,23 @@ if TYPE_CHECKING:
 
 def _network_for(config: ScaleConfig, given: Path | None) -> Path:
     """The network to use: ``--network`` if given, else ``networks/<scale>.net.xml`` (built if missing)."""
-    from ueta_sumo.sumo.network import build_network, default_network_path
+    from ueta_sumo.sumo.network import default_network_path, scale_network
 
     if given is not None:
         return given
-    path = default_network_path(config.name)
-    if not path.exists():
-        print(f"building missing network {path}", file=sys.stderr)
-        build_network(config.network, path, only_if_missing=True)
-    return path
+    if not default_network_path(config.name).exists():
+        print(f"building missing network {default_network_path(config.name)}", file=sys.stderr)
+    return scale_network(config)
 
 
 def cmd_network(args: argparse.Namespace) -> int:
     from ueta_sumo.roadnet import load_network
-    from ueta_sumo.sumo.network import build_network, default_network_path
+    from ueta_sumo.sumo.network import build_network, check_network_matches, default_network_path
 
     config = load_config(args.scale)
     out = args.out or default_network_path(config.name)
+    if out.exists():  # remade only from the same [network]: a scale named like a committed one must not replace it
+        check_network_matches(config.network, out, config.name)
     build_network(config.network, out)
     net = load_network(out)
     lights = int(net.tls.sum())

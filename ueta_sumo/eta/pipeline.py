@@ -41,7 +41,7 @@ from ueta_sumo.eta.scoring import (
 from ueta_sumo.fileio import atomic_path, write_csv_atomic, write_text_atomic
 from ueta_sumo.pipeline import day_folder, make_days
 from ueta_sumo.roadnet import RoadNetwork, load_network
-from ueta_sumo.sumo.network import build_network, default_network_path
+from ueta_sumo.sumo.network import scale_network
 from ueta_sumo.traffic.travel_times import travel_times_from_traces
 
 if TYPE_CHECKING:  # the ensemble's module imports torch (the learn extra): only where it trains
@@ -96,9 +96,7 @@ def prepare_days(
 ) -> tuple[RoadNetwork, Days, Days, Days | None]:
     """Make (if needed) and load the split's days, in ``folder`` (default ``days_root/<scale>``); no test
     days (None) when the split has none."""
-    network_path = default_network_path(config.name)
-    if not network_path.exists():
-        build_network(config.network, network_path, only_if_missing=True)
+    network_path = scale_network(config)
     folder = folder or days_root / config.name
     seeds = [*split.train, *split.val, *split.test]
     make_days(config, network_path, seeds, folder, jobs=jobs)

@@ -31,7 +31,7 @@ from ueta_sumo.fingerprints import refuse_if_made_otherwise
 from ueta_sumo.pipeline import day_folder, make_days, simulate_folders
 from ueta_sumo.scenario.manifest import file_sha256, load_scenario
 from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
-from ueta_sumo.sumo.network import build_network, default_network_path
+from ueta_sumo.sumo.network import scale_network
 
 PACKAGES = ("ueta_sumo", "eclipse-sumo", "libsumo", "numpy", "scipy", "pandas", "numba", "gymnasium")
 
@@ -192,9 +192,7 @@ def evaluate(
             training[scale] = [day_folder(days_root / scale, s) for s in training_seeds]
     for scale in [] if scenarios else scales:
         config = load_config(scale)
-        network = default_network_path(config.name)
-        if not network.exists():
-            build_network(config.network, network, only_if_missing=True)
+        network = scale_network(config)
         folder = days_root / scale
         make_days(config, network, [*seeds, *training_seeds], folder, jobs=jobs, backend=backend)
         days.update({(scale, s): day_folder(folder, s) for s in seeds})

@@ -136,12 +136,10 @@ def _train_on_ray(scale: str, out: Path, days_root: Path, seeds: Sequence[int], 
     from ueta_sumo.fileio import atomic_dir
     from ueta_sumo.pipeline import day_folder, make_days
     from ueta_sumo.rl.train import day_seeds, rl_config
-    from ueta_sumo.sumo.network import build_network, default_network_path
+    from ueta_sumo.sumo.network import scale_network
 
     config = load_config(scale)
-    network = default_network_path(config.name)
-    if not network.exists():
-        build_network(config.network, network, only_if_missing=True)
+    network = scale_network(config)
     needed = day_seeds(rl_config(quick, overrides))
     make_days(config, network, needed, days_root / config.name, jobs=jobs, backend=backend)
     bundle = pack_days([day_folder(days_root / config.name, s) for s in needed])

@@ -549,7 +549,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     from ueta_sumo.fileio import write_text_atomic
     from ueta_sumo.pipeline import day_folder, make_days
     from ueta_sumo.rl.inject import InjectVecEnv
-    from ueta_sumo.sumo.network import build_network, default_network_path
+    from ueta_sumo.sumo.network import scale_network
 
     torch.set_num_threads(1)
     cfg = rl_config(quick, overrides)
@@ -574,9 +574,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
             write_text_atomic(previous, json.dumps(settings, indent=2) + "\n")
             return finished
     scale_config = load_config(scale)
-    network = network or default_network_path(scale_config.name)
-    if not network.exists():
-        build_network(scale_config.network, network, only_if_missing=True)
+    network = network or scale_network(scale_config)
     folder = days_root / scale_config.name
     planning_seeds = [TRAINING_SEED_BASE + k for k in range(cfg.planning_days)]
     train_seeds = [RL_TRAIN_SEED_BASE + k for k in range(cfg.train_days)]

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import itertools
 import shlex
 from pathlib import Path
 
-from ueta_sumo.config import NETWORK_DIR, NetworkConfig
+from ueta_sumo.config import NETWORK_DIR, NetworkConfig, ScaleConfig
+from ueta_sumo.errors import ScenarioError
 from ueta_sumo.fileio import atomic_path, folder_lock, write_text_atomic
 from ueta_sumo.sumo.tools import binary, run_checked
 
@@ -57,3 +59,39 @@ def build_network(config: NetworkConfig, out: Path, only_if_missing: bool = Fals
 def default_network_path(scale: str) -> Path:
     """``networks/<scale>.net.xml`` in the repository."""
     return NETWORK_DIR / f"{scale}.net.xml"
+
+
+def recorded_command(net_path: Path) -> list[str] | None:
+    """The netgenerate command recorded beside a network (None: none recorded)."""
+    try:
+        return shlex.split(command_file(net_path).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+
+
+def check_network_matches(config: NetworkConfig, net_path: Path, scale: str) -> None:
+    """Refuse a network made by another ``[network]`` than ``config`` (its recorded netgenerate command
+    differs): a scale file named like a committed scale must not run on, or overwrite, that scale's grid."""
+    recorded = recorded_command(net_path)
+    wanted = ["netgenerate", *netgenerate_args(config, Path(net_path.name))]
+    if recorded is None or recorded == wanted:
+        return
+
+    def options(command: list[str]) -> dict[str, str]:
+        return {k: v for k, v in itertools.pairwise(command) if k.startswith("--") and k != "--output-file"}
+
+    was, now = options(recorded), options(wanted)
+    name = next((k for k in sorted({*was, *now}) if was.get(k) != now.get(k)), "--grid")
+    raise ScenarioError(
+        f"{net_path}: field 'network': made by netgenerate with {name} {was.get(name)}, scale {scale!r} asks "
+        f"{now.get(name)}; give the scale another name, or another --network"
+    )
+
+
+def scale_network(config: ScaleConfig) -> Path:
+    """``networks/<name>.net.xml`` of a scale, built if missing, refused if made by another ``[network]``."""
+    path = default_network_path(config.name)
+    if not path.exists():
+        build_network(config.network, path, only_if_missing=True)
+    check_network_matches(config.network, path, config.name)
+    return path
