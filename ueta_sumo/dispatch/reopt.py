@@ -42,7 +42,8 @@ MAX_EVALUATIONS = 400
 class ReoptConfig:
     """Budget and acceptance of the relocate search, per epoch."""
 
-    # orders priced per epoch, over all passes: about 50 ms at main on one core of a 2-core machine
+    # orders priced per epoch, over all passes: it ends 12% of main's epochs (days 0-9, normal fleet); the 50 ms
+    # wall-time budget it replaced ended 20%
     max_evaluations: int = MAX_EVALUATIONS
     max_passes: int = 8  # passes over the movable orders
     min_gain_s: float = 1.0  # a move must lower the planned cost by more than this
