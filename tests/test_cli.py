@@ -136,6 +136,9 @@ def test_missing_rl_stack_is_one_line(
         (["train-rl", "--scale", "small", "--out", "x", "--val-days", "0"], "field 'val_days'"),
         (["train-rl", "--scale", "small", "--out", "x", "--anchor", "-1"], "field 'anchor'"),
         (["evaluate", "--out", "x", "--train-days", "200000"], "at most 10000 days"),
+        (["evaluate", "--out", "x", "--beta", "1e308"], "--beta: field 'beta': expected a finite number in [0, 100]"),
+        (["train-rl", "--scale", "small", "--out", "x", "--anchor", "1e300"], "field 'anchor'"),
+        (["bound", "--scale", "small", "--seeds", "0", "--out", "x", "--time-limit", "inf"], "field 'time_limit_s'"),
         (["train-rl", "--scale", "small", "--out", "x", "--train-days", "200000"], "at most 10000 days"),
     ],
 )

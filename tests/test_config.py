@@ -114,3 +114,17 @@ def test_profile_peaks_at_its_centre() -> None:
     assert profile.multiplier(profile.peak_center_s) == pytest.approx(1.0)
     assert profile.multiplier(0.0) < profile.multiplier(profile.peak_center_s / 2) < 1.0
     assert profile.multiplier(0.0) >= profile.offpeak_fraction
+
+
+@pytest.mark.parametrize(
+    ("content", "expected"), [(b'name = "x\xff"\n', "a UTF-8 text file"), (None, "found a folder")]
+)
+def test_a_scale_file_that_is_not_utf8_text_is_one_line(tmp_path: Path, content: bytes | None, expected: str) -> None:
+    path = tmp_path / "x.toml"
+    if content is None:
+        path.mkdir()  # a folder named like a scale file
+    else:
+        path.write_bytes(content)
+    with pytest.raises(ConfigError, match=expected) as info:
+        load_config(path)
+    assert str(path) in str(info.value)

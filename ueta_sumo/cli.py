@@ -566,10 +566,11 @@ def check_common(args: argparse.Namespace) -> None:
         print(f"--jobs {jobs}: this machine has {cores} cores; running {cores} processes (--backend ray for more)",
               file=sys.stderr)  # fmt: skip
         args.jobs = cores
-    for name in ("eta_lambda", "beta", "anchor"):
+    # weights: beyond these a term swamps every other (1e300 overflowed the loss after a minute of training)
+    for name, top in (("eta_lambda", 1e3), ("beta", 100.0), ("anchor", 1e3)):
         value = getattr(args, name, None)
-        if value is not None and not (math.isfinite(value) and value >= 0):
-            raise ConfigError(f"--{name.replace('_', '-')}", name, "a finite number >= 0", value)
+        if value is not None and not (math.isfinite(value) and 0 <= value <= top):
+            raise ConfigError(f"--{name.replace('_', '-')}", name, f"a finite number in [0, {top:g}]", value)
     for option in ("out", "days", "folder", "model"):
         value = getattr(args, option, None)
         if value is None:

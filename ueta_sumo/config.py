@@ -367,6 +367,10 @@ def load_config(scale_or_path: str | Path) -> ScaleConfig:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise ConfigError(path, "<file>", "an existing TOML file") from None
+    except IsADirectoryError:
+        raise ConfigError(path, "<file>", "a TOML file, found a folder") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(path, "<file>", f"a UTF-8 text file (byte {exc.start} is not UTF-8)") from None
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(path, "<file>", f"valid TOML ({exc})") from None
     return config_from_dict(data, source=path)

@@ -70,8 +70,8 @@ class HindsightConfig:
     refine: int = 1  # solves after the first, each with arcs timed at the previous solution's visits
 
     def __post_init__(self) -> None:
-        if not self.time_limit_s > 0:
-            raise ConfigError("<hindsight>", "time_limit_s", "a number > 0", self.time_limit_s)
+        if not 0 < self.time_limit_s <= 86_400:
+            raise ConfigError("--time-limit", "time_limit_s", "a time in (0, 86400] s", self.time_limit_s)
         if self.refine < 0:
             raise ConfigError("<hindsight>", "refine", "an integer >= 0", self.refine)
 

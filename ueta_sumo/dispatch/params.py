@@ -32,7 +32,7 @@ class KernelParams:
 
     def __post_init__(self) -> None:
         checks = (
-            ("beta", self.beta >= 0, "a number >= 0"),
+            ("beta", 0 <= self.beta <= 100, "a number in [0, 100]"),  # σ priced 100 × over μ is past any use
             ("service_s", self.service_s >= 0, "a time >= 0 s"),
             ("late_weight", self.late_weight >= 0, "a number >= 0"),
             ("top_k", self.top_k >= 0, "an integer >= 0"),
