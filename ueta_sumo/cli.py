@@ -30,8 +30,9 @@ def _network_for(config: ScaleConfig, given: Path | None) -> Path:
 
     if given is not None:
         return given
-    if not default_network_path(config.name).exists():
-        print(f"building missing network {default_network_path(config.name)}", file=sys.stderr)
+    path = default_network_path(config.name)
+    if not path.exists():
+        print(f"building missing network {path}", file=sys.stderr)
     return scale_network(config)
 
 
@@ -291,11 +292,13 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
     """Measure a scale's world against real operations on calibration days (Pareto only)."""
     from ueta_sumo.experiments.calibrate import calibrate
     from ueta_sumo.pipeline import parse_seeds
+    from ueta_sumo.seeds import CALIBRATION_SEED_BASE, TRAINING_SEED_BASE
 
     config = load_config(args.scale)
     seeds = parse_seeds(args.seeds, limit=_seed_limit(args))
-    if any(s < 1000 for s in seeds):  # never the evaluated days: a world is tuned on days no method is compared on
-        raise UetaError(f"--seeds: field 'seeds': expected calibration days (4000… by convention), got {args.seeds}")
+    if any(s < TRAINING_SEED_BASE for s in seeds):  # a world is tuned on days no method is compared on
+        raise UetaError(f"--seeds: field 'seeds': expected calibration days ({CALIBRATION_SEED_BASE}… by "
+                        f"convention), got {args.seeds}")  # fmt: skip
     calibrate(config, _network_for(config, None), seeds, args.days, args.out, jobs=args.jobs)
     print((args.out / "calibration.md").read_text())
     print(f"one row a day in {args.out / 'calibration.csv'}")

@@ -12,3 +12,4 @@ TRAINING_SEED_BASE = 1000  # planning and ETA-training days are seeds 1000, 1001
 PLANNING_DAYS = 10  # the history behind the planning tables: days 1000–1009, the ETA model's training days
 RL_TRAIN_SEED_BASE = 2000  # UETA's training days
 RL_VAL_SEED_BASE = 2100  # UETA's validation days (the model kept is chosen on them)
+CALIBRATION_SEED_BASE = 4000  # the days a world is calibrated on (``ueta calibrate``)

@@ -76,20 +76,6 @@ def simulate_route(route: Route, eta: LegEta, params: KernelParams) -> RoutePlan
                      tuple(asig))  # fmt: skip
 
 
-def tightest_slack(route: Route, eta: LegEta, params: KernelParams, cap_s: float) -> float:
-    """``min(cap_s, min over drop-offs of deadline − arrival)``: :func:`simulate_route`'s slack without the
-    rest of its plan (the same arithmetic, so the same number; the observation asks it for every busy rider)."""
-    t, here, out = route.t_start_s, route.location, cap_s
-    service_s, eta_one, dropoff = params.service_s, eta.eta_one, StopKind.DROPOFF
-    for stop in route.stops:
-        arrive = t + eta_one(here, stop.location, t)[0]
-        t = max(arrive, stop.ready_s) + service_s
-        if stop.kind == dropoff:
-            out = min(out, stop.deadline_s - arrive)
-        here = stop.location
-    return out
-
-
 def route_cost(plan: RoutePlan, params: KernelParams) -> float:
     """``C(π; t0) = Σ (μ + β σ) + Ψ`` with ``Ψ = late_weight × Σ lateness`` (thesis §3.2)."""
     return plan.total_mu_s + params.beta * plan.total_sigma_s + params.late_weight * plan.total_lateness_s

@@ -43,7 +43,7 @@ from ueta_sumo.dispatch.ortools_plan import OrtoolsConfig, solve_epoch
 from ueta_sumo.dispatch.outcome import OutcomeConfig
 from ueta_sumo.dispatch.params import KernelParams
 from ueta_sumo.dispatch.reopt import ReoptConfig, reoptimise
-from ueta_sumo.dispatch.route_sim import tightest_slack
+from ueta_sumo.dispatch.route_sim import simulate_route
 from ueta_sumo.env.candidate_cache import CandidateCache
 from ueta_sumo.env.candidate_rules import admissible, planned_outcome, spread_with_pareto
 from ueta_sumo.env.observation import (
@@ -408,7 +408,9 @@ class DispatchEnv(gym.Env[Obs, int]):
             route = sim.route(r)
             cached = self._slack.get(r)
             if cached is None or cached[0] != route:
-                cached = (route, tightest_slack(route, sim.paths, self._kernel, SLACK_CAP_S))
+                plan = simulate_route(route, sim.paths, self._kernel)
+                drops = [sl for sl, st in zip(plan.slack_s, route.stops, strict=True) if st.kind == StopKind.DROPOFF]
+                cached = (route, min(min(drops, default=SLACK_CAP_S), SLACK_CAP_S))
                 self._slack[r] = cached
             out[r] = cached[1]
         return out

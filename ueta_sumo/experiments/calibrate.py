@@ -37,7 +37,6 @@ from ueta_sumo.sim.world import World, load_world, with_fleet
 from ueta_sumo.sumo.run import EDGES_FILE, DaySummary
 from ueta_sumo.traffic.paths import EdgeGraph, SlotPaths
 
-CALIBRATION_SEED_BASE = 4000
 HOUR_S = 3600.0
 
 
