@@ -851,8 +851,11 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     # an interruption after the middle checkpoint: what a killed run leaves
     steps = sorted(int(p.stem.split("_")[1]) for p in (out / "checkpoints").glob("ppo_*_steps.zip"))
     middle = steps[len(steps) // 2]
-    for later in (s for s in steps if s > middle):
-        (out / "checkpoints" / f"ppo_{later}_steps.zip").unlink()
+    later = [s for s in steps if s > middle]
+    for step in later[1:]:
+        (out / "checkpoints" / f"ppo_{step}_steps.zip").unlink()
+    # the first later checkpoint's writing was cut before its record: it is not resumed from
+    (out / "checkpoints" / f"ppo_{later[0]}_steps.sha256.json").unlink()
     (out / "training.json").unlink()
     curve[curve.timesteps <= middle].to_csv(out / "learning_curve.csv", index=False)
     capsys.readouterr()

@@ -42,7 +42,7 @@ def cmd_network(args: argparse.Namespace) -> int:
 
     config = load_config(args.scale)
     out = args.out or default_network_path(config.name)
-    if out.exists():  # remade only from the same [network]: a scale named like a committed one must not replace it
+    if args.out is None and out.exists():  # a scale named like a committed one must not replace that grid
         check_network_matches(config.network, out, config.name)
     build_network(config.network, out)
     net = load_network(out)

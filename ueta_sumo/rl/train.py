@@ -607,7 +607,10 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         norm_obs=True, norm_obs_keys=["global"], norm_reward=True, gamma=cfg.gamma, clip_obs=10.0,
         epsilon=cfg.obs_epsilon,
     )  # fmt: skip
-    checkpoints = sorted((out / "checkpoints").glob("ppo_*_steps.zip"), key=checkpoint_steps)
+    found = sorted((out / "checkpoints").glob("ppo_*_steps.zip"), key=checkpoint_steps)
+    # a newest checkpoint without its record is one whose writing was cut: resume from the last one recorded
+    # (with none recorded, the last is checked below and refused)
+    checkpoints = [c for c in found if _checkpoint_record(c).is_file()] or found
     if checkpoints:  # the clone is in the checkpoint: no demonstrations to collect again
         print(f"resuming from {checkpoints[-1]}")
         resumed_at = checkpoint_steps(checkpoints[-1])
