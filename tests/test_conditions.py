@@ -64,11 +64,11 @@ def test_the_calm_small_scale_remakes_the_committed_reference_day() -> None:
     config = load_config("small")
     assert config.conditions.preset == "calm"
     network = load_network(default_network_path("small"))
-    _, _, orders_rng, riders_rng, conditions_rng = derive_seeds(0)
-    assert draw_conditions(config, network, conditions_rng).calm
-    orders = generate_orders(config, network, orders_rng)
+    streams = derive_seeds(0)
+    assert draw_conditions(config, network, streams.conditions).calm
+    orders = generate_orders(config, network, streams.orders)
     assert orders.to_csv(index=False) == (REFERENCE / "small" / "orders.csv").read_text()
-    riders = generate_riders(config, network, riders_rng)
+    riders = generate_riders(config, network, streams.riders)
     assert riders.to_csv(index=False) == (REFERENCE / "small" / "riders.csv").read_text()
 
 
@@ -77,7 +77,7 @@ def test_the_calm_small_scale_remakes_the_committed_background(tmp_path: Path) -
     from ueta_sumo.sumo.demand import generate_background
 
     config = load_config("small")
-    _, trips_seed, *_ = derive_seeds(0)
+    trips_seed = derive_seeds(0).trips_seed
     generate_background(config, default_network_path("small"), tmp_path / "background.rou.xml", trips_seed)
     assert routes_digest(tmp_path / "background.rou.xml") == routes_digest(REFERENCE / "small" / "background.rou.xml")
 
@@ -88,7 +88,7 @@ def test_conditions_round_trip_through_the_day_folder(
 ) -> None:
     config = varied(tiny_config, incidents_per_hour=40.0, rain_probability=1.0, surges_per_day=2.0)
     folder = make_scenario(config, GRID3, 3, tmp_path / "day")
-    drawn = draw_conditions(config, grid3, derive_seeds(3)[4])
+    drawn = draw_conditions(config, grid3, derive_seeds(3).conditions)
     assert drawn.rain and drawn.incidents and drawn.surges  # the test draws something to round-trip
     assert read_conditions(folder, grid3, config.horizon_s) == drawn
     doc = tomllib.loads((folder / "scenario.toml").read_text())

@@ -278,11 +278,13 @@ def test_calibrate_measures_each_day_and_says_which_bands_hold(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     from ueta_sumo.cli import main
+    from ueta_sumo.config import load_config
     from ueta_sumo.experiments.calibrate import BANDS
     from ueta_sumo.scenario.tables import read_orders
 
     from .conftest import TINY_TOML
 
+    config = load_config(TINY_TOML)
     out, days = tmp_path / "cal", tmp_path / "days"
     assert main(["calibrate", "--scale", str(TINY_TOML), "--seeds", "4000-4002", "--days", str(days),
                  "--out", str(out), "--jobs", "1"]) == 0  # fmt: skip
@@ -296,6 +298,8 @@ def test_calibrate_measures_each_day_and_says_which_bands_hold(
         hours = float((riders.shift_end_s - riders.shift_start_s).sum()) / 3600
         assert row.riders == len(riders) and row.orders_per_rider_hour == pytest.approx(len(orders) / hours)
         assert 0 <= row.pareto_rejected_share <= 1 and 0 <= row.pareto_on_time <= 1
+        assert row.service_s == config.orders.service_s  # the day's own, not a constant of the simulator
+        assert row.fleet_forecast == 1.0  # tiny's fleet is fixed
     # the tiny grid is no delivery world: its trips are a few hundred metres, so that band is out
     md = (out / "calibration.md").read_text()
     assert md.count("\n| ") == len(BANDS) + 1  # the header and a row per band

@@ -28,7 +28,7 @@ TERMINAL = (OrderStatus.DELIVERED, OrderStatus.REJECTED)
 def test_riders_collect_after_the_ready_time_and_deliver_in_sumo(tiny_world) -> None:  # type: ignore[no-untyped-def]
     env, kpis = play_episode(tiny_world, LIVE, "greedy", 0)
     assert env is not None and env.sim is not None
-    service = LIVE.sim.service_s
+    service = tiny_world.service_s
     delivered = [(o, r) for o, r in zip(tiny_world.orders, env.sim.records, strict=True)
                  if r.status == OrderStatus.DELIVERED]  # fmt: skip
     assert delivered and kpis["delivered"] == len(delivered)
@@ -114,7 +114,7 @@ def test_a_new_plan_never_restarts_the_stop_in_progress_and_a_delivery_is_dated_
         acts = [s.actType for s in stops if s.actType.startswith(("pickup", "dropOff"))]
         assert all(a != b for a, b in itertools.pairwise(acts)), acts  # no stop made twice
     ready = {o.order_id: o.t_ready_s for o in tiny_world.orders}
-    service = LIVE.sim.service_s
+    service = tiny_world.service_s
     for s in served:
         if s.actType.startswith("pickup"):  # held until ready plus the service, as the planner assumes
             wanted = max(s.arrival, *(ready[p] for p in s.actType.split() if p in ready)) + service
@@ -143,7 +143,7 @@ def test_a_rider_standing_at_its_last_stop_takes_a_new_plan_at_once(tiny_world) 
         while not delivered and run.now < 1500.0:
             delivered = [e for e in run.step_to(run.now + 10.0) if e.kind == "delivery"]
         assert delivered, "order a was never delivered"
-        run.step_to(run.now + LIVE.sim.service_s + 30.0)  # the service is over; the taxi stands on its stop
+        run.step_to(run.now + tiny_world.service_s + 30.0)  # the service is over; the taxi stands on its stop
         run.dispatch(rider.rider_id, [(b.order_id, True), (b.order_id, False)])
         assert rider.rider_id not in run._held  # sent at once, not held "until the stop ends"
     finally:

@@ -116,7 +116,7 @@ def _fresh(env: DispatchEnv, world: World, top_k: int) -> Candidates:
     assert sim is not None
     pending = sim.pending()
     routes = [sim.route(r) for r in range(len(sim.riders))]
-    params = replace(env.config.kernel, service_s=env.config.sim.service_s, top_k=top_k)
+    params = replace(env.config.kernel, service_s=env.world.service_s, top_k=top_k)
     found = fast_candidates(routes, [world.orders[k] for k in pending], world.planning, params)
     return replace(found, order=np.asarray(pending, dtype=np.int64)[found.order])
 
@@ -363,7 +363,7 @@ def test_the_planned_outcome_of_an_insertion_is_the_yardstick_on_the_planned_rou
     (which ΔC does not tell)."""
     env = DispatchEnv(tiny_world)
     env.reset(seed=2)
-    params = replace(env.config.kernel, service_s=env.config.sim.service_s)
+    params = replace(env.config.kernel, service_s=env.world.service_s)
     outcome = env.config.outcome
 
     def credit(route, plan) -> tuple[float, set[str]]:  # type: ignore[no-untyped-def]

@@ -51,7 +51,7 @@ def test_kpis_and_outcome_by_hand_on_a_three_order_day() -> None:
     C waits 600 s unassigned and is rejected.
     """
     sim = DispatchSimulator(exact_world(THREE_ORDERS, ONE_RIDER), RealisedTimes(exact_world((), ONE_RIDER).truth),
-                            SimParams(service_s=60.0, max_wait_s=600.0), episode_key=1)  # fmt: skip
+                            SimParams(max_wait_s=600.0), episode_key=1)  # fmt: skip
     sim.assign(0, 0, 1, 2, eta_mu_s=80.0, eta_sigma_s=5.0)
     sim.assign(0, 1, 3, 4, eta_mu_s=200.0, eta_sigma_s=5.0)
     run_to_end(sim)

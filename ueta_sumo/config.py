@@ -116,7 +116,11 @@ class TrafficConfig:
 
 @dataclass(frozen=True)
 class OrdersConfig:
-    """Delivery orders: Poisson arrivals following the profile, fixed restaurants."""
+    """Delivery orders: Poisson arrivals following the profile, fixed restaurants.
+
+    ``service_s`` is the time a rider spends at each stop of an order, the pickup and the drop-off
+    (parking, the hand-over); it belongs to the day, so every world and planner reads it from there.
+    """
 
     orders_per_hour_peak: float
     restaurants: int
@@ -124,6 +128,7 @@ class OrdersConfig:
     prep_time_s: tuple[float, float] = (300.0, 900.0)
     sla_s: float = 2400.0
     load: int = 1
+    service_s: float = 60.0
 
     def __post_init__(self) -> None:
         _within("orders_per_hour_peak", self.orders_per_hour_peak, 1.0, 100_000.0, "orders per hour")
@@ -134,20 +139,34 @@ class OrdersConfig:
         _require(math.isfinite(hi) and math.isfinite(self.sla_s) and self.sla_s > hi, "sla_s",
                  f"a finite target > the longest preparation time {hi} s", self.sla_s)  # fmt: skip
         _within("load", self.load, 1, 1_000, "an integer")
+        _within("service_s", self.service_s, 0.0, 1800.0, "a time [s]")
+
+
+SCHEDULES = ("fixed", "forecast")
 
 
 @dataclass(frozen=True)
 class RidersConfig:
-    """The courier fleet; shifts cover ``[shift_start_s, shift_end_s)`` (``-1``: the horizon)."""
+    """The courier fleet; shifts cover ``[shift_start_s, shift_end_s)`` (``-1``: the horizon).
+
+    ``schedule`` says how many riders a day has: ``fixed`` (``count`` every day) or ``forecast``
+    (``round(count × forecast)``, as platforms plan shifts to the demand they expect: the forecast is the
+    day's demand factor × its rain factor on orders × a lognormal forecast error of mean 1 and σ
+    ``forecast_sigma``; incidents and surges are not foreseen).
+    """
 
     count: int
     capacity: int = 3
     shift_start_s: float = 0.0
     shift_end_s: float = -1.0
+    schedule: str = "fixed"
+    forecast_sigma: float = 0.1
 
     def __post_init__(self) -> None:
         _within("count", self.count, 1, 100_000, "an integer")
         _within("capacity", self.capacity, 1, 1_000, "an integer")
+        _require(self.schedule in SCHEDULES, "schedule", f"one of {', '.join(SCHEDULES)}", self.schedule)
+        _within("forecast_sigma", self.forecast_sigma, 0.0, 1.0, "a number")
         _require(self.shift_start_s >= 0, "shift_start_s", "a time >= 0 s", self.shift_start_s)
         _require(
             self.shift_end_s == -1.0 or self.shift_end_s > self.shift_start_s,

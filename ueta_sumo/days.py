@@ -6,6 +6,7 @@ runs SUMO's tools on it), composing both; neither imports it.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +16,7 @@ from ueta_sumo.errors import ScenarioError
 from ueta_sumo.fileio import atomic_dir, write_csv_atomic, write_text_atomic
 from ueta_sumo.roadnet import load_network
 from ueta_sumo.scenario.conditions import INCIDENTS, DayConditions, conditions_table, draw_conditions, incidents_frame
-from ueta_sumo.scenario.generate import generate_orders, generate_riders
+from ueta_sumo.scenario.generate import fleet_forecast, generate_orders, generate_riders
 from ueta_sumo.scenario.manifest import (
     BACKGROUND,
     MANIFEST,
@@ -31,15 +32,26 @@ from ueta_sumo.sumo.demand import generate_background
 from ueta_sumo.sumo.sumocfg import write_sumocfg
 
 
-def derive_seeds(seed: int) -> tuple[int, int, np.random.Generator, np.random.Generator, np.random.Generator]:
-    """Independent streams from one seed: SUMO's seed, randomTrips' seed, orders, riders and the day's
-    conditions. (The first four are those of the days made before conditions existed: SeedSequence
-    children depend on their index only.)"""
-    sumo_ss, trips_ss, orders_ss, riders_ss, conditions_ss = np.random.SeedSequence(seed).spawn(5)
-    sumo_seed = int(sumo_ss.generate_state(1)[0] % (2**31 - 1))
-    trips_seed = int(trips_ss.generate_state(1)[0] % (2**31 - 1))
-    orders, riders, conditions = (np.random.default_rng(ss) for ss in (orders_ss, riders_ss, conditions_ss))
-    return sumo_seed, trips_seed, orders, riders, conditions
+@dataclass(frozen=True)
+class DayStreams:
+    """Independent streams from one seed: SUMO's seed, randomTrips' seed, then generators for the orders,
+    the riders, the day's conditions and the fleet's forecast error. (Each is a SeedSequence child, which
+    depends on its index only: the first four are those of the days made before conditions existed, and
+    adding a stream leaves the others as they were.)"""
+
+    sumo_seed: int
+    trips_seed: int
+    orders: np.random.Generator
+    riders: np.random.Generator
+    conditions: np.random.Generator
+    forecast: np.random.Generator
+
+
+def derive_seeds(seed: int) -> DayStreams:
+    sumo_ss, trips_ss, orders_ss, riders_ss, conditions_ss, forecast_ss = np.random.SeedSequence(seed).spawn(6)
+    generators = (np.random.default_rng(ss) for ss in (orders_ss, riders_ss, conditions_ss, forecast_ss))
+    return DayStreams(int(sumo_ss.generate_state(1)[0] % (2**31 - 1)),
+                      int(trips_ss.generate_state(1)[0] % (2**31 - 1)), *generators)  # fmt: skip
 
 
 def make_scenario(
@@ -73,11 +85,13 @@ def make_scenario(
             f"(network.grid_x, network.grid_y), got {len(network.node_ids)} junctions; rebuild it with "
             f"`ueta network --scale ...` or give the matching --network"
         )
-    sumo_seed, trips_seed, orders_rng, riders_rng, conditions_rng = derive_seeds(seed)
-    drawn = draw_conditions(config, network, conditions_rng)
+    streams = derive_seeds(seed)
+    sumo_seed, trips_seed = streams.sumo_seed, streams.trips_seed
+    drawn = draw_conditions(config, network, streams.conditions)
     day = drawn if conditions is None else conditions
-    orders = generate_orders(config, network, orders_rng, day.orders_factor)
-    riders = generate_riders(config, network, riders_rng)
+    orders = generate_orders(config, network, streams.orders, day.orders_factor)
+    forecast = fleet_forecast(config, day.orders_factor, streams.forecast)
+    riders = generate_riders(config, network, streams.riders, forecast)
     with atomic_dir(out) as tmp:
         vehicles = generate_background(config, network_path, tmp / BACKGROUND, trips_seed, day.demand_factor)
         write_csv_atomic(tmp / ORDERS, orders)
@@ -100,5 +114,6 @@ def make_scenario(
         )
         extra = None if additional is None else tmp / CONDITIONS_ADDITIONAL
         write_sumocfg(tmp, network_path, config, sumo_seed, extra)
-        write_manifest(tmp, manifest, config, conditions_table(day))  # written last: its presence means complete
+        fleet = {"schedule": config.riders.schedule, "forecast": round(forecast, 6)}
+        write_manifest(tmp, manifest, config, conditions_table(day), fleet)  # written last: its presence means complete
     return out

@@ -192,7 +192,7 @@ class DispatchEnv(gym.Env[Obs, int]):
                 "global": gym.spaces.Box(-FEATURE_BOUND, FEATURE_BOUND, (len(GLOBAL_FEATURES),), np.float32),
             }
         )
-        self._kernel = replace(self.config.kernel, service_s=self.config.sim.service_s, top_k=0)
+        self._kernel = replace(self.config.kernel, service_s=world.service_s, top_k=0)
         world = shortened(world, self.config.horizon_s)  # a shorter day: its orders, then the usual drain
         self._world = world
         self._placed = np.array([o.t_placed_s for o in world.orders])

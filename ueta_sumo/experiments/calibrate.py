@@ -14,6 +14,7 @@ results: a world is tuned against them on these days, then frozen, before any me
 from __future__ import annotations
 
 import math
+import tomllib
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,7 +32,7 @@ from ueta_sumo.pipeline import day_folder, make_days
 from ueta_sumo.report.congestion import congestion_figures
 from ueta_sumo.roadnet import load_network
 from ueta_sumo.scenario.conditions import read_conditions
-from ueta_sumo.scenario.manifest import load_scenario
+from ueta_sumo.scenario.manifest import MANIFEST, load_scenario
 from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sim.world import World, load_world, with_fleet
 from ueta_sumo.sumo.run import EDGES_FILE, DaySummary
@@ -101,13 +102,26 @@ BANDS = (
          "the stress setting (2/3 of the riders)"),
     Band("over days", "abs_spearman_orders_on_time", lambda d: _abs_spearman(d.orders, d.pareto_on_time),
          None, 0.5, "a day's load does not decide its outcome"),
+    Band("over days", "spearman_orders_riders", lambda d: _spearman(d.orders, d.riders), 0.5, None,
+         "shifts planned to the day's forecast"),
 )  # fmt: skip
 
 
-def _abs_spearman(a: pd.Series, b: pd.Series) -> float:
+def _spearman(a: pd.Series, b: pd.Series) -> float:
     if len(a) < 3 or a.nunique() < 2 or b.nunique() < 2:
         return math.nan
-    return abs(float(stats.spearmanr(a, b).statistic))
+    return float(stats.spearmanr(a, b).statistic)
+
+
+def _abs_spearman(a: pd.Series, b: pd.Series) -> float:
+    return abs(_spearman(a, b))
+
+
+def _fleet_forecast(folder: Path) -> float:
+    """The demand forecast the day's riders were scheduled to (``[fleet]`` of scenario.toml; 1 for a day
+    made before schedules existed, whose fleet was fixed)."""
+    doc = tomllib.loads((folder / MANIFEST).read_text(encoding="utf-8"))
+    return float(doc.get("fleet", {}).get("forecast", 1.0))
 
 
 def _rider_hours(world: World) -> float:
@@ -146,7 +160,7 @@ def day_row(
                                  config.profile.peak_center_s)  # fmt: skip
     world = load_world(folder, list(planning))
     base = EnvConfig()
-    service_s = base.sim.service_s
+    service_s = world.service_s
     _, normal = play_episode(world, base, "pareto", seed)
     _, tight = play_episode(with_fleet(world, TIGHT.fleet_fraction), base, "pareto", seed)
     orders = len(world.orders)
@@ -156,6 +170,8 @@ def day_row(
         "bad_day": bool(conditions.rain and conditions.incidents and conditions.surges),
         "orders": orders,
         "riders": len(world.riders),
+        "fleet_forecast": _fleet_forecast(folder),
+        "orders_factor": conditions.orders_factor,
         "orders_per_rider_hour": orders / _rider_hours(world),
         "workload_bound": _workload_bound(world, service_s),
         "peak_median_ratio": figures.peak_median,
@@ -174,12 +190,15 @@ def day_row(
 
 
 def calibration_markdown(days: pd.DataFrame, config: ScaleConfig) -> str:
+    riders = config.riders
+    schedule = ("the same fleet every day." if riders.schedule == "fixed" else
+                f"round({riders.count} × the day's forecast), forecast error σ {riders.forecast_sigma:g}.")  # fmt: skip
     lines = [
         f"# Calibration of `{config.name}` on days {int(days.seed.min())}–{int(days.seed.max())} ({len(days)} days, "
         f"{int(days.bad_day.sum())} bad)",
         "",
         "Pareto is the only method run (normal fleet; the tight one for its band). A figure of no day (no bad day",
-        "among these) is n/a. Not measured yet: whether riders follow the day's forecast (the fleet is fixed).",
+        f"among these) is n/a. Riders are scheduled `{config.riders.schedule}` (`riders.schedule`): {schedule}",
         "",
         "| figure | column | measured | band | in? | anchor |",
         "|---|---|---|---|---|---|",

@@ -66,9 +66,26 @@ def generate_orders(
     )
 
 
-def generate_riders(config: ScaleConfig, network: RoadNetwork, rng: np.random.Generator) -> pd.DataFrame:
-    """The fleet in the ``riders.csv`` layout: start edges drawn uniformly, one shift for all."""
-    n = config.riders.count
+def fleet_forecast(config: ScaleConfig, orders_factor: float, rng: np.random.Generator) -> float:
+    """The demand a platform expected for the day, as a factor on the usual (1 with a ``fixed`` schedule):
+    the day's factor on orders (its level and rain) times a lognormal forecast error of mean 1."""
+    if config.riders.schedule == "fixed":
+        return 1.0
+    sigma = config.riders.forecast_sigma
+    return float(orders_factor * np.exp(sigma * rng.standard_normal() - 0.5 * sigma**2))
+
+
+def fleet_size(config: ScaleConfig, forecast: float) -> int:
+    """Riders scheduled for a day whose demand was forecast at ``forecast`` × the usual: at least one."""
+    return max(1, round(config.riders.count * forecast))
+
+
+def generate_riders(
+    config: ScaleConfig, network: RoadNetwork, rng: np.random.Generator, forecast: float = 1.0
+) -> pd.DataFrame:
+    """The fleet in the ``riders.csv`` layout: ``fleet_size`` riders, start edges drawn uniformly, one
+    shift for all."""
+    n = fleet_size(config, forecast)
     starts = rng.choice(network.n_edges, size=n, replace=n > network.n_edges)
     return pd.DataFrame(
         {

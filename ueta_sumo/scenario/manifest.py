@@ -59,12 +59,19 @@ def relative_network(network: Path, folder: Path) -> str:
 
 
 def write_manifest(
-    folder: Path, manifest: Manifest, config: ScaleConfig, conditions: dict[str, Any] | None = None
+    folder: Path,
+    manifest: Manifest,
+    config: ScaleConfig,
+    conditions: dict[str, Any] | None = None,
+    fleet: dict[str, Any] | None = None,
 ) -> None:
-    """``scenario.toml``: the manifest, the scale config and what the day's conditions were drawn to be."""
+    """``scenario.toml``: the manifest, the scale config, what the day's conditions were drawn to be and
+    how its fleet was scheduled (``[fleet]``: the demand forecast the riders were scheduled to)."""
     doc: dict[str, Any] = {"scenario": asdict(manifest), "config": config_to_dict(config)}
     if conditions is not None:
         doc["conditions"] = conditions
+    if fleet is not None:
+        doc["fleet"] = fleet
     write_text_atomic(folder / MANIFEST, tomli_w.dumps(doc))
 
 

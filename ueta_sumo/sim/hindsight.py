@@ -59,7 +59,7 @@ def play_hindsight(
     known = truth_world(shortened(world, horizon_s))
     sim = HindsightSimulator(known, RealisedTimes(world.truth, noise_delta), params, episode_key_of(seed))
     routes = [sim.route(r) for r in range(len(sim.riders))]
-    plan = solve_day(routes, known.orders, known.planning, params.service_s, config, outcome)
+    plan = solve_day(routes, known.orders, known.planning, world.service_s, config, outcome)
     sim.replan(plan.routes)
     while not sim.done():
         sim.advance(min(sim.now + period_s, sim.end_s))

@@ -93,7 +93,7 @@ class LiveSimulator(DispatchSimulator):
                 for o, t in zip(world.orders, self._placed, strict=True)
             ],
             end_s=self.end_s,
-            service_s=params.service_s,
+            service_s=world.service_s,
             dispatcher=dispatcher,
             dispatch_period_s=dispatch_period_s,
             gui=gui,
@@ -194,13 +194,13 @@ class LiveSimulator(DispatchSimulator):
         self._score_legs(rs, (event.order_id, kind), event.t_s)
         if kind == StopKind.PICKUP:
             record.status, record.t_picked_up_s = OrderStatus.PICKED_UP, event.t_s
-            done = max(event.t_s, order.t_ready_s) + self.params.service_s
+            done = max(event.t_s, order.t_ready_s) + self.service_s
         else:
             record.status, record.t_delivered_s = OrderStatus.DELIVERED, event.t_s
             rs.delivered += 1
             self.delivered += 1
             delivered.append(k)
-            done = event.t_s + self.params.service_s
+            done = event.t_s + self.service_s
         rs.onboard += order.load if kind == StopKind.PICKUP else -order.load
         self._stop_done_s[r] = max(self._stop_done_s[r], done)
         rs.left_at = {self.world.orders[k].pickup if kind == StopKind.PICKUP else order.dropoff: done}

@@ -56,15 +56,15 @@ class OrderStatus(IntEnum):
 
 @dataclass(frozen=True)
 class SimParams:
-    """Operational rules of the simulator (seconds)."""
+    """Operational rules of the simulator (seconds). The time at each stop is the day's
+    (:attr:`World.service_s`, from its scale's ``orders.service_s``), not a rule of the simulator."""
 
-    service_s: float = 60.0
     max_wait_s: float = 600.0
     overtime_s: float = 1800.0  # riders may finish deliveries this long after their shift
     drain_s: float = 3600.0  # after the horizon, keep going this long for open orders
 
     def __post_init__(self) -> None:
-        for name in ("service_s", "max_wait_s", "overtime_s", "drain_s"):
+        for name in ("max_wait_s", "overtime_s", "drain_s"):
             if getattr(self, name) < 0:
                 raise ConfigError("<sim>", name, "a time >= 0 s", getattr(self, name))
 
@@ -149,7 +149,8 @@ class DispatchSimulator:
         self.traversals: list[Traversal] = []
         self.legs: list[LegOutcome] = []  # leg forecasts scored against what happened
         self.legs_broken = 0  # leg forecasts whose leg was not driven as planned
-        self._plan_params = KernelParams(service_s=params.service_s)
+        self.service_s = world.service_s
+        self._plan_params = KernelParams(service_s=world.service_s)
         self.paths = world.paths_at(0.0)  # the dispatcher's tables now; refreshed as time advances
         self._order_index = {o.order_id: k for k, o in enumerate(world.orders)}
         self._placed = self._reveal_times()  # when each order becomes known to the dispatcher
@@ -358,7 +359,7 @@ class DispatchSimulator:
             stop = rs.stops[0]
             if rs.edge == stop.location:
                 arrive = rs.t_free_s
-                done = max(arrive, stop.ready_s) + self.params.service_s
+                done = max(arrive, stop.ready_s) + self.service_s
                 k = self._order_index[stop.order_id]
                 record = self.records[k]
                 if stop.kind == StopKind.PICKUP:

@@ -45,6 +45,7 @@ class World:
     horizon_s: float
     planner: Planner | None = None  # a time-dependent belief (a learned ETA model); None: ``planning``
     folder: Path | None = None  # the scenario folder (the live world runs its SUMO day from it)
+    service_s: float = 60.0  # a rider's time at each stop, pickup or drop-off (the scale's orders.service_s)
 
     def paths_at(self, t_s: float) -> SlotPaths:
         """The tables the dispatcher believes at time ``t_s``."""
@@ -138,4 +139,5 @@ def load_world(day: Path, training_days: Sequence[Path]) -> World:
         truth=truth,
         horizon_s=scenario.config.horizon_s,
         folder=day,
+        service_s=scenario.config.orders.service_s,
     )
