@@ -16,9 +16,10 @@ SCALES=${SCALES:-small main}  # large too: SCALES="small main large" (about 3 h 
 
 cat <<'PLAN'
 Expected wall time on a 2-core machine, for small and main:
-  days (evaluated 0-9, planning 1000-1009)                 ~2 min small, ~12 min main (45 s a varied day)
+  days (evaluated 0-9, planning 1000-1009)                 ~2 min small, ~4 min main (21 s a day)
   Table I: the final and admission groups, both fleets,
-  with the hindsight reference (60 s a day and fleet)       ~12 min small, ~25 min main
+  with the hindsight reference (100 solutions a solve)      ~12 min small, ~30 min main
+  confirmation: the same groups on days 10-29, no hindsight ~7 min main
 PLAN
 
 step() { printf '\n== %s  (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
@@ -34,6 +35,13 @@ for scale in $SCALES; do
     --jobs "$JOBS" | tail -n 1
   keep "runs/table1_$scale"
   cp "runs/table1_$scale/plots/final.png" "docs/results/table1_$scale.png"
+done
+for scale in $SCALES; do
+  [ "$scale" = small ] && continue  # small is the calm check world; its claims are not headline claims
+  step "Confirmation at $scale: the same groups on days 10-29 (each headline claim once), no hindsight"
+  "$UETA" evaluate --experiment final,admission --scales "$scale" --seeds 10-29 --out "runs/confirm_$scale" \
+    --jobs "$JOBS" | tail -n 1
+  keep "runs/confirm_$scale"
 done
 step "docs/results.md and the README's results block"
 "$PY" scripts/results_tables.py

@@ -3,9 +3,10 @@
     .venv/bin/python scripts/results_tables.py [--raw docs/results/raw] [--readme README.md] [--check]
 
 Reads only committed files: ``docs/results/raw/table1_<scale>/`` (``summary.csv`` and ``stats.csv`` of
-``ueta evaluate --experiment final,admission --scales <scale> --with-bound``, see
-``docs/results/raw/README.md``). A scale whose folder is missing is left out with a line naming the
-command that makes it. The README's block lies between ``<!-- results:begin -->`` and
+``ueta evaluate --experiment final,admission --scales <scale> --with-bound``, days 0–9) and
+``docs/results/raw/confirm_<scale>/`` (the same groups on the confirmation days 10–29, without the
+hindsight reference), see ``docs/results/raw/README.md``. A scale whose Table I folder is missing is left
+out with a line naming the command that makes it. The README's block lies between ``<!-- results:begin -->`` and
 ``<!-- results:end -->``; the rest of the README is kept as it is.
 ``--check`` writes nothing and fails when either file is not what the raw files give (CI-friendly).
 """
@@ -42,8 +43,8 @@ def _p(value: float) -> str:
     return f"{value:.0e}" if value < 1e-3 else f"{value:.3f}".rstrip("0").rstrip(".")
 
 
-def _load(raw: Path, scale: str) -> tuple[pd.DataFrame, pd.DataFrame] | None:
-    folder = raw / f"table1_{scale}"
+def _load(raw: Path, scale: str, run: str = "table1") -> tuple[pd.DataFrame, pd.DataFrame] | None:
+    folder = raw / f"{run}_{scale}"
     if not (folder / "summary.csv").is_file() or not (folder / "stats.csv").is_file():
         return None
     summary = pd.read_csv(folder / "summary.csv")  # the final group, and the admission group's pareto-admit
@@ -62,7 +63,7 @@ def _missing(scale: str) -> str:
             "it (see `docs/results/raw/README.md`).*")  # fmt: skip
 
 
-def table(summary: pd.DataFrame, stats: pd.DataFrame, setting: str) -> list[str]:
+def table(summary: pd.DataFrame, stats: pd.DataFrame, setting: str, days: str = "seeds 0–9") -> list[str]:
     """One fleet's Table I: a row per method, the outcome first, Holm-corrected Wilcoxon p against Pareto."""
     rows = summary[summary.setting == setting].set_index("method")
     n = int(rows.n.max()) if len(rows) else 0
@@ -75,7 +76,7 @@ def table(summary: pd.DataFrame, stats: pd.DataFrame, setting: str) -> list[str]
             cells.append("—" if not math.isfinite(float(mean)) else fmt.format(float(mean) * scale))
         p = "" if method == "pareto" else _p(_holm_vs_pareto(stats, setting, method))
         lines.append(f"| {LABELS[method]} | " + " | ".join(cells) + f" | {p} |")
-    return [*lines, "", f"Means over {n} days (seeds 0–{n - 1})."]
+    return [*lines, "", f"Means over {n} days ({days})."]
 
 
 def results_md(raw: Path) -> str:
@@ -102,20 +103,31 @@ def results_md(raw: Path) -> str:
         if figure.is_file():
             out += [f"![Table I at {scale}: each method's mean ± std over the days, both fleets]"
                     f"(results/{figure.name})", ""]  # fmt: skip
+        confirm = _load(raw, scale, "confirm")
+        if confirm is not None:
+            out += [f"### Confirmation at {scale}: days 10–29", "",
+                    "The same groups on the confirmation days, never used before for anything (each headline",
+                    "claim is checked here once); no hindsight reference.", ""]  # fmt: skip
+            for setting, fleet in FLEETS:
+                if (confirm[0].setting == setting).any():
+                    out += [f"#### {fleet} fleet", "", *table(*confirm, setting, "seeds 10–29"), ""]
     return "\n".join(out).rstrip() + "\n"
 
 
 def headline(raw: Path) -> str:
     """The README's block: per scale and fleet, each heuristic's outcome return and on-time rate."""
-    methods = ("greedy", "pareto", "pareto-admit", "reopt", "ueta", "hindsight")
+    methods = ("greedy", "pareto", "ablation", "reopt", "ueta", "hindsight")
     lines = ["| scale | fleet | " + " | ".join(LABELS[m] for m in methods) + " |", "|---" * (len(methods) + 2) + "|"]
     notes = []
-    for scale in SCALES:
-        loaded = _load(raw, scale)
+    runs = [(scale, run) for scale in SCALES for run in ("table1", "confirm")]
+    for scale, run in runs:
+        loaded = _load(raw, scale, run)
         if loaded is None:
-            notes.append(_missing(scale))
+            if run == "table1":
+                notes.append(_missing(scale))
             continue
         summary = loaded[0].set_index(["setting", "method"])
+        label = scale if run == "table1" else f"{scale}, days 10–29"
         for setting, fleet in FLEETS:
             cells = []
             for m in methods:
@@ -125,11 +137,12 @@ def headline(raw: Path) -> str:
                 else:
                     cells.append("—")
             if any(c != "—" for c in cells):
-                lines.append(f"| {scale} | {fleet} | " + " | ".join(cells) + " |")
+                lines.append(f"| {label} | {fleet} | " + " | ".join(cells) + " |")
     if len(lines) == 2:  # no scale has its raw files yet
         return "\n".join(notes) + "\n"
-    text = ["Outcome return (on-time rate), mean over days 0–9 ([docs/results.md](docs/results.md) has every",
-            "method, the KPIs behind it and the paired tests):", "", *lines]  # fmt: skip
+    text = ["Outcome return (on-time rate), mean over days 0–9, and over the confirmation days 10–29 where a row",
+            "says so ([docs/results.md](docs/results.md) has every method, the KPIs behind it and the paired tests):",
+            "", *lines]  # fmt: skip
     return "\n".join([*text, "", *notes]).rstrip() + "\n"
 
 

@@ -96,7 +96,7 @@ def test_the_reference_plays_in_the_replay_and_is_scored_like_a_method(tiny_worl
     from ueta_sumo.dispatch.hindsight import HindsightConfig
     from ueta_sumo.sim.hindsight import HindsightSimulator, play_hindsight
 
-    config = EnvConfig(hindsight=HindsightConfig(time_limit_s=1.0))
+    config = EnvConfig(hindsight=HindsightConfig(solutions=20))
     row = run_episode(tiny_world, config, "hindsight", seed=0)
     pareto = run_episode(tiny_world, EnvConfig(), "pareto", seed=0)
     assert set(pareto) <= set(row)  # every KPI column of a method
@@ -113,7 +113,7 @@ def test_the_reference_plays_in_the_replay_and_is_scored_like_a_method(tiny_worl
 
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(HindsightSimulator, "check_invariants", spy)
-        play_hindsight(tiny_world, config.sim, 0, config=HindsightConfig(time_limit_s=1.0))
+        play_hindsight(tiny_world, config.sim, 0, config=HindsightConfig(solutions=20))
     sim = seen[-1]
     for order, record in zip(sim.world.orders, sim.records, strict=True):
         assert record.status in (OrderStatus.DELIVERED, OrderStatus.REJECTED)
@@ -122,6 +122,26 @@ def test_the_reference_plays_in_the_replay_and_is_scored_like_a_method(tiny_worl
             # known from the start, but never collected before it is ready
             assert record.t_delivered_s >= order.t_ready_s + SERVICE_S - 1e-9
             assert record.t_delivered_s > record.t_picked_up_s
+
+
+@pytest.mark.sumo
+def test_the_references_budget_is_work_so_a_day_gives_one_plan(tiny_world: World) -> None:
+    """Cut by solutions, not by the clock: two runs agree to the last number, the limit (not the guard)
+    ended each solve, and a guard that does bind is counted."""
+    pytest.importorskip("ortools")
+    from ueta_sumo.dispatch.hindsight import HindsightConfig
+    from ueta_sumo.sim.hindsight import play_hindsight
+
+    config = HindsightConfig(solutions=15, time_limit_s=600.0)
+    rows = [play_hindsight(tiny_world, EnvConfig().sim, 0, config=config) for _ in range(2)]
+    timing = {"decision_ms_p50", "decision_ms_p99", "decision_ms_mean"}
+    assert {k: v for k, v in rows[0].items() if k not in timing} == pytest.approx(
+        {k: v for k, v in rows[1].items() if k not in timing}, nan_ok=True)  # fmt: skip
+    assert rows[0]["hindsight_cut"] == 0
+    solves = rows[0]["hindsight_solves"]  # the callback also sees each solve's start
+    assert config.solutions * solves <= rows[0]["hindsight_solutions"] <= (config.solutions + 1) * solves
+    guarded = play_hindsight(tiny_world, EnvConfig().sim, 0, config=HindsightConfig(solutions=10**9, time_limit_s=0.01))
+    assert guarded["hindsight_cut"] == guarded["hindsight_solves"] >= 1
 
 
 def test_the_reference_is_refused_in_the_live_world(tiny_world: World) -> None:

@@ -194,7 +194,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 def _hindsight_config(args: argparse.Namespace) -> HindsightConfig:
     from ueta_sumo.dispatch.hindsight import HindsightConfig
 
-    return HindsightConfig(time_limit_s=args.time_limit)
+    return HindsightConfig(solutions=args.solutions, time_limit_s=args.time_limit)
 
 
 def cmd_bound(args: argparse.Namespace) -> int:
@@ -372,8 +372,12 @@ def add_many_days(p: argparse.ArgumentParser) -> None:
 
 
 def add_time_limit(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--time-limit", type=float, default=60.0,
-                   help="the hindsight reference's OR-Tools budget per day, seconds (default 60)")  # fmt: skip
+    p.add_argument("--solutions", type=int, default=100,
+                   help="the hindsight reference's budget: OR-Tools solutions per solve, the same plan on any "
+                   "machine (default 100)")  # fmt: skip
+    p.add_argument("--time-limit", type=float, default=600.0,
+                   help="a guard on the hindsight reference's wall time per day, seconds (default 600); a solve "
+                   "it ends is counted in hindsight_cut")  # fmt: skip
 
 
 def build_parser() -> argparse.ArgumentParser:

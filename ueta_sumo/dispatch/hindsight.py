@@ -4,13 +4,14 @@ Every order of the day is known from the start (it still cannot be collected bef
 ready time), and the day's own travel-time tables — its τ_e(t) from SUMO, the truth the
 replay draws from — replace the history the dispatchers plan on. One pickup-and-delivery
 problem over all the day's orders and riders is solved with OR-Tools' routing solver
-(:mod:`ueta_sumo.dispatch.ortools_plan`) under a long time limit. It starts from the best
+(:mod:`ueta_sumo.dispatch.ortools_plan`), its budget a number of solutions (work, not wall time:
+the same day gives the same plan on any machine; :class:`HindsightConfig`). It starts from the best
 (by the planned outcome) of: the kernel's cheapest insertion of the orders in ready-time
 order; a yardstick-aware insertion (each order at the best of its few cheapest insertions
 by the outcome return, or left out when that is worth less than its rejection); and that
-plan improved by ``reopt``'s relocate search, to convergence. At main, OR-Tools
-alone, from the cheapest insertion, did not improve it within a minute (about 40
-local-search moves a second on 1,500 nodes).
+plan improved by ``reopt``'s relocate search, to convergence. (At the overloaded main of
+before, OR-Tools alone, from the cheapest insertion, did not improve it within a minute:
+about 40 local-search moves a second on 1,500 nodes.)
 
 The objective follows the outcome yardstick as far as a routing model can: each second an
 order waits past its ready time for its pickup at the click-to-door price (the ride
@@ -64,16 +65,27 @@ POINT = 30_000  # integer cost units per point of the outcome return (a second o
 
 @dataclass(frozen=True)
 class HindsightConfig:
-    """The solver's budget for one day, split evenly over the first solve and its refinements."""
+    """The solver's budget for one day: ``solutions`` per solve (OR-Tools' solution limit: work, so the same
+    day gives the same plan on any machine, however busy), and a wall-clock guard over the day, split evenly
+    over the first solve and its refinements, that should not bind (a solve it ends is counted,
+    ``hindsight_cut``: where it is above 0, the reference depends on the machine)."""
 
-    time_limit_s: float = 60.0
+    solutions: int = 100
+    time_limit_s: float = 600.0
     refine: int = 1  # solves after the first, each with arcs timed at the previous solution's visits
 
     def __post_init__(self) -> None:
+        if not 1 <= self.solutions <= 10**9:
+            raise ConfigError("--solutions", "solutions", "an integer in [1, 1e9]", self.solutions)
         if not 0 < self.time_limit_s <= 86_400:
             raise ConfigError("--time-limit", "time_limit_s", "a time in (0, 86400] s", self.time_limit_s)
         if self.refine < 0:
             raise ConfigError("<hindsight>", "refine", "an integer >= 0", self.refine)
+
+    @property
+    def variant(self) -> str:
+        """How the reference's result files are told apart: by the budget that decides the plan."""
+        return f"{self.solutions}sol"
 
 
 def outcome_objective(outcome: OutcomeConfig) -> RoutingObjective:
@@ -161,6 +173,8 @@ class HindsightPlan:
     solves: int
     wall_s: float
     source: int = 0  # which plan was kept: 0 cheapest insertion, 1 yardstick-aware, 2 relocated, 2 + k OR-Tools' k-th
+    solutions: int = 0  # found by OR-Tools over the solves
+    cut: int = 0  # solves the wall-clock guard ended before their solution limit
 
 
 def solve_day(
@@ -189,20 +203,27 @@ def solve_day(
     best_value = max(values)
     source = values.index(best_value)  # 0 cheapest insertion, 1 yardstick-aware, 2 relocated, 3+ OR-Tools
     best = current = starts[source]
-    budget_ms = 1000.0 * config.time_limit_s / (1 + config.refine)
+    guard_ms = 1000.0 * config.time_limit_s / (1 + config.refine)
+    limit = SearchLimit(solutions=config.solutions, time_cap_ms=guard_ms)
     timed_by: list[Route] | None = None
-    solves = 0
+    solves = cut = 0
+    found_count = [0]
+
+    def count() -> None:
+        found_count[0] += 1
+
     for _ in range(1 + config.refine):
         t_left = _node_times(problem, paths, timed_by)
         eta, _ = paths.eta(loc[:, None], loc[None, :], np.broadcast_to(t_left[:, None], (len(loc), len(loc))))
-        # the whole day is cut by time, not by solutions: its budget is the user's --time-limit (see HindsightConfig)
-        limit = SearchLimit(solutions=2**62, time_cap_ms=budget_ms)
-        found = solve_pdp(problem, transit_matrix(problem, eta), objective, limit, current)
+        before, solve_started = found_count[0], time.perf_counter()
+        found = solve_pdp(problem, transit_matrix(problem, eta), objective, limit, current, on_solution=count)
         solves += 1
+        guarded = 1e3 * (time.perf_counter() - solve_started) >= 0.95 * guard_ms
+        cut += int(guarded and found_count[0] - before < config.solutions)  # the clock, not the limit, ended it
         if found is None:
             break
         value = planned_outcome(found, orders, paths, params, outcome)
         if value > best_value:
             best, best_value, source = found, value, 2 + solves
         current = timed_by = found
-    return HindsightPlan(list(best), best_value, solves, time.perf_counter() - started, source)
+    return HindsightPlan(list(best), best_value, solves, time.perf_counter() - started, source, found_count[0], cut)

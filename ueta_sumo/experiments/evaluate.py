@@ -14,7 +14,6 @@ import pandas as pd
 
 from ueta_sumo.cluster import LOCAL, Backend
 from ueta_sumo.config import REPO_ROOT, load_config
-from ueta_sumo.dispatch.hindsight import HindsightConfig
 from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.errors import ScenarioError, UetaError
 from ueta_sumo.experiments.report import write_report
@@ -197,8 +196,7 @@ def evaluate(
         make_days(config, network, [*seeds, *training_seeds], folder, jobs=jobs, backend=backend)
         days.update({(scale, s): day_folder(folder, s) for s in seeds})
         training[scale] = [day_folder(folder, s) for s in training_seeds]
-    budget = base.hindsight.time_limit_s
-    bound = "" if base.hindsight == HindsightConfig() else f"{budget:g}s"  # another budget: other result files
+    bound = base.hindsight.variant  # the reference's budget is in its file names: another budget, other files
     keys = [
         replace(k, variant=variant)
         if k.method == "ueta"

@@ -67,4 +67,5 @@ def play_hindsight(
     kpis = episode_kpis(sim, [1e3 * plan.wall_s], (), outcome)
     return {"reward": math.nan, "steps": 0.0, "fallbacks": 0.0, **kpis,
             "hindsight_planned_outcome": plan.planned_outcome, "hindsight_solves": float(plan.solves),
-            "hindsight_source": float(plan.source)}  # fmt: skip
+            "hindsight_source": float(plan.source), "hindsight_solutions": float(plan.solutions),
+            "hindsight_cut": float(plan.cut)}  # fmt: skip
