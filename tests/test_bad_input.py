@@ -483,3 +483,218 @@ def test_a_scale_named_like_a_committed_one_neither_runs_on_nor_replaces_its_gri
             "small.net.xml: field 'network': made by netgenerate with --grid.length 200, scale 'small' asks 300" in err
         )
     assert committed.read_bytes() == before and not (tmp_path / "day").exists()
+
+
+def _one_line(capsys: pytest.CaptureFixture[str]) -> str:
+    err = [line for line in capsys.readouterr().err.strip().splitlines() if line.startswith("ueta: error: ")]
+    assert len(err) == 1, err
+    return err[0]
+
+
+@pytest.mark.sumo
+def test_run_takes_a_scale_file_by_its_name(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``ueta run --scale path/custom.toml``: the days under the config's name, evaluated as scenario folders
+    (the learning stages are stood in for: only where each is pointed is looked at)."""
+    pytest.importorskip("sb3_contrib", reason="ueta run needs the rl extra")
+    import ueta_sumo.eta.pipeline
+    import ueta_sumo.experiments.evaluate
+    import ueta_sumo.rl.train
+
+    scale_file = tmp_path / "scales" / "custom.toml"  # name = "tiny": networks/tiny.net.xml is committed
+    scale_file.parent.mkdir()
+    scale_file.write_text(TINY_TOML.read_text())
+    out = tmp_path / "run"
+    seen: list[tuple[str, list[str], list[str]]] = []
+
+    def train_rl(scale: str, model: Path, days: Path, **_: object) -> dict[str, object]:
+        return {}
+
+    def evaluate(experiments: object, scales: list[str], seeds: list[int], results: Path, days: Path, *_: object,
+                 scenarios: tuple[Path, ...] = (), **__: object) -> None:  # fmt: skip
+        seen.append((results.name, list(scales), [str(load_scenario(f).folder.relative_to(days)) for f in scenarios]))
+        results.mkdir(parents=True, exist_ok=True)
+        (results / "tables.md").write_text("tables\n")
+
+    def train_eta(scale: str, model: Path, days: Path, **_: object) -> pd.DataFrame:
+        row = {"regime": "peak", "horizon_min": 10.0, "model": "gnn_ensemble", "level": "edge", "mae_s": 1.0,
+               "rmse_s": 1.0, "nll": 0.0, "picp90": 0.9}  # fmt: skip
+        return pd.DataFrame([row])
+
+    monkeypatch.setattr(ueta_sumo.rl.train, "train_rl", train_rl)
+    monkeypatch.setattr(ueta_sumo.experiments.evaluate, "evaluate", evaluate)
+    monkeypatch.setattr(ueta_sumo.eta.pipeline, "train_eta", train_eta)
+    assert main(["run", "--scale", str(scale_file), "--seeds", "0", "--out", str(out), "--jobs", "1"]) == 0
+    assert (out / "days" / "tiny" / "day_000" / "traces").is_dir()
+    assert seen == [("eval", [], ["tiny/day_000"]), ("eval_gnn", [], ["tiny/day_000"])]
+
+
+@pytest.mark.parametrize("address", ["notahost:99999", "::::", "host", "host:0", "host:6379/x", "a b:1", ":6379"])
+def test_a_malformed_ray_address_is_one_line_before_ray_is_started(
+    address: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from ueta_sumo.cluster import Backend
+    from ueta_sumo.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="field 'ray_address': expected auto, local, HOST:PORT or ray://HOST:PORT"):
+        Backend("ray", address)
+    argv = ["simulate", "--scale", str(TINY_TOML), "--seeds", "0", "--out", str(tmp_path / "d"),
+            "--network", str(GRID3), "--backend", "ray", "--ray-address", address]  # fmt: skip
+    assert main(argv) == 2
+    line = _one_line(capsys)
+    assert line.startswith("ueta: error: --ray-address: field 'ray_address'") and "HOST:PORT" in line
+    assert not (tmp_path / "d").exists()
+
+
+@pytest.mark.parametrize("address", ["auto", "local", "head:6379", "10.0.0.7:6379", "[::1]:6379", "ray://head:10001"])
+def test_well_formed_ray_addresses_are_taken(address: str) -> None:
+    from ueta_sumo.cluster import Backend
+
+    assert Backend("ray", address).address == address
+
+
+def test_a_ray_head_that_is_not_there_is_one_line(monkeypatch: pytest.MonkeyPatch) -> None:
+    """An unknown host is refused before Ray's minutes of retries; no cluster at ``auto`` is one line too."""
+    ray = pytest.importorskip("ray", reason="the ray extra is not installed")
+    from ueta_sumo.cluster import Backend, connect
+
+    def no_cluster(**_: object) -> None:
+        raise ConnectionError("Could not find any running Ray instance.")
+
+    monkeypatch.setattr(ray, "is_initialized", lambda: False)
+    monkeypatch.setattr(ray, "init", lambda **_: pytest.fail("ray.init was called for a host no one knows"))
+    with pytest.raises(UetaError, match=r"--ray-address nowhere\.invalid:6379: host 'nowhere\.invalid' not found"):
+        connect(Backend("ray", "nowhere.invalid:6379"), 1)
+    monkeypatch.setattr(ray, "init", no_cluster)
+    with pytest.raises(UetaError, match="--ray-address auto: no running Ray cluster found"):
+        connect(Backend("ray", "auto"), 1)
+
+
+def _sysfs_refuses_writes() -> bool:
+    """/sys refuses a new folder even to root (a chmod-ed folder does not, and the tests may run as root)."""
+    try:
+        os.mkdir("/sys/ueta_write_probe")
+    except PermissionError:
+        return True
+    except OSError:
+        return False
+    os.rmdir("/sys/ueta_write_probe")
+    return False
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["evaluate", "--scales", "small", "--out", "{sys}"],
+        ["simulate", "--scale", "small", "--seeds", "0", "--out", "{sys}/days"],
+        ["train-eta", "--scale", "small", "--out", "{sys}", "--days", "{tmp}/d"],
+        ["eval-eta", "--model", "{tmp}/m", "--out", "{sys}"],
+    ],
+)
+def test_an_out_folder_that_cannot_be_written_is_one_line(
+    argv: list[str], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    if not _sysfs_refuses_writes():
+        pytest.skip("needs a folder no user can write (/sys on Linux)")
+    folder = "/sys/ueta_out"
+    assert main([a.format(sys=folder, tmp=tmp_path) for a in argv]) == 2
+    line = _one_line(capsys)
+    named = argv[argv.index("--out") + 1].format(sys=folder)
+    assert line.startswith(f"ueta: error: {named}: --out: not writable (") and "expected a folder this user can" in line
+
+
+def test_a_days_folder_a_worker_cannot_write_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """The day is made (and its folder locked) in a worker: its OSError reaches the command line as itself."""
+    if not _sysfs_refuses_writes():
+        pytest.skip("needs a folder no user can write (/sys on Linux)")
+    argv = ["evaluate", "--scales", "small", "--seeds", "0", "--train-days", "1", "--out", str(tmp_path / "e"),
+            "--days", "/sys/ueta_days", "--jobs", "1"]  # fmt: skip
+    assert main(argv) == 2
+    assert _one_line(capsys).startswith("ueta: error: /sys/ueta_days: --days: not writable (Operation not permitted")
+
+
+def test_an_os_error_on_a_named_folder_is_one_line_and_others_keep_their_traceback(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import errno
+
+    import ueta_sumo.eta.pipeline
+    from ueta_sumo.workers import run_parallel
+
+    # a worker's OSError comes back as itself (os.mkdir: a task spawn can import)
+    (tmp_path / "afile").write_text("")
+    with pytest.raises(NotADirectoryError) as raised:
+        list(run_parallel(os.mkdir, [(str(tmp_path / "afile" / "sub"),)], 1, fresh_process=True))
+    assert raised.value.filename == str(tmp_path / "afile" / "sub")
+    out = tmp_path / "model"
+    error: OSError = PermissionError(errno.EACCES, "Permission denied", str(out / "eta_report.md"))
+
+    def train_eta(*_: object, **__: object) -> None:
+        raise error
+
+    monkeypatch.setattr(ueta_sumo.eta.pipeline, "train_eta", train_eta)
+    argv = ["train-eta", "--scale", "small", "--out", str(out), "--days", str(tmp_path / "d")]
+    assert main(argv) == 2
+    assert _one_line(capsys) == (f"ueta: error: {out}: --out: not writable (Permission denied on "
+                                 f"{out / 'eta_report.md'}); expected a folder this user can write")  # fmt: skip
+    error = FileNotFoundError(errno.ENOENT, "No such file or directory", str(tmp_path / "gone"))  # a bug's
+    with pytest.raises(FileNotFoundError):
+        main(argv)
+
+
+def test_sumo_gui_without_a_display_fails_at_once(
+    fresh_scenario: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    if not sys.platform.startswith("linux"):
+        pytest.skip("a display is an environment variable on Linux")
+    import ueta_sumo.experiments.evaluate
+    from ueta_sumo.errors import SimulationError
+    from ueta_sumo.sumo.live import LiveRun
+
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    started = time.perf_counter()
+    with pytest.raises(SimulationError, match="sumo-gui needs a display"):
+        LiveRun(fresh_scenario, riders=(), orders=(), end_s=10.0, gui=True).start()
+    assert time.perf_counter() - started < 10  # not TraCI's minute of retries
+    monkeypatch.setattr(ueta_sumo.experiments.evaluate, "evaluate", lambda *_, **__: pytest.fail("evaluated"))
+    argv = ["evaluate", "--world", "sumo", "--gui", "--scales", "small", "--seeds", "0", "--out", str(tmp_path / "e"),
+            "--days", str(tmp_path / "d")]  # fmt: skip
+    assert main(argv) == 2
+    line = _one_line(capsys)
+    assert "--gui: sumo-gui needs a display" in line and "xvfb-run" in line
+
+
+class _NotWeights:
+    """Any object of a class of its own: what ``torch.load(weights_only=True)`` refuses to unpickle."""
+
+
+@pytest.mark.parametrize("payload", [{"members": [_NotWeights()]}, [1, 2]])
+def test_an_ensemble_pt_that_is_not_weights_is_one_line(tmp_path: Path, payload: object) -> None:
+    torch = pytest.importorskip("torch")
+    from ueta_sumo.eta.ensemble import Ensemble
+
+    model = tmp_path / "model"
+    model.mkdir()
+    torch.save(payload, model / "ensemble.pt")
+    (model / "ensemble.json").write_text(json.dumps({"config": {}}))
+    with pytest.raises(ScenarioError) as raised:
+        Ensemble.load(model, torch.zeros((2, 4), dtype=torch.long), 5)
+    message = str(raised.value)
+    assert message.startswith(f"{model / 'ensemble.pt'}: not a weights file written by `ueta train-eta` (")
+    assert "\n" not in message and "weights_only" not in message
+
+
+def test_a_scenario_copied_out_of_the_repository_finds_its_network_by_content(tmp_path: Path) -> None:
+    from ueta_sumo.config import NETWORK_DIR, REPO_ROOT
+
+    mine = tmp_path / "x" / "mine"
+    shutil.copytree(REPO_ROOT / "scenarios" / "small", mine, ignore=shutil.ignore_patterns("traces"))
+    assert not (mine / "../../networks/small.net.xml").exists()
+    assert load_scenario(mine).network_path == (NETWORK_DIR / "small.net.xml").resolve()
+    manifest = mine / "scenario.toml"
+    manifest.write_text(manifest.read_text().replace('network_sha256 = "', 'network_sha256 = "0', 1))
+    with pytest.raises(ScenarioError, match=r"field 'network': expected an existing \.net\.xml, got "
+                       r"'\.\./\.\./networks/small\.net\.xml' \(looked for by its sha256 0a49062200c7"):  # fmt: skip
+        load_scenario(mine)

@@ -228,6 +228,7 @@ def test_evaluate_hands_the_live_groups_their_settings_and_sumo_gui_one_job(
     groups = asked["experiments"]
     assert [(e.name, [s.name for s in e.settings]) for e in groups] == [("final", ["final"]), ("admission", ["final"])]  # type: ignore[attr-defined]
     assert "sumo-greedyShared" in groups[0].methods and asked["jobs"] == 2  # type: ignore[index]
+    monkeypatch.setenv("DISPLAY", ":99")  # as if a display were there (evaluate checks for one before anything)
     assert main([*common, "--gui", "--jobs", "2"]) == 0
     assert asked["jobs"] == 1 and asked["base"].gui  # type: ignore[attr-defined]
     assert [[s.name for s in e.settings] for e in asked["experiments"]] == [["final", "tight"]] * 2  # type: ignore[attr-defined]

@@ -131,7 +131,7 @@ def test_small_end_to_end_beats_free_flow_and_round_trips(
     described.pop("weights_sha256")  # written before the checksum: the file itself is read
     (tmp_path / "model" / "ensemble.json").write_text(json.dumps(described))
     checkpoint.write_bytes(b"not a checkpoint")
-    with pytest.raises(ScenarioError, match="not a readable ensemble checkpoint"):
+    with pytest.raises(ScenarioError, match="not a weights file written by `ueta train-eta`"):
         Ensemble.load(tmp_path / "model", line_graph(grid3), N_FEATURES)
     with pytest.raises(ScenarioError, match="checkpoint not found"):
         Ensemble.load(tmp_path / "nowhere", line_graph(grid3), N_FEATURES)

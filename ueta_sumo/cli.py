@@ -1,12 +1,14 @@
 """The ``ueta`` command line: thin wrappers over library functions.
 
 Every :class:`~ueta_sumo.errors.UetaError` becomes one line on stderr and exit
-status 2; anything else is a bug and keeps its traceback.
+status 2, and so does an OS error on a folder the user named (not writable, a file in
+the way); anything else is a bug and keeps its traceback.
 """
 
 from __future__ import annotations
 
 import argparse
+import errno
 import json
 import math
 import os
@@ -166,6 +168,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         base = replace(base, kernel=replace(base.kernel, beta=args.beta))
     if args.gui and args.world != "sumo":
         raise UetaError("ueta evaluate: --gui watches the live world; add --world sumo")
+    if args.gui:
+        from ueta_sumo.sumo.live import require_display
+
+        require_display()  # before any day is made
     if args.with_bound:
         if args.world == "sumo":
             raise UetaError("ueta evaluate: --with-bound is a reference of the replay world; leave out --world sumo")
@@ -317,7 +323,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     from ueta_sumo.experiments.evaluate import evaluate
     from ueta_sumo.experiments.runner import LearnedModels
     from ueta_sumo.experiments.spec import select
-    from ueta_sumo.pipeline import parse_seeds
+    from ueta_sumo.pipeline import day_folder, parse_seeds
     from ueta_sumo.rl import require_rl
 
     require_rl()
@@ -325,6 +331,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     from ueta_sumo.rl.train import train_rl
 
     root, days = args.out, args.out / "days"
+    # a scale by name or by file: its days are kept under its name (as train-rl and train-eta keep them)
+    scale_days = days / load_config(args.scale).name
     seeds_text = args.seeds or (DEMO_SEEDS if args.demo else "0-9")
     groups = "final" if args.demo else "all"
     seeds = parse_seeds(seeds_text, limit=_seed_limit(args))
@@ -336,14 +344,18 @@ def cmd_run(args: argparse.Namespace) -> int:
         stages.append((stage, time.perf_counter() - clock))
         clock = time.perf_counter()
 
-    simulate_days(args.scale, seeds_text, days / args.scale, args.jobs, None, _seed_limit(args))
+    simulate_days(args.scale, seeds_text, scale_days, args.jobs, None, _seed_limit(args))
+    # evaluate() looks a scale up by its name; a scale file's evaluated days are handed to it as scenarios
+    by_name = args.scale in SCALES
+    scales = [args.scale] if by_name else []
+    scenarios = () if by_name else tuple(day_folder(scale_days, s) for s in seeds)
     done(f"the evaluated days ({seeds_text}), made or reused")
     print("1/4 UETA: clone Pareto, then MaskablePPO on the outcome reward (a short run: --quick budget)")
     train_rl(args.scale, root / "ueta", days, quick=True, jobs=args.jobs)
     done("1/4 UETA (its training and planning days included)")
     print(f"2/4 dispatch on the historical average: experiment group(s) {groups}, UETA included")
-    evaluate(select(groups), [args.scale], seeds, root / "eval", days, args.train_days, args.jobs,
-             models=LearnedModels(rl_model=root / "ueta"))  # fmt: skip
+    evaluate(select(groups), scales, seeds, root / "eval", days, args.train_days, args.jobs,
+             models=LearnedModels(rl_model=root / "ueta"), scenarios=scenarios)  # fmt: skip
     print((root / "eval" / "tables.md").read_text())
     done(f"2/4 experiments ({groups}) on the historical average")
     print("3/4 the GNN ETA ensemble against free flow and the historical average")
@@ -353,8 +365,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     print(at[["model", "level", "mae_s", "rmse_s", "nll", "picp90"]].to_string(index=False))
     done("3/4 GNN ensemble: training and scoring")
     print("4/4 dispatch planning on the GNN ensemble: experiment A")
-    evaluate(select("final"), [args.scale], seeds, root / "eval_gnn", days, args.train_days, args.jobs,
-             models=LearnedModels(eta_model=root / "eta"))  # fmt: skip
+    evaluate(select("final"), scales, seeds, root / "eval_gnn", days, args.train_days, args.jobs,
+             models=LearnedModels(eta_model=root / "eta"), scenarios=scenarios)  # fmt: skip
     print((root / "eval_gnn" / "tables.md").read_text())
     done("4/4 experiment A on the GNN ensemble")
     print(
@@ -604,6 +616,33 @@ def output_folder(args: argparse.Namespace) -> Path | None:
     return None if folder is None else Path(folder)
 
 
+# OS errors a user fixes by naming another folder: no permission, a read-only file system, a file in the way
+UNWRITABLE = (errno.EACCES, errno.EPERM, errno.EROFS, errno.ENOTDIR, errno.EEXIST)
+
+
+def unwritable(args: argparse.Namespace, exc: OSError) -> str | None:
+    """The one line for an OS error on a folder the user named (or on a path it could not touch at all);
+    None: another error, a bug's, which keeps its traceback."""
+    from ueta_sumo.fileio import lock_path
+
+    if exc.errno not in UNWRITABLE or exc.filename is None:
+        return None
+    failed = Path(os.fsdecode(exc.filename)).absolute()
+    named = {"--out": output_folder(args) if args.command != "network" else None}
+    named |= {"--days": getattr(args, "days", None), "FOLDER": getattr(args, "folder", None)}  # both written into
+    for label, value in named.items():
+        if value is None:
+            continue
+        path = Path(value).absolute()
+        # the folder itself, a file in it, a folder above it that mkdir made, or its lock file beside it
+        if failed == path or path in failed.parents or failed in path.parents or failed == lock_path(path):
+            where = "" if failed == path else f" on {failed}"
+            return f"{value}: {label}: not writable ({exc.strerror}{where}); expected a folder this user can write"
+    if exc.errno in (errno.EACCES, errno.EPERM, errno.EROFS):
+        return f"{failed}: {exc.strerror}"
+    return None
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     from ueta_sumo.fileio import folder_lock
 
@@ -617,6 +656,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             return int(args.func(args))
     except UetaError as exc:
         print(f"ueta: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:
+        line = unwritable(args, exc)
+        if line is None:
+            raise
+        print(f"ueta: error: {line}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("ueta: interrupted; finished files are complete, rerun to resume", file=sys.stderr, flush=True)

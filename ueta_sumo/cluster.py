@@ -19,12 +19,15 @@ from __future__ import annotations
 import hashlib
 import importlib
 import io
+import ipaddress
+import socket
 import tarfile
 import tempfile
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
+from urllib.parse import urlsplit
 
 from ueta_sumo.errors import ConfigError, SimulationError, UetaError
 
@@ -45,6 +48,8 @@ class Backend:
             raise ConfigError("--backend", "backend", f"one of {', '.join(BACKENDS)}", self.name)
         if self.address is not None and self.name != "ray":
             raise ConfigError("--ray-address", "ray_address", "only with --backend ray", self.address)
+        if self.address is not None:
+            ray_host_port(self.address)  # a malformed address is refused here, before Ray is imported
 
     @property
     def is_ray(self) -> bool:
@@ -52,6 +57,30 @@ class Backend:
 
 
 LOCAL = Backend()
+RAY_ADDRESS_FORMS = "auto, local, HOST:PORT or ray://HOST:PORT (a port in 1-65535)"
+
+
+def ray_host_port(address: str) -> tuple[str, int] | None:
+    """The host and port of a ``--ray-address`` (None for ``auto`` and ``local``), checked: Ray's own
+    errors for a malformed address are a traceback, or minutes of retries (a port out of range)."""
+    if address in ("auto", "local"):
+        return None
+    parts = urlsplit("//" + address.removeprefix("ray://"))
+    try:
+        port = parts.port
+    except ValueError:  # not a number, or out of range
+        port = None
+    host = parts.hostname or ""
+    plain = all(c.isascii() and (c.isalnum() or c in "._-") for c in host)
+    if ":" in host:  # only an IPv6 address has colons, in brackets: [::1]:6379
+        try:
+            plain = ipaddress.ip_address(host).version == 6
+        except ValueError:
+            plain = False
+    extra = parts.path or parts.query or parts.fragment or parts.username is not None
+    if not host or not plain or extra or port is None or not 1 <= port <= 65535:
+        raise ConfigError("--ray-address", "ray_address", RAY_ADDRESS_FORMS, address)
+    return host, port
 
 
 def require_ray() -> None:
@@ -68,13 +97,30 @@ def connect(backend: Backend, jobs: int) -> Any:
     import ray
 
     if not ray.is_initialized():
-        ray.init(
-            address=backend.address,
-            num_cpus=None if backend.address else max(1, jobs),
-            include_dashboard=False,
-            log_to_driver=False,
-            configure_logging=False,
-        )
+        where = None if backend.address is None else ray_host_port(backend.address)
+        if where is not None:
+            try:  # a host no one knows: one line now, not Ray's minutes of retries
+                socket.getaddrinfo(*where)
+            except OSError as exc:
+                raise UetaError(
+                    f"--ray-address {backend.address}: host {where[0]!r} not found ({exc.strerror}); "
+                    f"expected the address of a running Ray head, {RAY_ADDRESS_FORMS}"
+                ) from None
+        try:
+            ray.init(
+                address=backend.address,
+                num_cpus=None if backend.address else max(1, jobs),
+                include_dashboard=False,
+                log_to_driver=False,
+                configure_logging=False,
+            )
+        except ConnectionError:  # no Ray head there (--ray-address auto with none running)
+            if backend.address is None:
+                raise
+            raise UetaError(
+                f"--ray-address {backend.address}: no running Ray cluster found; start one (ray start --head) "
+                "or leave out --ray-address for a Ray on this machine"
+            ) from None
     return ray
 
 

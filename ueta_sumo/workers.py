@@ -13,7 +13,8 @@ Two shapes, one function (:func:`run_parallel`):
   killed outright, the parent takes them with it (Linux: ``PR_SET_PDEATHSIG``).
 
 Either way the parent raises the task's error (a :class:`UetaError` as the same
-one-line message) or ``KeyboardInterrupt``, and a worker never prints a traceback.
+one-line message, an ``OSError`` as the same error) or ``KeyboardInterrupt``, and a worker
+never prints a traceback.
 Results are written atomically, so what an interrupted worker leaves is a temporary,
 never a file that looks finished; a rerun resumes.
 """
@@ -62,8 +63,12 @@ def _run_one(fn: Callable[..., Any], args: tuple[Any, ...], conn: Connection) ->
         conn.send(("ok", fn(*args)))
     except UetaError as exc:
         conn.send(("user", str(exc)))
-    except BaseException:
-        conn.send(("bug", traceback.format_exc()))
+    except BaseException as exc:
+        if isinstance(exc, OSError) and exc.errno is not None:
+            # raised again in the parent as itself: there a folder it cannot write becomes one line
+            conn.send(("os", (exc.errno, exc.strerror, exc.filename, exc.filename2, traceback.format_exc())))
+        else:
+            conn.send(("bug", traceback.format_exc()))
     finally:
         conn.close()
 
@@ -107,6 +112,11 @@ def _fresh_processes(fn: Callable[..., R], tasks: Sequence[tuple[Any, ...]], job
                 process.join()
                 if kind == "user":
                     raise UetaError(value)
+                if kind == "os":
+                    number, strerror, filename, filename2, where = value
+                    error = OSError(number, strerror, filename, None, filename2)  # its subclass: PermissionError…
+                    error.add_note(f"in the worker:\n{where}")
+                    raise error
                 if kind == "bug":
                     raise RuntimeError(f"a worker failed:\n{value}")
                 yield value

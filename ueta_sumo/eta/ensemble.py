@@ -11,6 +11,7 @@ from __future__ import annotations
 import copy
 import json
 import math
+import pickle
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -192,7 +193,15 @@ class Ensemble:
         except FileNotFoundError as exc:
             raise ScenarioError(f"{exc.filename}: checkpoint not found (train one with `ueta train-eta`)") from None
         except Exception as exc:  # torch raises many types for a corrupt file
-            raise ScenarioError(f"{path}: not a readable ensemble checkpoint: {exc}") from None
+            # torch's own message is pages long and advises weights_only=False: never, for a file not known
+            # to be ours (unpickling runs code)
+            why = ("torch's weights-only loader refused it: damaged, or holding objects other than weights"
+                   if isinstance(exc, pickle.UnpicklingError) else f"unreadable: {type(exc).__name__}")  # fmt: skip
+            raise ScenarioError(f"{path}: not a weights file written by `ueta train-eta` ({why}); "
+                                "train again or restore it") from None  # fmt: skip
+        if not isinstance(payload, dict):
+            raise ScenarioError(f"{path}: not a weights file written by `ueta train-eta` (expected a dict of "
+                                f"weights, got a {type(payload).__name__}); train again or restore it")  # fmt: skip
         meta = read_ensemble_meta(folder, with_split=False)
         meta_path = folder / "ensemble.json"
         try:

@@ -12,7 +12,7 @@ from typing import Any
 
 import tomli_w
 
-from ueta_sumo.config import ScaleConfig, config_from_dict, config_to_dict
+from ueta_sumo.config import NETWORK_DIR, ScaleConfig, config_from_dict, config_to_dict
 from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.fileio import write_text_atomic
 
@@ -100,6 +100,11 @@ def check_counts(scenario: Scenario, orders: int, riders: int) -> None:
             )
 
 
+def _network_by_sha256(sha256: str) -> Path | None:
+    """The repository's network (``networks/*.net.xml``) with this content, if one has it."""
+    return next((p.resolve() for p in sorted(NETWORK_DIR.glob("*.net.xml")) if file_sha256(p) == sha256), None)
+
+
 def load_scenario(folder: Path) -> Scenario:
     """Open a scenario folder; a missing or inconsistent manifest raises ScenarioError."""
     path = folder / MANIFEST
@@ -135,7 +140,14 @@ def load_scenario(folder: Path) -> Scenario:
             )
     network_path = (folder / manifest.network).resolve()
     if not network_path.is_file():
-        raise ScenarioError(f"{path}: field 'network': expected an existing .net.xml, got {manifest.network!r}")
+        # a folder copied out of the repository: its relative path leads nowhere, but the network it was
+        # made on may still be one of the repository's, known by its content
+        network_path = _network_by_sha256(manifest.network_sha256) or network_path
+    if not network_path.is_file():
+        raise ScenarioError(
+            f"{path}: field 'network': expected an existing .net.xml, got {manifest.network!r} "
+            f"(looked for by its sha256 {manifest.network_sha256[:12]}… in {NETWORK_DIR} too)"
+        )
     actual = file_sha256(network_path)
     if actual != manifest.network_sha256:
         raise ScenarioError(

@@ -30,7 +30,9 @@ With ``gui=True`` the same run goes through TraCI and ``sumo-gui`` instead.
 from __future__ import annotations
 
 import math
+import os
 import re
+import sys
 import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -137,6 +139,13 @@ def order_persons(orders: Sequence[LiveOrder]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def require_display() -> None:
+    """sumo-gui needs a display: without one, TraCI retries for a minute before it gives up (Linux)."""
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise SimulationError("--gui: sumo-gui needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set; "
+                              "run under a virtual one (xvfb-run ueta evaluate ...) or leave out --gui")  # fmt: skip
+
+
 def _api(gui: bool) -> Any:
     if gui:
         import traci  # type: ignore[import-untyped]  # the same API as libsumo, through a socket to sumo-gui
@@ -190,6 +199,8 @@ class LiveRun:
     def start(self) -> None:
         from ueta_sumo.sumo.run import conditions_file  # run imports this module's neighbours, not this one
 
+        if self.gui:
+            require_display()
         api = _api(self.gui)
         if not self.gui and api.simulation.isLoaded():
             raise SimulationError("libsumo allows one simulation per process and one is already running")
