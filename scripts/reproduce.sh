@@ -43,5 +43,17 @@ for scale in $SCALES; do
     --jobs "$JOBS" | tail -n 1
   keep "runs/confirm_$scale"
 done
+if [[ " $SCALES " == *" main "* ]]; then
+  step "Planning on the GNN at main: the ensemble, then the final group's normal fleet on days 0-9 and 10-29"
+  "$UETA" train-eta --scale main --out runs/eta_main --jobs "$JOBS" | tail -n 1
+  for run in "gnn_main 0-9 table1_main" "gnn_confirm_main 10-29 confirm_main"; do
+    set -- $run
+    "$UETA" evaluate --experiment final --settings final --scales main --seeds "$2" --eta-model runs/eta_main \
+      --out "runs/$1" --jobs "$JOBS" | tail -n 1
+    keep "runs/$1"
+    "$PY" scripts/studies/compare_planners.py --history "runs/$3" --learned "runs/$1" --days runs/days/main \
+      --methods greedy,pareto,ablation,reopt --out "docs/results/${1/gnn_/gnn_planner_}.md"
+  done
+fi
 step "docs/results.md and the README's results block"
 "$PY" scripts/results_tables.py
