@@ -24,7 +24,7 @@ BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
 SCALES = ("small", "main", "large")
 FLEETS = (("final", "normal"), ("tight", "tight (2/3)"))
 METHODS = ("greedy", "pareto", "pareto-admit", "ablation", "reopt", "random", "ueta", "hindsight")
-LABELS = {"greedy": "Greedy", "pareto": "Pareto", "pareto-admit": "pareto-admit", "ablation": "Ablation (β = 0)",
+LABELS = {"greedy": "Greedy", "pareto": "Pareto", "pareto-admit": "pareto-admit", "ablation": "Ablation (no σ)",
           "reopt": "reopt", "random": "Random", "ueta": "UETA", "hindsight": "hindsight (reference)"}  # fmt: skip
 COLUMNS = (
     ("outcome_return", "outcome return", "{:.1f}", 1.0),
