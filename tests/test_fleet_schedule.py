@@ -18,6 +18,7 @@ from ueta_sumo.errors import ConfigError
 from ueta_sumo.experiments.runner import play_episode
 from ueta_sumo.scenario.conditions import DayConditions
 from ueta_sumo.scenario.generate import fleet_forecast, fleet_size
+from ueta_sumo.scenario.manifest import load_scenario
 from ueta_sumo.sim.simulator import OrderStatus
 
 
@@ -69,6 +70,7 @@ def test_a_scheduled_day_has_the_riders_of_its_forecast_and_records_it(
         riders = pd.read_csv(folder / "riders.csv")
         assert doc["fleet"]["schedule"] == "forecast"
         assert len(riders) == fleet_size(config, doc["fleet"]["forecast"]) == doc["scenario"]["riders"]
+        assert load_scenario(folder).fleet_forecast == doc["fleet"]["forecast"]
         made[seed] = (len(riders), doc["conditions"]["demand_factor"])
     assert len({n for n, _ in made.values()}) > 1  # the days' fleets differ, with their demand
     # the busiest day of the four has at least as many riders as the quietest

@@ -14,7 +14,6 @@ results: a world is tuned against them on these days, then frozen, before any me
 from __future__ import annotations
 
 import math
-import tomllib
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,7 +31,7 @@ from ueta_sumo.pipeline import day_folder, make_days
 from ueta_sumo.report.congestion import congestion_figures
 from ueta_sumo.roadnet import load_network
 from ueta_sumo.scenario.conditions import read_conditions
-from ueta_sumo.scenario.manifest import MANIFEST, load_scenario
+from ueta_sumo.scenario.manifest import load_scenario
 from ueta_sumo.seeds import PLANNING_DAYS, TRAINING_SEED_BASE
 from ueta_sumo.sim.world import World, load_world, with_fleet
 from ueta_sumo.sumo.run import EDGES_FILE, DaySummary
@@ -117,18 +116,11 @@ def _abs_spearman(a: pd.Series, b: pd.Series) -> float:
     return abs(_spearman(a, b))
 
 
-def _fleet_forecast(folder: Path) -> float:
-    """The demand forecast the day's riders were scheduled to (``[fleet]`` of scenario.toml; 1 for a day
-    made before schedules existed, whose fleet was fixed)."""
-    doc = tomllib.loads((folder / MANIFEST).read_text(encoding="utf-8"))
-    return float(doc.get("fleet", {}).get("forecast", 1.0))
-
-
 def _rider_hours(world: World) -> float:
     return sum(r.shift_end_s - r.shift_start_s for r in world.riders) / HOUR_S
 
 
-def _workload_bound(world: World, service_s: float) -> float:
+def _workload_bound(world: World) -> float:
     """Loaded driving at the day's own travel times (each order's pickup to its drop-off, leaving at its
     ready time) plus two stops of service, over the riders' hours: a lower bound of the share of their
     time the orders take, since empty drives to the pickups are left out."""
@@ -137,7 +129,7 @@ def _workload_bound(world: World, service_s: float) -> float:
     drop = np.array([o.dropoff for o in world.orders], dtype=np.int64)
     ready = np.array([o.t_ready_s for o in world.orders])
     loaded, _ = paths.eta(pick, drop, ready)
-    return float((loaded.sum() + 2 * service_s * len(world.orders)) / (_rider_hours(world) * HOUR_S))
+    return float((loaded.sum() + 2 * world.service_s * len(world.orders)) / (_rider_hours(world) * HOUR_S))
 
 
 def _straight_line_m(world: World) -> np.ndarray:
@@ -160,7 +152,6 @@ def day_row(
                                  config.profile.peak_center_s)  # fmt: skip
     world = load_world(folder, list(planning))
     base = EnvConfig()
-    service_s = world.service_s
     _, normal = play_episode(world, base, "pareto", seed)
     _, tight = play_episode(with_fleet(world, TIGHT.fleet_fraction), base, "pareto", seed)
     orders = len(world.orders)
@@ -170,16 +161,16 @@ def day_row(
         "bad_day": bool(conditions.rain and conditions.incidents and conditions.surges),
         "orders": orders,
         "riders": len(world.riders),
-        "fleet_forecast": _fleet_forecast(folder),
+        "fleet_forecast": scenario.fleet_forecast,
         "orders_factor": conditions.orders_factor,
         "orders_per_rider_hour": orders / _rider_hours(world),
-        "workload_bound": _workload_bound(world, service_s),
+        "workload_bound": _workload_bound(world),
         "peak_median_ratio": figures.peak_median,
         "peak_p90_ratio": figures.peak_p90,
         "teleport_share": summary.teleports / max(1, summary.vehicles_inserted),
         "median_pickup_dropoff_m": float(np.median(_straight_line_m(world))),
         "median_prep_s": float(np.median([o.t_ready_s - o.t_placed_s for o in world.orders])),
-        "service_s": service_s,
+        "service_s": world.service_s,
         "pareto_on_time": normal["on_time_rate"],
         "pareto_rejected_share": normal["rejected"] / max(1, orders),
         "pareto_undelivered_share": normal["undelivered"] / max(1, orders),

@@ -77,12 +77,14 @@ def write_manifest(
 
 @dataclass(frozen=True)
 class Scenario:
-    """A scenario folder on disk, validated: its manifest, config and resolved network path."""
+    """A scenario folder on disk, validated: its manifest, config and resolved network path, and the demand
+    forecast its riders were scheduled to (``[fleet]``; 1 for a day made before schedules existed)."""
 
     folder: Path
     manifest: Manifest
     config: ScaleConfig
     network_path: Path
+    fleet_forecast: float = 1.0
 
     @property
     def traces_dir(self) -> Path:
@@ -155,4 +157,9 @@ def load_scenario(folder: Path) -> Scenario:
             f"got {str(manifest.network_sha256)[:12]}…; the network changed after this day was made — "
             "restore it, or remake the day (`ueta scenario --force`)"
         )
-    return Scenario(folder=folder, manifest=manifest, config=config, network_path=network_path)
+    fleet = doc.get("fleet", {})
+    forecast = fleet.get("forecast", 1.0) if isinstance(fleet, dict) else None
+    if not isinstance(forecast, int | float) or isinstance(forecast, bool) or not forecast > 0:
+        raise ScenarioError(f"{path}: field 'fleet.forecast': expected a number > 0, got {forecast!r}")
+    return Scenario(folder=folder, manifest=manifest, config=config, network_path=network_path,
+                    fleet_forecast=float(forecast))  # fmt: skip
