@@ -134,10 +134,10 @@ def test_missing_rl_stack_is_one_line(
         (["evaluate", "--out", "x", "--train-days", "0"], "field 'train_days'"),
         (["train-rl", "--scale", "small", "--out", "x", "--train-days", "0"], "field 'train_days'"),
         (["train-rl", "--scale", "small", "--out", "x", "--val-days", "0"], "field 'val_days'"),
-        (["train-rl", "--scale", "small", "--out", "x", "--anchor", "-1"], "field 'anchor'"),
+        (["train-rl", "--scale", "small", "--out", "x", "--eta-lambda", "-1"], "field 'eta_lambda'"),
         (["evaluate", "--out", "x", "--train-days", "200000"], "at most 10000 days"),
         (["evaluate", "--out", "x", "--beta", "1e308"], "--beta: field 'beta': expected a finite number in [0, 100]"),
-        (["train-rl", "--scale", "small", "--out", "x", "--anchor", "1e300"], "field 'anchor'"),
+        (["train-rl", "--scale", "small", "--out", "x", "--eta-lambda", "1e300"], "field 'eta_lambda'"),
         (["bound", "--scale", "small", "--seeds", "0", "--out", "x", "--time-limit", "inf"], "field 'time_limit_s'"),
         (["train-rl", "--scale", "small", "--out", "x", "--train-days", "200000"], "at most 10000 days"),
     ],
@@ -168,19 +168,24 @@ def test_more_jobs_than_cores_run_on_the_cores(
     assert args.jobs == 1000
 
 
-def test_train_rl_hands_its_options_to_the_training(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """--train-days, --val-days, --teacher, --anchor, --contested-only and --timesteps reach the training's
-    configuration; left out, they are not set."""
+def test_train_rl_hands_its_options_to_the_training(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """--train-days, --val-days, --teacher and --timesteps reach the training's configuration; left out, they
+    are not set. The options of the recipes that left the code are unknown."""
     import ueta_sumo.rl.train as training
 
     asked: list[dict[str, object]] = []
     monkeypatch.setattr(training, "train_rl", lambda *args, overrides, **kwargs: asked.append(overrides) or {})
     common = ["train-rl", "--scale", "small", "--out", str(tmp_path / "m")]
-    assert main([*common, "--train-days", "6", "--val-days", "6", "--teacher", "pareto-admit", "--timesteps", "40000",
-                 "--anchor", "0.5", "--contested-only"]) == 0  # fmt: skip
+    options = ["--train-days", "6", "--val-days", "6", "--teacher", "pareto-admit", "--timesteps", "40000"]
+    assert main([*common, *options]) == 0
     assert main(common) == 0
-    assert asked == [{"train_days": 6, "val_days": 6, "teacher": "pareto-admit", "timesteps": 40000, "anchor": 0.5,
-                      "contested_only": True}, {}]  # fmt: skip
+    assert asked == [{"train_days": 6, "val_days": 6, "teacher": "pareto-admit", "timesteps": 40000}, {}]
+    for removed in (["--anchor", "0.5"], ["--contested-only"], ["--selection", "paired"], ["--teacher-model", "m"]):
+        with pytest.raises(SystemExit):
+            main([*common, *removed])
+        assert f"unrecognized arguments: {' '.join(removed)}" in capsys.readouterr().err
 
 
 def test_out_naming_a_file_is_a_one_line_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

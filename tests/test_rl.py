@@ -1,9 +1,9 @@
-"""UETA: the candidate-scoring network, its checkpoints, cloning Pareto and the training environment."""
+"""UETA: the candidate-scoring network, its checkpoints, cloning a teacher and the training environment."""
 
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, replace
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -20,12 +20,12 @@ from ueta_sumo.env.dispatch_env import EnvConfig
 from ueta_sumo.env.observation import CANDIDATE_FEATURES, GLOBAL_FEATURES, TIME_SCALE_S
 from ueta_sumo.errors import UetaError
 from ueta_sumo.methods import make_method
-from ueta_sumo.policies.heuristics import Admission, Pareto, make_policy
+from ueta_sumo.policies.heuristics import make_policy
+from ueta_sumo.rl.cloning import agreement, clone
+from ueta_sumo.rl.demos import collect_demos
 from ueta_sumo.rl.gate import Gate
 from ueta_sumo.rl.model import ModelMeta, UetaModel, make_policy_net, save_model, spaces
-from ueta_sumo.rl.train import agreement, clone, collect_demos
 from ueta_sumo.rl.training_env import DayPoolEnv
-from ueta_sumo.sim.kpis import episode_kpis
 from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, with_fleet
 
@@ -98,24 +98,23 @@ def test_the_numpy_forward_pass_is_the_torch_networks() -> None:
 
 
 def test_demonstrations_survive_a_round_trip_and_hold_out_the_last_day_in_every_fleet(tmp_path: Path) -> None:
-    from ueta_sumo.rl.train import Demos
+    from ueta_sumo.rl.demos import Demos
 
     rng = np.random.default_rng(5)
     n = 12  # 3 days × 2 fleets, 2 decisions each: world index = fleet × 3 + day
     demos = Demos(rng.normal(size=(n, K, F)).astype(np.float32), rng.normal(size=(n, G)).astype(np.float32),
                   rng.random((n, K + 1)) < 0.5, rng.integers(0, K + 1, n), rng.normal(size=n), rng.normal(size=n),
-                  np.repeat(np.arange(6), 2), np.where(rng.random(n) < 0.5, np.nan, rng.normal(size=n)),
-                  np.where(rng.random(n) < 0.5, np.nan, rng.normal(size=n)), rng.integers(-1, K + 1, n))  # fmt: skip
+                  np.repeat(np.arange(6), 2), np.where(rng.random(n) < 0.5, np.nan, rng.normal(size=n)))  # fmt: skip
     demos.save(tmp_path / "demos.npz")
     again = Demos.load(tmp_path / "demos.npz")
     for name in Demos.__dataclass_fields__:
         np.testing.assert_array_equal(getattr(again, name), getattr(demos, name))
-    # a play written before the deviations were kept reads as none played out
-    older = {name: getattr(demos, name) for name in Demos.__dataclass_fields__ if name != "deviated_to"}
-    np.savez(tmp_path / "older.npz", **older)
-    assert (Demos.load(tmp_path / "older.npz").deviated_to == -1).all()
+    # a play written by a teacher since removed (the deviation teachers kept their labels' gains) still loads
+    older = {name: getattr(demos, name) for name in Demos.__dataclass_fields__}
+    np.savez(tmp_path / "older.npz", **older, gains=np.full(n, np.nan), deviated_to=np.full(n, -1))
+    np.testing.assert_array_equal(Demos.load(tmp_path / "older.npz").actions, demos.actions)
     # the play is reused only by a run of the settings it was made with (another training seed may share it)
-    from ueta_sumo.rl.train import DEMOS, DEMOS_MADE, reused_demos
+    from ueta_sumo.rl.demos import DEMOS, DEMOS_MADE, reused_demos
 
     made = {"scale": "main", "teacher": "pareto-admit", "fleets": [1.0, 0.5]}
     assert reused_demos(tmp_path, made) is None  # none there
@@ -125,21 +124,16 @@ def test_demonstrations_survive_a_round_trip_and_hold_out_the_last_day_in_every_
     assert reused is not None and np.array_equal(reused.actions, demos.actions)
     assert reused_demos(tmp_path, {**made, "teacher": "pareto"}) is None
     # the record: the scale's configuration, the settings the play depends on, the features and the code version
-    from dataclasses import asdict
-
     from ueta_sumo.config import load_config
-    from ueta_sumo.rl.train import DEMOS_VERSION, demos_made, rl_config
+    from ueta_sumo.rl.config import rl_config, run_settings
+    from ueta_sumo.rl.demos import DEMOS_VERSION, demos_made
 
-    settings = json.loads(json.dumps({"scale": "main", **asdict(rl_config(False, {}))}))
+    settings = run_settings("main", rl_config(False, {}))
     record = demos_made(load_config("main"), settings)
     assert record["version"] == DEMOS_VERSION and "pareto_choice" in record["features"]
     assert demos_made(load_config("main"), {**settings, "seed": 7}) == record  # the teachers are deterministic
     assert demos_made(load_config("main"), {**settings, "teacher": "pareto-admit"}) != record
     assert demos_made(load_config("large"), {**settings, "scale": "large"})["scale_sha256"] != record["scale_sha256"]
-    # demonstrations written before the deviation teacher's gains existed load with none labelled
-    old = {name: getattr(demos, name) for name in Demos.__dataclass_fields__ if name != "gains"}
-    np.savez(tmp_path / "old.npz", **old)
-    assert np.isnan(Demos.load(tmp_path / "old.npz").gains).all()
     assert np.flatnonzero(demos.held_out(3)).tolist() == [4, 5, 10, 11]  # day 2 of each fleet
     assert not demos.held_out(1).any()
     with pytest.raises(UetaError, match=r"missing\.npz: the teacher's demonstrations are missing"):
@@ -230,23 +224,15 @@ def test_cloning_agrees_with_the_teacher_on_a_held_out_day(tiny_world: World, te
 
 
 def test_the_teacher_is_one_of_those_offered() -> None:
+    """The teachers are the two heuristics; one that left the code is refused in one line naming them."""
     from ueta_sumo.errors import ConfigError
-    from ueta_sumo.rl.train import rl_config
+    from ueta_sumo.rl.config import rl_config
 
     assert rl_config(True, {"teacher": "pareto-admit"}).teacher == "pareto-admit"
-    with pytest.raises(
-        ConfigError,
-        match=r"field 'teacher': expected one of pareto, pareto-admit, pareto-admit-rollout, "
-        r"pareto-admit-deviation, ueta-deviation, got 'greedy'",
-    ):
-        rl_config(True, {"teacher": "greedy"})
-    with pytest.raises(ConfigError, match=r"field 'selection': expected one of best, paired, got 'last'"):
-        rl_config(True, {"selection": "last"})
-    # paired needs worlds enough for a one-sided Wilcoxon to reach 0.05 (the default fleets are two)
-    assert rl_config(False, {"selection": "paired", "val_days": 5}).selection == "paired"
-    with pytest.raises(ConfigError, match=r"--val-days: field 'val_days': expected with --selection paired, "
-                       r"at least 10 validation worlds \(days × 2 fleet\(s\)\), got 4"):  # fmt: skip
-        rl_config(False, {"selection": "paired", "val_days": 4})
+    for removed in ("greedy", "pareto-admit-rollout", "pareto-admit-deviation", "ueta-deviation"):
+        with pytest.raises(ConfigError, match=rf"field 'teacher': expected one of pareto, pareto-admit \(.*"
+                           rf"12c0d19.*\), got '{removed}'"):  # fmt: skip
+            rl_config(True, {"teacher": removed})
     with pytest.raises(ConfigError, match=r"--train-days: field 'train_days': expected at most 100, got 101"):
         rl_config(False, {"train_days": 101})  # seeds 2000-2100: the last would be a validation day
 
@@ -262,52 +248,6 @@ def test_the_training_env_draws_the_fleet_too(simulated_day: Path, training_day:
     assert seen == {1.0: full, 0.5: max(1, -(-full // 2))}
     with pytest.raises(ValueError, match="fractions of the riders"):
         DayPoolEnv([simulated_day], [training_day], config, fleets=(0.0,))
-
-
-class CountingGate(Gate):
-    """The gate, counting the decisions it is asked about and those it finds contested."""
-
-    asked = contested = 0
-
-    def agreed(self, decision):  # type: ignore[no-untyped-def]
-        choice = super().agreed(decision)
-        self.asked += 1
-        self.contested += choice is None
-        return choice
-
-
-@pytest.mark.sumo
-def test_contested_only_asks_the_policy_only_where_pareto_and_pareto_admit_differ(
-    simulated_day: Path, training_day: Path
-) -> None:
-    """A quarter of the riders (one), so that pareto-admit refuses some insertions and takes others. It asks only
-    contested decisions, skips agreed ones, and pays every step's reward (those before the first decision with
-    it): the day's rewards still sum to its outcome return."""
-    config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
-    env = DayPoolEnv([simulated_day], [training_day], config, fleets=(0.25,), contested_only=True)
-    env.gate = gate = CountingGate()
-    env.reset(seed=0)
-    total, done, asked, admit = 0.0, False, 0, Admission()
-    while not done:
-        decision = env.decision()
-        assert Gate().agreed(decision) is None  # a contested decision
-        asked += 1
-        _, reward, done, _, _ = env.step(admit.act(decision))
-        total += reward
-    assert asked > 0 and gate.asked - gate.contested > 0  # some decisions were asked, some skipped
-    assert total == pytest.approx(episode_kpis(env.env.sim)["outcome_return"])  # type: ignore[arg-type]
-
-
-@pytest.mark.sumo
-def test_the_contested_demonstrations_are_the_teachers_refusals(tiny_world: World) -> None:
-    """The teacher's play of the same day, with and without the gate: the contested rows are fewer, and
-    more of them are waits (where the two heuristics differ, pareto-admit most often refuses)."""
-    config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
-    world = with_fleet(tiny_world, 0.25)  # one rider: with more, the two never differ on this day
-    every = collect_demos([world], config, 0.999, "pareto-admit")
-    contested = collect_demos([world], config, 0.999, "pareto-admit", contested_only=True)
-    assert 0 < len(contested.actions) < len(every.actions)
-    assert (contested.actions == K).mean() > (every.actions == K).mean()
 
 
 @pytest.mark.sumo
@@ -338,231 +278,9 @@ def test_a_contested_only_model_is_asked_only_the_contested_decisions(tiny_world
     assert agreed_taken
 
 
-@pytest.mark.sumo
-def test_the_rollout_teacher_takes_the_better_played_out_answer_and_leaves_the_day_as_it_was(
-    tiny_world: World,
-) -> None:
-    """At each contested decision of the one-rider day, both answers are played out again here, on copies:
-    the teacher's is the better one (pareto-admit's on a tie), and asking it does not move the day on."""
-    import copy
-
-    from ueta_sumo.env.dispatch_env import DispatchEnv
-    from ueta_sumo.rl.rollout import RolloutTeacher
-
-    env = DispatchEnv(with_fleet(tiny_world, 0.25), EnvConfig(candidate_rule="spread", reward_mode="outcome"))
-    env.reset(seed=0)
-    teacher, pareto, admit = RolloutTeacher(), Pareto(), Admission()
-    done = False
-    while not done:
-        decision = env.decision()
-        before = copy.deepcopy(env)
-        action = teacher.act(env)
-        if Gate().agreed(decision) is None:
-            values = {a: RolloutTeacher().played_out(before, a) for a in (pareto.act(decision), admit.act(decision))}
-            assert values[action] == max(values.values())
-            assert action == admit.act(decision) or values[action] > values[admit.act(decision)]
-        assert teacher.played_out(env, action) == teacher.played_out(before, action)  # env untouched by asking
-        _, _, done, _, _ = env.step(action)
-    assert teacher.rollouts > 0
-    # a copy plays the day as the day itself does: pareto-admit's play out from the start is its real day
-    fresh = DispatchEnv(with_fleet(tiny_world, 0.25), EnvConfig(candidate_rule="spread", reward_mode="outcome"))
-    fresh.reset(seed=0)
-    played_out = teacher.played_out(fresh, admit.act(fresh.decision()))
-    done = False
-    while not done:
-        _, _, done, _, _ = fresh.step(admit.act(fresh.decision()))
-    assert played_out == pytest.approx(episode_kpis(fresh.sim)["outcome_return"])  # type: ignore[arg-type]
-
-
-@pytest.mark.sumo
-def test_the_deviation_teacher_plays_pareto_admit_and_labels_each_contested_decision_by_its_played_out_gain(
-    tiny_world: World,
-) -> None:
-    """Its demonstrations are pareto-admit's contested decisions; each one's gain is Pareto's pick played out
-    (here, again, on a copy of the day at that decision) minus the day's own outcome, and its label is the pick
-    exactly where that gain is positive."""
-    from ueta_sumo.env.dispatch_env import DispatchEnv
-    from ueta_sumo.rl.gate import skip_agreed
-    from ueta_sumo.rl.rollout import RolloutTeacher
-
-    world, config = with_fleet(tiny_world, 0.25), EnvConfig(candidate_rule="spread", reward_mode="outcome")
-    demos = collect_demos([world], config, 0.999, "pareto-admit-deviation", contested_only=True)
-    env, gate = DispatchEnv(world, config), Gate()
-    obs, _ = env.reset(seed=0)
-    obs, _, done, _ = skip_agreed(env, gate, obs)
-    asked: list[tuple[int, int, float]] = []  # (Pareto's pick, pareto-admit's answer, the pick played out)
-    while not done:
-        pick, admit = gate.choices(env.decision())
-        asked.append((pick, admit, RolloutTeacher().played_out(env, pick)))
-        obs, _, done, _, _ = env.step(admit)
-        obs, _, done, _ = skip_agreed(env, gate, obs, done)
-    day = float(episode_kpis(env.sim)["outcome_return"])  # type: ignore[arg-type]
-    assert len(asked) == len(demos.actions) > 0
-    gains = np.array([played - day for _, _, played in asked])
-    np.testing.assert_allclose(demos.gains, gains)
-    labels = [pick if g > 0 else admit for (pick, admit, _), g in zip(asked, gains, strict=True)]
-    assert demos.actions.tolist() == labels
-    assert demos.deviated_to.tolist() == [pick for pick, _, _ in asked]  # (pareto-admit's deviation: the pick)
-    # a relabelled row's candidate was not the one taken: its delivery time is no label for it
-    relabelled = np.array([label != admit for label, (_, admit, _) in zip(labels, asked, strict=True)])
-    assert np.isnan(demos.eta_targets[relabelled]).all()
-    assert (gains != 0).any()  # (on this day every deviation loses: the relabelling is tested below)
-
-
-@pytest.mark.sumo
-def test_the_model_teacher_plays_the_model_and_labels_the_other_answer_played_out_with_the_model_after(
-    tiny_world: World, tmp_path: Path
-) -> None:
-    """``ueta-deviation``: a model (here an untrained one) plays the day; at each contested decision the
-    other of Pareto's pick and pareto-admit's answer is played out with the model deciding after, and is
-    the label exactly where it beats the day's own outcome."""
-    from ueta_sumo.env.dispatch_env import DispatchEnv
-    from ueta_sumo.policies.heuristics import Wait
-    from ueta_sumo.rl.gate import skip_agreed
-    from ueta_sumo.rl.policy import UetaPolicy
-    from ueta_sumo.rl.rollout import played_out
-
-    torch.manual_seed(0)
-    save_model(tmp_path, make_policy_net(K, 32), replace(meta(), contested_only=True))
-    policy = UetaPolicy(UetaModel.load(tmp_path), fallback=Wait())
-    world, config = with_fleet(tiny_world, 0.25), EnvConfig(candidate_rule="spread", reward_mode="outcome")
-    demos = collect_demos([world], config, 0.999, "ueta-deviation", contested_only=True, teacher_model=str(tmp_path))
-    env, gate = DispatchEnv(world, config), Gate()
-    obs, _ = env.reset(seed=0)
-    obs, _, done, _ = skip_agreed(env, gate, obs)
-    asked: list[tuple[int, int, int, float]] = []  # (the model's answer, pareto-admit's, the other, it played out)
-    own_played_out = None  # the model's own answer at the first contested decision, played out on a copy
-    while not done:
-        pick, admit = gate.choices(env.decision())
-        action = policy.act(env.decision())
-        other = admit if action != admit else pick
-        if own_played_out is None:
-            own_played_out = played_out(env, action, policy.act)
-        asked.append((action, admit, other, played_out(env, other, policy.act)))
-        obs, _, done, _, _ = env.step(action)
-        obs, _, done, _ = skip_agreed(env, gate, obs, done)
-    day = float(episode_kpis(env.sim)["outcome_return"])  # type: ignore[arg-type]
-    # a copy played out by the model is the model's real day (nothing shared with, or left in, the copies)
-    assert own_played_out == pytest.approx(day)
-    assert len(asked) == len(demos.actions) > 0
-    assert any(a != admit for a, admit, _, _ in asked)  # the model's own play, not pareto-admit's
-    gains = np.array([played - day for *_, played in asked])
-    np.testing.assert_allclose(demos.gains, gains)  # (the sign's relabelling: the stand-in test below)
-    assert demos.deviated_to.tolist() == [other for _, _, other, _ in asked]
-    assert demos.actions.tolist() == [other if g > 0 else a for (a, _, other, _), g in zip(asked, gains, strict=True)]
-
-
-def test_the_model_teacher_needs_a_contested_only_model_that_does_not_inject(tmp_path: Path) -> None:
-    """--teacher ueta-deviation without --teacher-model, --teacher-model with another teacher, a missing
-    folder, and a model that decides every decision, has other candidates or would write into the copies it is
-    played on are refused in one line naming the file and the field; the teacher's play is told apart by the
-    model's bytes, and a heuristic teacher's record has no such entry (old records stay reusable)."""
-    from ueta_sumo.config import load_config
-    from ueta_sumo.errors import ConfigError
-    from ueta_sumo.rl.train import demos_made, rl_config
-
-    def asked(folder: Path, **more: object) -> dict[str, object]:
-        return {"teacher": "ueta-deviation", "teacher_model": str(folder), "top_k": K, **more}
-
-    with pytest.raises(ConfigError, match="field 'teacher_model'"):
-        rl_config(True, {"teacher": "ueta-deviation"})
-    with pytest.raises(ConfigError, match="field 'teacher_model'"):
-        rl_config(True, {"teacher": "pareto-admit-deviation", "teacher_model": str(tmp_path)})
-    with pytest.raises(UetaError, match=r"policy\.json: --teacher-model: expected a folder"):
-        rl_config(True, asked(tmp_path / "none"))
-    for field, wrong in (("inject", {"inject": True}), ("contested_only", {"contested_only": False}),
-                         ("top_k", {"top_k": 8})):  # fmt: skip
-        save_model(tmp_path, make_policy_net(K, 32), replace(meta(), **{"contested_only": True, **wrong}))
-        with pytest.raises(ConfigError, match=rf"policy\.json: field '{field}': expected"):
-            rl_config(True, asked(tmp_path))
-    save_model(tmp_path, make_policy_net(K, 32), replace(meta(), contested_only=True))
-    cfg = rl_config(True, asked(tmp_path))
-    settings = json.loads(json.dumps({"scale": "small", **asdict(cfg)}))
-    before = demos_made(load_config("small"), settings)
-    save_model(tmp_path, make_policy_net(K, 32), replace(meta(), contested_only=True))  # other weights
-    assert demos_made(load_config("small"), settings)["teacher_model_sha256"] != before["teacher_model_sha256"]
-    heuristic = json.loads(json.dumps({"scale": "small", **asdict(rl_config(True, {"teacher": "pareto-admit"}))}))
-    assert "teacher_model_sha256" not in demos_made(load_config("small"), heuristic)
-
-
-def test_a_deviation_is_labelled_by_its_sign_and_a_relabelled_row_loses_its_eta_label(
-    tiny_world: World, monkeypatch: pytest.MonkeyPatch
-) -> None:
-    """The labels: Pareto's pick where the gain is positive, pareto-admit's answer on a loss or a tie, no gain
-    where not contested. The tiny day has no positive gain, so the day's play is relabelled by a stand-in:
-    a relabelled row's delivery time (of the candidate pareto-admit took) is then no ETA label."""
-    from ueta_sumo.rl.rollout import DeviationTeacher
-
-    teacher = DeviationTeacher(deviations=[(3, 12.0), None, (1, 9.0), (2, 10.0)])
-    labels, gains = teacher.labels(np.array([0, 5, 16, 7]), day_return=10.0)
-    assert labels.tolist() == [3, 5, 16, 7]
-    np.testing.assert_allclose(gains, [2.0, np.nan, -1.0, 0.0])
-    with pytest.raises(ValueError, match="3 actions for 4 decisions"):
-        teacher.labels(np.array([0, 5, 16]), day_return=10.0)
-
-    def wait_everywhere(self: DeviationTeacher, actions: np.ndarray, day_return: float) -> tuple[
-            np.ndarray, np.ndarray]:  # fmt: skip
-        labels = actions.copy()
-        labels[::2] = K  # every other decision relabelled "wait"
-        return labels, np.ones(len(actions))
-
-    world, config = with_fleet(tiny_world, 1.0), EnvConfig(candidate_rule="spread", reward_mode="outcome")
-    plain = collect_demos([world], config, 0.999, "pareto-admit")  # what the deviation teacher plays
-    monkeypatch.setattr(DeviationTeacher, "labels", wait_everywhere)
-    relabelled = collect_demos([world], config, 0.999, "pareto-admit-deviation")
-    changed = relabelled.actions != plain.actions
-    assert changed.any() and np.isfinite(plain.eta_targets[changed]).any()
-    assert np.isnan(relabelled.eta_targets[changed]).all()
-    kept = ~changed
-    np.testing.assert_array_equal(relabelled.eta_targets[kept], plain.eta_targets[kept])
-
-
-def test_cloning_weighs_a_labelled_decision_by_its_gain_and_others_by_one() -> None:
-    from ueta_sumo.rl.train import cloning_weights, teacher_cross_entropy
-
-    np.testing.assert_allclose(cloning_weights(np.array([np.nan, 2.0, -6.0, 0.0])), [1.0, 0.75, 2.25, 0.0])
-    np.testing.assert_allclose(cloning_weights(np.array([np.nan, 0.0])), [1.0, 1.0])  # all ties: no scale
-    # a row of weight 0 does not count: with weights (2, 0), the mean weighted loss is the first row's
-    policy = make_policy_net(K, 16)
-    rng = np.random.default_rng(3)
-    obs = [random_obs(rng, 5) for _ in range(2)]
-    batch = {k: torch.as_tensor(np.stack([o[k] for o in obs])) for k in ("candidates", "global")}
-    mask = torch.zeros(2, K + 1, dtype=torch.bool)
-    mask[:, :5] = mask[:, K] = True
-    features = policy.extract_features(batch, policy.features_extractor)
-    action = torch.tensor([1, K])
-    both = teacher_cross_entropy(policy, features, mask, action, 0.3, torch.tensor([2.0, 0.0]))
-    first = teacher_cross_entropy(policy, features[:1], mask[:1], action[:1], 0.3)
-    assert float(both.detach()) == pytest.approx(float(first.detach()))
-
-
-def test_the_paired_selection_keeps_the_clone_unless_a_point_beats_it_on_the_same_worlds() -> None:
-    from ueta_sumo.rl.train import paired_choice
-
-    rng = np.random.default_rng(0)
-    clone = rng.normal(-700, 150, 40)  # 40 validation worlds whose levels differ far more than the points
-    noise = [(20_000, clone + rng.normal(0, 15, 40)), (40_000, clone + rng.normal(0, 15, 40))]
-    kept, tests = paired_choice([(2, clone), *noise])
-    assert kept == 0 and [t["timesteps"] for t in tests] == [20_000, 40_000]
-    # a point better on most worlds, by less than the spread of the worlds' levels, is seen and kept
-    better = (60_000, clone + 8.0 + rng.normal(0, 4, 40))
-    kept, tests = paired_choice([(2, clone), *noise, better])
-    assert kept == 3 and tests[-1]["wilcoxon_p"] < 0.05 / 3
-    # the point kept is the one that passed, where another shares its step count (the last policy may)
-    assert paired_choice([(2, clone), (60_000, noise[0][1]), better])[0] == 2
-    # the best mean is not enough: a point whose gain is one world's is not kept
-    lucky = clone.copy()
-    lucky[0] += 900.0
-    assert paired_choice([(2, clone), (20_000, lucky)])[0] == 0
-    assert paired_choice([(2, clone), (20_000, clone.copy())])[1][0]["wilcoxon_p"] == 1.0  # no difference at all
-    with pytest.raises(UetaError, match="curve point at 20000 steps: 39 validation worlds, the clone's 40"):
-        paired_choice([(2, clone), (20_000, clone[1:])])
-
-
 def test_the_load_coverage_counts_the_validation_days_heavier_than_every_training_day(tiny_world: World) -> None:
-    from dataclasses import replace
 
-    from ueta_sumo.rl.train import load_coverage
+    from ueta_sumo.rl.validation import load_coverage
 
     def with_orders(n: int) -> World:
         return replace(tiny_world, orders=tiny_world.orders[:n])
@@ -593,13 +311,33 @@ def test_a_setting_added_later_left_at_its_default_does_not_block_a_resume(tmp_p
         refuse_if_made_otherwise(recorded, same, "the checkpoints", tmp_path)
 
 
+def test_a_run_folder_recorded_with_the_removed_settings_resumes_only_at_the_recipe_kept(tmp_path: Path) -> None:
+    """rl_config.json of a run before the anchor, contested-only training, the model teacher and the paired
+    selection left the code holds them: at the values of the recipe kept it resumes, otherwise it is refused."""
+    from ueta_sumo.rl.config import made_as, rl_config, run_settings
+
+    settings = run_settings("small", rl_config(True, {}))
+    recorded = tmp_path / "rl_config.json"
+    before = {**settings, "anchor": 0.0, "anchor_steps": 20, "teacher_model": None, "contested_only": False,
+              "selection": "best"}  # fmt: skip
+    recorded.write_text(json.dumps(before))
+    assert made_as(recorded, settings, "the checkpoints", tmp_path)["anchor"] == 0.0
+    recorded.write_text(json.dumps(settings))  # (and a folder made after)
+    made_as(recorded, settings, "the checkpoints", tmp_path)
+    for name, value in (("anchor", 0.5), ("contested_only", True), ("selection", "paired"),
+                        ("teacher", "pareto-admit-rollout")):  # fmt: skip
+        recorded.write_text(json.dumps({**before, name: value}))
+        with pytest.raises(UetaError, match=rf"field '{name}': the checkpoints there were made with"):
+            made_as(recorded, settings, "the checkpoints", tmp_path)
+
+
 @pytest.mark.sumo
 def test_the_teachers_play_is_the_same_in_parallel(tiny_world: World) -> None:
     config = EnvConfig(candidate_rule="spread", reward_mode="outcome")
     worlds = [with_fleet(tiny_world, f) for f in (1.0, 0.25, 0.25)]
-    one = collect_demos(worlds, config, 0.999, "pareto-admit-rollout", contested_only=True)
-    two = collect_demos(worlds, config, 0.999, "pareto-admit-rollout", contested_only=True, jobs=2)
-    assert set(one.day) == {1, 2}  # the full fleet never contests this day: its world adds no rows
+    one = collect_demos(worlds, config, 0.999, "pareto-admit")
+    two = collect_demos(worlds, config, 0.999, "pareto-admit", jobs=2)
+    assert set(one.day) == {0, 1, 2}
     for name in one.__dataclass_fields__:
         assert np.array_equal(getattr(one, name), getattr(two, name), equal_nan=True), name
 
@@ -803,7 +541,7 @@ def test_rollouts_inject_the_heads_forecast_into_the_env_that_takes_the_action()
 @pytest.mark.sumo
 @pytest.mark.slow
 def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resumes(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     """A short run on the tiny grid: the model written is the learning curve's best point, and playing
     it again on the validation days gives that point's value exactly (the checkpoint is the one evaluated).
@@ -811,26 +549,17 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     with neither a repeated point nor a clock that starts over."""
     from ueta_sumo.config import load_config
     from ueta_sumo.pipeline import day_folder
-    from ueta_sumo.rl import train
-    from ueta_sumo.rl.train import (
-        LAST,
-        PARETO_VALIDATION,
-        RL_VAL_SEED_BASE,
-        TEACHER_VALIDATION,
-        _acting,
-        play,
-        read_validation,
-        rl_config,
-        train_rl,
-    )
+    from ueta_sumo.rl.checkpoints import LAST
+    from ueta_sumo.rl.config import rl_config
+    from ueta_sumo.rl.train import train_rl
+    from ueta_sumo.rl.validation import acting, play
+    from ueta_sumo.seeds import RL_VAL_SEED_BASE
     from ueta_sumo.sim.world import load_world
 
     from .conftest import TINY_TOML
 
-    # the teacher anchor on: its demonstrations must survive the resume
     small = {"planning_days": 1, "train_days": 1, "val_days": 1, "timesteps": 1024, "n_steps": 128,
-             "batch_size": 64, "bc_epochs": 2, "eval_every": 256, "n_envs": 1, "learning_rate": 3e-3,
-             "anchor": 1.0}  # fmt: skip
+             "batch_size": 64, "bc_epochs": 2, "eval_every": 256, "n_envs": 1, "learning_rate": 3e-3}  # fmt: skip
     out, days = tmp_path / "ueta", tmp_path / "days"
     summary = train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
     assert (out / "demos.npz").is_file() and (out / "demos.json").is_file()
@@ -841,12 +570,9 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     folder = days / load_config(str(TINY_TOML)).name
     planning = [day_folder(folder, 1000)]
     val = [load_world(day_folder(folder, RL_VAL_SEED_BASE), planning)]
-    again = play(val, rl_config(True, small).env_config(), _acting(UetaModel.load(out)))
+    again = play(val, rl_config(True, small).env_config(), acting(UetaModel.load(out)))
     assert again["outcome_return"] == pytest.approx(kept["validation_outcome_return"], abs=1e-9)
-    # Pareto's return on each validation world is kept too, to pair with; the teacher is Pareto, so no other
-    pareto_each = read_validation(out / PARETO_VALIDATION)
-    assert pareto_each.shape == (len(val),) and not (out / TEACHER_VALIDATION).exists()
-    assert pareto_each.mean() == pytest.approx(summary["pareto_validation"]["outcome_return"], abs=1e-9)
+    assert summary["teacher_validation"] is None  # the teacher is Pareto: no other line on the curve
 
     # an interruption after the middle checkpoint: what a killed run leaves
     steps = sorted(int(p.stem.split("_")[1]) for p in (out / "checkpoints").glob("ppo_*_steps.zip"))
@@ -885,24 +611,6 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
     with pytest.raises(UetaError, match="field 'timesteps': the checkpoints there are of a run of 1536 steps"):
         train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
 
-    # the paired selection reads every point's returns by world, kept beside its checkpoint; on one
-    # validation world no point can pass a one-sided test at 0.05, so it keeps the clone (the first point)
-    # (the rule is asked of the finished run, which chooses again without training; one world is allowed here)
-    monkeypatch.setattr(train, "PAIRED_MIN_WORLDS", 1)
-    capsys.readouterr()
-    paired_rule = {**small, "timesteps": 1536, "selection": "paired"}
-    paired = train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=paired_rule)["kept"]
-    assert "the model kept chosen again, by the rule 'paired'" in capsys.readouterr().out
-    assert paired["rule"] == "paired" and paired["timesteps"] == int(extended.timesteps.iloc[0])
-    assert len(paired["tests"]) >= 2 and all(t["wilcoxon_p"] >= 0.5 for t in paired["tests"])
-    assert paired["tests"][-1]["last_policy"] and not paired["tests"][0]["last_policy"]
-    assert paired["validation_outcome_return"] == pytest.approx(extended.outcome_return.iloc[0])
-    again = play(val, rl_config(True, small).env_config(), _acting(UetaModel.load(out)))  # the clone, written
-    assert again["outcome_return"] == pytest.approx(paired["validation_outcome_return"], abs=1e-9)
-    # asked again with the same rule, it is kept as it is
-    train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=paired_rule)
-    assert "kept as it is" in capsys.readouterr().out
-
 
 def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     from ueta_sumo.cli import main
@@ -937,7 +645,7 @@ def test_the_seed_evaluated_is_the_best_on_validation_days_and_a_bad_record_is_a
 
 
 def test_a_checkpoint_is_unpickled_only_if_it_is_the_one_the_run_wrote(tmp_path: Path) -> None:
-    from ueta_sumo.rl.train import check_checkpoint, record_checkpoint
+    from ueta_sumo.rl.checkpoints import check_checkpoint, record_checkpoint
 
     zipped, stats = tmp_path / "ppo_256_steps.zip", tmp_path / "ppo_vecnormalize_256_steps.pkl"
     zipped.write_bytes(b"model " * 100)

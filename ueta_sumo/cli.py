@@ -256,23 +256,11 @@ def cmd_train_rl(args: argparse.Namespace) -> int:
         overrides["eta_lambda"] = args.eta_lambda
     if args.teacher is not None:
         overrides["teacher"] = args.teacher
-    if args.teacher_model is not None:  # (of train-rl --seeds output, the seed selected, as --rl-model takes it)
-        from ueta_sumo.rl.seeds import resolve_model
-
-        overrides["teacher_model"] = str(resolve_model(args.teacher_model))
     if args.train_days is not None:
         overrides["train_days"] = args.train_days
     if args.val_days is not None:
         overrides["val_days"] = args.val_days
-    if args.anchor is not None:
-        overrides["anchor"] = args.anchor
-    if args.contested_only:
-        overrides["contested_only"] = True
-    if args.selection is not None:
-        overrides["selection"] = args.selection
     backend = _backend(args)
-    if backend.is_ray and args.teacher_model is not None:  # (a Ray worker is given the days, not this folder)
-        raise UetaError("ueta train-rl: --teacher-model trains on this machine only; leave out --backend ray")
     if args.seeds is None:
         if backend.is_ray:
             raise UetaError("ueta train-rl: --backend ray trains several seeds side by side; add --seeds")
@@ -513,23 +501,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="a small, fast configuration (2 days, 2k steps)")
     p.add_argument("--timesteps", type=int, help="PPO steps after cloning (default 200000)")
     p.add_argument("--eta-lambda", type=float, help="weight of the joint ETA head's loss (default 0.1; 0: ablation)")
-    p.add_argument("--teacher", help="the heuristic cloned before PPO: pareto (default), pareto-admit, "
-                   "pareto-admit-rollout (pareto-admit improved by one step of rollout, with hindsight), or "
-                   "pareto-admit-deviation (pareto-admit's contested decisions labelled by one-step deviations, "
-                   "weighted by their gain), or ueta-deviation (the same along --teacher-model's play)")  # fmt: skip
-    p.add_argument("--teacher-model", type=Path, help="with --teacher ueta-deviation: the trained model (a train-rl "
-                   "folder, --contested-only, --eta-lambda 0; of --seeds output, the seed selected) that plays the "
-                   "training days and decides after each deviation")  # fmt: skip
+    p.add_argument("--teacher", help="the heuristic cloned before PPO: pareto (default) or pareto-admit (Pareto that "
+                   "refuses what the yardstick prices below a rejection)")  # fmt: skip
     p.add_argument("--train-days", type=int, help="training days an episode draws from, seeds 2000… (default 12)")
     p.add_argument("--val-days", type=int, help="validation days the model kept is chosen on, seeds 2100… (default 2; "
                    "more resolve smaller differences between checkpoints)")  # fmt: skip
-    p.add_argument("--anchor", type=float, help="weight of the teacher anchor during PPO: steps of the cloning "
-                   "loss on the teacher's play after each rollout (default 0: off)")  # fmt: skip
-    p.add_argument("--selection", choices=("best", "paired"), help="the model kept: the best validation point "
-                   "(default), or the clone unless a later point beats it in a paired test on the validation worlds "
-                   "(needs 10 or more: --val-days × fleets)")  # fmt: skip
-    p.add_argument("--contested-only", action="store_true", help="decide only where Pareto and pareto-admit "
-                   "differ; take their shared choice elsewhere (in training and evaluation)")  # fmt: skip
     p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel when days are made (default 2)")
     p.add_argument("--seeds", help="train one model per seed into OUT/seed_<k>/ (e.g. 0-2; with --backend ray "
                    "side by side)")  # fmt: skip
@@ -586,7 +562,7 @@ def check_common(args: argparse.Namespace) -> None:
               file=sys.stderr)  # fmt: skip
         args.jobs = cores
     # weights: beyond these a term swamps every other (1e300 overflowed the loss after a minute of training)
-    for name, top in (("eta_lambda", 1e3), ("beta", 100.0), ("anchor", 1e3)):
+    for name, top in (("eta_lambda", 1e3), ("beta", 100.0)):
         value = getattr(args, name, None)
         if value is not None and not (math.isfinite(value) and 0 <= value <= top):
             raise ConfigError(f"--{name.replace('_', '-')}", name, f"a finite number in [0, {top:g}]", value)

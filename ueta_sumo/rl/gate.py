@@ -2,29 +2,28 @@
 
 ``pareto-admit`` is Pareto that refuses what the yardstick prices below a rejection, so
 the two differ where Pareto's pick is such an insertion (and, rarely, where the front
-among the insertions left picks another). That is the question the heuristics leave
-open: take the late insertion, take another, or hold the order back. Everywhere else
-(70–80% of a day's decisions at main) they agree.
+among the insertions left picks another). Everywhere else (70–80% of a day's decisions
+at main) they agree.
 
-A model trained with ``contested_only`` (``ueta train-rl --contested-only``) decides
-only the contested decisions; at the others it takes the heuristics' shared choice, in
-training (:func:`skip_agreed`, in the training environment and in the teacher's play)
-and in evaluation (:class:`~ueta_sumo.rl.policy.UetaPolicy`). An episode is then
-about a quarter as many steps, each of which matters: PPO's credit of a delivery
-reaches back over fewer steps, and the clone is fitted to the decisions that differ.
+A model trained on the contested decisions only (``ueta train-rl --contested-only``, level with
+training on every decision in docs/studies/2026-12-18-ueta-teachers.md, has left the code;
+commit ``12c0d19`` still has it) still evaluates as it was trained:
+:class:`~ueta_sumo.rl.policy.UetaPolicy` takes the heuristics' shared choice at the
+others.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
 
-from ueta_sumo.env.dispatch_env import Decision, DispatchEnv, Obs
+from ueta_sumo.env.dispatch_env import Decision
 from ueta_sumo.policies.heuristics import Admission, Pareto
 
 
 @dataclass
 class Gate:
+    """Asks both heuristics about a decision."""
+
     pareto: Pareto = field(default_factory=Pareto)
     admission: Admission = field(default_factory=Admission)
 
@@ -36,18 +35,3 @@ class Gate:
         """The action Pareto and pareto-admit both take, or None where they differ (contested)."""
         pick, admit = self.choices(decision)
         return pick if pick == admit else None
-
-
-def skip_agreed(env: DispatchEnv, gate: Gate, obs: Obs, done: bool = False,
-                info: dict[str, Any] | None = None) -> tuple[Obs, float, bool, dict[str, Any]]:  # fmt: skip
-    """From observation ``obs`` (and its ``info``), take the agreed action while there is one and the day goes
-    on. Returns the observation and info then (a contested decision's, or the day's last), the summed reward
-    of the steps taken (undiscounted: a handful of steps at γ = 0.999) and whether the day ended."""
-    reward = 0.0
-    while not done:
-        action = gate.agreed(env.decision())
-        if action is None:
-            break
-        obs, r, done, _, info = env.step(action)
-        reward += r
-    return obs, reward, done, info or {}

@@ -38,7 +38,8 @@ class ModelMeta:
     extra: dict[str, Any]
     epsilon: float = 1e-8  # added to the variance before dividing (VecNormalize's epsilon at training)
     inject: bool = False  # the ETA head's predictions feed the next observations (trained with λ_η > 0)
-    contested_only: bool = False  # it decides where Pareto and pareto-admit differ, and follows them elsewhere
+    # it decides where Pareto and pareto-admit differ and follows them elsewhere (a recipe commit 12c0d19 still has)
+    contested_only: bool = False
     weights_sha256: str = ""  # policy.pt's sha256 when it was written, checked when it is read ("": an older model)
 
 

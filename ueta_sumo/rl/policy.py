@@ -11,8 +11,9 @@ Algorithm 2, line 19, decides and ``fallbacks`` counts it (a column of
 ``episodes.csv``): ``greedy`` (the default), ``eta-greedy`` (the soonest delivery by
 the head's Ê where it is finite, else by the planner's) or ``wait``.
 
-A model trained on the contested decisions only (:mod:`ueta_sumo.rl.gate`) takes
-Pareto's and pareto-admit's shared choice wherever they agree, as in its training.
+A model trained on the contested decisions only (a recipe that has left the code, commit
+``12c0d19`` still has it; :mod:`ueta_sumo.rl.gate`) takes Pareto's and pareto-admit's shared choice
+wherever they agree, as in its training.
 """
 
 from __future__ import annotations

@@ -66,9 +66,8 @@ def train_seeds(
     backend: Backend = LOCAL,
 ) -> dict[int, dict[str, Any]]:
     """Train one model per seed into ``out/seed_<k>``; their summaries by seed (finished ones read back)."""
-    from dataclasses import asdict
-
-    from ueta_sumo.rl.train import made_as, rl_config, train_rl
+    from ueta_sumo.rl.config import made_as, rl_config, run_settings
+    from ueta_sumo.rl.train import train_rl
 
     summaries: dict[int, dict[str, Any]] = {}
     todo = []
@@ -76,12 +75,10 @@ def train_seeds(
         folder = seed_folder(out, seed)
         if (folder / DONE).is_file():
             # a finished seed is kept only if it was trained with these settings; asked for more steps
-            # than it had, it trains on from its last checkpoint (train_rl refuses fewer); asked another
-            # selection rule, train_rl chooses its model again without training
+            # than it had, it trains on from its last checkpoint (train_rl refuses fewer)
             cfg = rl_config(quick, {**(overrides or {}), "seed": seed})
-            settings = json.loads(json.dumps({"scale": scale, **asdict(cfg)}))
-            made = made_as(folder / "rl_config.json", settings, "the model", folder)
-            if int(made["timesteps"]) == cfg.timesteps and made["selection"] == cfg.selection:
+            made = made_as(folder / "rl_config.json", run_settings(scale, cfg), "the model", folder)
+            if int(made["timesteps"]) == cfg.timesteps:
                 summaries[seed] = json.loads((folder / DONE).read_text(encoding="utf-8"))
                 continue
         todo.append(seed)
@@ -135,7 +132,7 @@ def _train_on_ray(scale: str, out: Path, days_root: Path, seeds: Sequence[int], 
     from ueta_sumo.config import load_config
     from ueta_sumo.fileio import atomic_dir
     from ueta_sumo.pipeline import day_folder, make_days
-    from ueta_sumo.rl.train import day_seeds, rl_config
+    from ueta_sumo.rl.config import day_seeds, rl_config
     from ueta_sumo.sumo.network import scale_network
 
     config = load_config(scale)

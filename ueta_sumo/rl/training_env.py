@@ -11,12 +11,6 @@ It also collects the labels of the joint ETA head: when a candidate is chosen, t
 observation and action are kept until the order is delivered; then ``info["eta_labels"]``
 carries ``(observation, action, delivery time after the decision in 10-minute units)``.
 Labels of orders never delivered are dropped with the episode.
-
-With ``contested_only`` it asks the policy only the contested decisions
-(:mod:`ueta_sumo.rl.gate`): the heuristics' shared choice is taken at the others, and
-their rewards are added to the reward of the policy's step they follow (those before
-the first contested decision of a day, to its first step), so an episode's rewards
-still sum to its outcome return.
 """
 
 from __future__ import annotations
@@ -30,8 +24,6 @@ import numpy as np
 
 from ueta_sumo.env.dispatch_env import DispatchEnv, EnvConfig, Obs
 from ueta_sumo.env.observation import TIME_SCALE_S
-from ueta_sumo.errors import UetaError
-from ueta_sumo.rl.gate import Gate, skip_agreed
 from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, load_world, with_fleet
 
@@ -42,7 +34,7 @@ class DayPoolEnv(gym.Env[Obs, int]):
     metadata = {"render_modes": []}  # noqa: RUF012 — gymnasium's convention
 
     def __init__(self, days: Sequence[Path], planning_days: Sequence[Path], config: EnvConfig,
-                 fleets: Sequence[float] = (1.0,), contested_only: bool = False) -> None:  # fmt: skip
+                 fleets: Sequence[float] = (1.0,)) -> None:  # fmt: skip
         if not days:
             raise ValueError("DayPoolEnv needs at least one training day")
         if not fleets or not all(0.0 < f <= 1.0 for f in fleets):
@@ -51,14 +43,12 @@ class DayPoolEnv(gym.Env[Obs, int]):
         self.days = [Path(d) for d in days]
         self.planning_days = [Path(d) for d in planning_days]
         self.config = config
-        self.gate = Gate() if contested_only else None
         self._worlds: dict[Path, World] = {}
         self.env = DispatchEnv(self._world(self.days[0]), config)
         self.observation_space = self.env.observation_space
         self.action_space = self.env.action_space
         self._waiting: dict[int, tuple[Obs, int, float]] = {}  # order -> (obs, action, decision time)
         self._obs: Obs | None = None
-        self._unpaid = 0.0
 
     def _world(self, day: Path) -> World:
         if day not in self._worlds:
@@ -67,23 +57,12 @@ class DayPoolEnv(gym.Env[Obs, int]):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Obs, dict[str, Any]]:
         super().reset(seed=seed)
-        tries = 4 * len(self.days) * len(self.fleets)
-        for _ in range(tries):  # (a day may hold no contested decision: another one is drawn)
-            day = self.days[int(self.np_random.integers(len(self.days)))]
-            fleet = self.fleets[int(self.np_random.integers(len(self.fleets)))]
-            self.env = DispatchEnv(with_fleet(self._world(day), fleet), self.config)
-            obs, info = self.env.reset(seed=int(self.np_random.integers(0, 2**31 - 1)))
-            skipped, done = 0.0, False
-            if self.gate is not None:
-                obs, skipped, done, info = skip_agreed(self.env, self.gate, obs, info=info)
-            if not done:
-                break
-        else:
-            raise UetaError(f"--contested-only: no contested decision on {tries} draws of the training days "
-                            f"{', '.join(d.name for d in self.days)}")  # fmt: skip
+        day = self.days[int(self.np_random.integers(len(self.days)))]
+        fleet = self.fleets[int(self.np_random.integers(len(self.fleets)))]
+        self.env = DispatchEnv(with_fleet(self._world(day), fleet), self.config)
+        obs, info = self.env.reset(seed=int(self.np_random.integers(0, 2**31 - 1)))
         self._waiting = {}
         self._obs = obs
-        self._unpaid = skipped  # paid with the first step (a reset returns no reward)
         return obs, {**info, "day": day.name, "fleet": fleet}
 
     def step(self, action: int) -> tuple[Obs, float, bool, bool, dict[str, Any]]:
@@ -94,10 +73,6 @@ class DayPoolEnv(gym.Env[Obs, int]):
         if 0 <= action < decision.n_choices:
             self._waiting[int(decision.candidates.order[action])] = (self._obs, action, sim.now)
         obs, reward, done, truncated, info = self.env.step(action)
-        if self.gate is not None:
-            obs, skipped, done, info = skip_agreed(self.env, self.gate, obs, done, info)
-            reward += skipped + self._unpaid
-            self._unpaid = 0.0
         labels: list[EtaLabel] = []
         for order in [o for o in self._waiting if sim.records[o].status == OrderStatus.DELIVERED]:
             seen, chosen, t_decided = self._waiting.pop(order)
