@@ -2,6 +2,7 @@
 # Remake the results that docs/results.md and the README report, then rewrite both from the raw files.
 #
 #   scripts/reproduce.sh            # from the repository root, after `make install`
+#   MDRPLIB=/path/to/mdrplib scripts/reproduce.sh   # also the MDRP table (a clone of grubhub/mdrplib)
 #
 # Each step resumes: finished days and episodes are kept, so an interrupted run (Ctrl-C is safe) goes on
 # where it stopped when started again. Results go to runs/ (git-ignored); each run's folder is then copied
@@ -54,6 +55,13 @@ if [[ " $SCALES " == *" main "* ]]; then
     "$PY" scripts/studies/compare_planners.py --history "runs/$3" --learned "runs/$1" --days runs/days/main \
       --methods greedy,pareto,ablation,reopt --out "docs/results/${1/gnn_/gnn_planner_}.md"
   done
+fi
+if [ -n "${MDRPLIB:-}" ]; then
+  step "Grubhub's MDRP instances: greedy, pareto, reopt on all 240, checked by the official evaluator (~20 min)"
+  "$UETA" mdrp "$MDRPLIB/public_instances" --methods greedy,pareto,reopt --out runs/mdrp \
+    --evaluator "$MDRPLIB/MDRP_code/compute_performance_summary.py" | tail -n 1
+  mkdir -p docs/results/raw/mdrp && cp runs/mdrp/results.csv docs/results/raw/mdrp/
+  "$PY" scripts/mdrp_table.py | tail -n 1
 fi
 step "docs/results.md and the README's results block"
 "$PY" scripts/results_tables.py

@@ -228,3 +228,14 @@ def test_the_official_evaluator_agrees(tmp_path: Path) -> None:
     rows = run_mdrp([EXAMPLE, lib / "public_instances" / "0o50t75s1p100"], sorted(METHODS), tmp_path / "out",
                     evaluator=evaluator, show_progress=False)  # fmt: skip
     assert rows["feasible"].all()
+
+
+def test_cli_runs_the_example(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from ueta_sumo.cli import main
+
+    assert main(["mdrp", str(EXAMPLE), "--methods", "greedy,pareto", "--out", str(tmp_path / "o")]) == 0
+    assert (tmp_path / "o" / RESULTS).is_file()
+    assert "greedy: click-to-door" in capsys.readouterr().out
+    assert main(["mdrp", str(EXAMPLE), "--methods", "magic", "--out", str(tmp_path / "o")]) == 2
+    assert "--methods" in capsys.readouterr().err
+    assert main(["mdrp", str(tmp_path / "nowhere"), "--out", str(tmp_path / "o")]) == 2

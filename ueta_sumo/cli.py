@@ -299,6 +299,20 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_mdrp(args: argparse.Namespace) -> int:
+    """Grubhub's MDRP instances: each method's solution written, checked and scored (officially with --evaluator)."""
+    from ueta_sumo.mdrp.run import RESULTS, run_mdrp
+
+    methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+    rows = run_mdrp(args.instances, methods, args.out, evaluator=args.evaluator)
+    means = rows.groupby("method", sort=False)[["click_to_door_mean_min", "undelivered_share", "cost_per_order"]].mean()
+    for method, m in means.iterrows():
+        print(f"{method}: click-to-door {m.click_to_door_mean_min:.2f} min, undelivered {m.undelivered_share:.2%}, "
+              f"${m.cost_per_order:.2f} an order (mean of {rows.instance.nunique()} instances)")  # fmt: skip
+    print(f"one row per instance and method in {args.out / RESULTS}")
+    return 0
+
+
 DEMO_SEEDS = "0-4"  # ueta run --demo: five evaluated days, enough to see every stage and its tables
 
 
@@ -520,6 +534,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, required=True, help="folder for calibration.csv and calibration.md")
     p.add_argument("--jobs", type=int, default=2, help="SUMO runs in parallel (default 2)")
     p.set_defaults(func=cmd_calibrate)
+
+    p = sub.add_parser("mdrp", help="Grubhub's MDRP instances: solve, check, score (the field's shared yardstick)")
+    p.add_argument("instances", nargs="+", type=Path,
+                   help="instance folders, or folders of them (a clone's public_instances)")  # fmt: skip
+    p.add_argument("--methods", default="greedy,pareto,reopt", help="comma-separated (default greedy,pareto,reopt)")
+    p.add_argument("--out", type=Path, required=True, help="folder for the solutions and results.csv")
+    p.add_argument("--evaluator", type=Path,
+                   help="the official evaluator, MDRP_code/compute_performance_summary.py of a clone of "
+                   "grubhub/mdrplib: every solution is checked with it too, and its figures must agree")  # fmt: skip
+    p.set_defaults(func=cmd_mdrp)
 
     p = sub.add_parser("run", help="the main job for one scale, end to end")
     p.add_argument("--scale", default="small", help=scale_help)
