@@ -1,6 +1,6 @@
 """MDRP methods compared on instances drawn here: the development set, apart from Grubhub's 240.
 
-    .venv/bin/python scripts/studies/mdrp_dev.py --methods reopt,reopt-mip [--instances 12] [--out runs/mdrp_dev]
+    .venv/bin/python scripts/studies/mdrp_dev.py --methods greedy,reopt [--instances 12] [--out runs/mdrp_dev]
 
 A change to an MDRP method is tried here first (seeds 5000…, never the published instances), so that
 the 240 are run once per method, as a test set. The drawn instances have 200 or 400 orders over six

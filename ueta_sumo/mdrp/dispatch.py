@@ -23,8 +23,7 @@ from typing import Protocol
 
 import numpy as np
 import numpy.typing as npt
-from scipy import sparse
-from scipy.optimize import Bounds, LinearConstraint, linear_sum_assignment, milp
+from scipy.optimize import linear_sum_assignment
 
 from ueta_sumo.dispatch.pareto import best_on_front, non_dominated
 from ueta_sumo.errors import ConfigError
@@ -111,23 +110,14 @@ def _one_by_one(
 
 @dataclass
 class Reopt:
-    """The rolling horizon: bundle, match, and send only what must leave now.
-
-    ``bundling = "size"`` forms one partition of the waiting orders an epoch, at most
-    ceil(waiting / couriers) to a bundle, and matches it to the couriers (a linear assignment).
-    ``"mip"`` offers the matching every single, pair and triple of consecutive orders of a
-    restaurant (by ready time) with each bundle's nearest couriers, and lets an integer program
-    (scipy's HiGHS) choose bundles and couriers together: each order and courier at most once.
-    """
+    """The rolling horizon: bundle, match, and send only what must leave now."""
 
     name: str = "reopt"
-    bundling: str = "size"
     lookahead_min: int = 10  # couriers becoming idle (or coming on duty) within this are matched too
     max_bundle: int = 3
     ready_spread_min: int = 10  # orders of one restaurant bundle only if ready within this of each other
     overage_weight: float = 2.0  # each predicted minute past the target counts this much more
     serve_weight: float = 1000.0  # minutes a served order is worth: serve as many as possible first
-    couriers_per_bundle: int = 8  # with "mip": the couriers offered to a bundle, those of least cost
 
     def decide(self, inst: Instance, t: int, waiting: IntArray, fleet: Fleet) -> list[Send]:
         soon = np.flatnonzero(
@@ -135,20 +125,28 @@ class Reopt:
         )
         if soon.size == 0 or waiting.size == 0:
             return []
-        if self.bundling == "mip":
-            bundles = self._windows(inst, waiting)
-        else:
-            size = int(np.clip(np.ceil(waiting.size / soon.size), 1, self.max_bundle))
-            bundles = self._bundles(inst, waiting, size)
+        size = int(np.clip(np.ceil(waiting.size / soon.size), 1, self.max_bundle))
+        bundles = self._bundles(inst, waiting, size)
         start = np.maximum(np.maximum(fleet.free_at[soon], inst.on_time[soon]), t)
-        cost, leave_by = self._costs(inst, bundles, fleet.point[soon], start, inst.off_time[soon])
+        before, _ = halves(inst.params.pickup_service_min)
+        target = inst.params.target_click_to_door_min
+        cost = np.full((len(bundles), soon.size), np.inf)
+        pickups = np.zeros_like(cost, dtype=np.int64)
+        leave_by = np.zeros_like(cost, dtype=np.int64)
+        for i, (r, seq, offsets) in enumerate(bundles):
+            ready = int(inst.ready[list(seq)].max())
+            empty = inst.minutes(fleet.point[soon], inst.restaurant_point(r))
+            pickup = np.maximum(start + empty + before, ready)
+            ctd = pickup[:, None] + offsets[None, :] - inst.placed[list(seq)][None, :]
+            over = np.maximum(ctd - target, 0).sum(axis=1)
+            c = ctd.sum(axis=1) + self.overage_weight * over - self.serve_weight * len(seq)
+            cost[i] = np.where(pickup <= inst.off_time[soon], c, np.inf)
+            pickups[i] = pickup
+            leave_by[i] = ready - before - empty  # the latest departure that does not delay the pickup
         finite = np.isfinite(cost)
         if not finite.any():
             return []
-        if self.bundling == "mip":
-            rows, cols = _choose(cost, [seq for _, seq, _ in bundles], self.couriers_per_bundle)
-        else:
-            rows, cols = linear_sum_assignment(np.where(finite, cost, 1e12))
+        rows, cols = linear_sum_assignment(np.where(finite, cost, 1e12))
         sends: list[Send] = []
         for i, j in zip(rows, cols, strict=True):
             c = int(soon[j])
@@ -160,27 +158,7 @@ class Reopt:
             sends.append((c, r, seq))
         return sends
 
-    def _costs(self, inst: Instance, bundles: list[Bundle], points: IntArray, start: IntArray,
-               off: IntArray) -> tuple[npt.NDArray[np.float64], IntArray]:  # fmt: skip
-        """Each bundle × courier: the predicted click-to-door summed, with the overage weighted, less the
-        orders served (inf where the pickup falls after the off-time); and the latest departure that does
-        not delay the pickup."""
-        before, _ = halves(inst.params.pickup_service_min)
-        target = inst.params.target_click_to_door_min
-        cost = np.full((len(bundles), points.size), np.inf)
-        leave_by = np.zeros_like(cost, dtype=np.int64)
-        for i, (r, seq, offsets) in enumerate(bundles):
-            ready = int(inst.ready[list(seq)].max())
-            empty = inst.minutes(points, inst.restaurant_point(r))
-            pickup = np.maximum(start + empty + before, ready)
-            ctd = pickup[:, None] + offsets[None, :] - inst.placed[list(seq)][None, :]
-            over = np.maximum(ctd - target, 0).sum(axis=1)
-            c = ctd.sum(axis=1) + self.overage_weight * over - self.serve_weight * len(seq)
-            cost[i] = np.where(pickup <= off, c, np.inf)
-            leave_by[i] = ready - before - empty
-        return cost, leave_by
-
-    def _bundles(self, inst: Instance, waiting: IntArray, size: int) -> list[Bundle]:
+    def _bundles(self, inst: Instance, waiting: IntArray, size: int) -> list[tuple[int, tuple[int, ...], IntArray]]:
         """The waiting orders grouped by restaurant, by ready time, at most ``size`` to a bundle; each with its
         best drop-off sequence and the minutes from the pickup to each drop-off."""
         out = []
@@ -191,71 +169,16 @@ class Reopt:
             group: list[int] = []
             for o in orders:
                 if group and (len(group) >= size or inst.ready[o] - inst.ready[group[0]] > self.ready_spread_min):
-                    out.append(_bundle(inst, int(r), group))
+                    seq, _ = best_sequence(inst, int(r), tuple(group))
+                    out.append((int(r), seq, bundle_offsets(inst, int(r), seq)))
                     group = []
                 group.append(int(o))
-            out.append(_bundle(inst, int(r), group))
-        return out
-
-    def _windows(self, inst: Instance, waiting: IntArray) -> list[Bundle]:
-        """Every run of 1 to ``max_bundle`` consecutive waiting orders of a restaurant (by ready time) whose
-        ready times lie within ``ready_spread_min``: the bundles the integer program chooses among."""
-        out = []
-        rest = inst.order_restaurant[waiting]
-        for r in np.unique(rest):
-            orders = waiting[rest == r]
-            orders = orders[np.lexsort((orders, inst.ready[orders]))]
-            for i in range(len(orders)):
-                for n in range(1, self.max_bundle + 1):
-                    run = orders[i : i + n]
-                    if len(run) < n or inst.ready[run[-1]] - inst.ready[run[0]] > self.ready_spread_min:
-                        break
-                    out.append(_bundle(inst, int(r), [int(o) for o in run]))
+            seq, _ = best_sequence(inst, int(r), tuple(group))
+            out.append((int(r), seq, bundle_offsets(inst, int(r), seq)))
         return out
 
 
-Bundle = tuple[int, tuple[int, ...], IntArray]  # restaurant, drop-off sequence, minutes from pickup to each drop
-
-
-def _bundle(inst: Instance, restaurant: int, orders: list[int]) -> Bundle:
-    seq, _ = best_sequence(inst, restaurant, tuple(orders))
-    return restaurant, seq, bundle_offsets(inst, restaurant, seq)
-
-
-def _choose(cost: npt.NDArray[np.float64], orders: list[tuple[int, ...]], per_bundle: int) -> tuple[IntArray, IntArray]:
-    """Bundles and couriers chosen together: the least total cost with each order and each courier at most
-    once (an integer program over each bundle's ``per_bundle`` cheapest couriers)."""
-    n_b, n_c = cost.shape
-    keep = np.argsort(cost, axis=1)[:, :per_bundle]
-    rows = np.repeat(np.arange(n_b), keep.shape[1])
-    cols = keep.ravel()
-    ok = np.isfinite(cost[rows, cols])
-    rows, cols = rows[ok], cols[ok]
-    order_ids = sorted({o for seq in orders for o in seq})
-    order_row = {o: k for k, o in enumerate(order_ids)}
-    # constraint rows: one per courier, then one per order; a variable is in its courier's and its orders'
-    r_idx = [cols]
-    v_idx = [np.arange(rows.size)]
-    for k, b in enumerate(rows):
-        for o in orders[b]:
-            r_idx.append(np.array([n_c + order_row[o]]))
-            v_idx.append(np.array([k]))
-    a = sparse.csr_matrix((np.ones(sum(x.size for x in r_idx)), (np.concatenate(r_idx), np.concatenate(v_idx))),
-                          shape=(n_c + len(order_ids), rows.size))  # fmt: skip
-    result = milp(cost[rows, cols], constraints=LinearConstraint(a, -np.inf, 1.0), integrality=np.ones(rows.size),
-                  bounds=Bounds(0.0, 1.0))  # fmt: skip
-    if result.x is None:  # (cannot happen: choosing nothing is feasible) keep the epoch empty rather than fail
-        return np.array([], dtype=np.int64), np.array([], dtype=np.int64)
-    chosen = result.x > 0.5
-    return rows[chosen], cols[chosen]
-
-
-METHODS: dict[str, Callable[[], Method]] = {
-    "greedy": Greedy,
-    "pareto": Pareto,
-    "reopt": Reopt,
-    "reopt-mip": lambda: Reopt(name="reopt-mip", bundling="mip"),
-}
+METHODS: dict[str, type] = {"greedy": Greedy, "pareto": Pareto, "reopt": Reopt}
 
 
 def make_methods(names: Sequence[str]) -> list[Method]:
