@@ -52,6 +52,9 @@ def _leg(time_s, var_s2, mean_s, std_s, to_node, from_node, slot_s, u, v, t):  #
     return (1.0 - w) * m0 + w * m1, np.sqrt((1.0 - w) * q0 + w * q1)
 
 
+# The one function of the package over 120 lines, on purpose: its loops share the old plan's prefix
+# arrays and break out of each other (see the module docstring); split into numba functions, every
+# piece would take and return those arrays, which is harder to read than the loops themselves.
 @numba.njit(cache=True)
 def _kernel(  # type: ignore[no-untyped-def]
     time_s, var_s2, mean_s, std_s, to_node, from_node, slot_s,
