@@ -95,6 +95,11 @@ def test_eval_eta_scores_days_made_with_another_scale_file(tmp_path: Path, capsy
     assert "dry" not in set(metrics.regime)  # every stormy day rains
     assert set(metrics.model) >= {"free_flow", "historical_average", "gnn_ensemble"}
     assert "day_005, day_006" in (report / "eta_report.md").read_text()
+    assert "gnn_ensemble (by regime)" in set(metrics.model)  # intervals calibrated per regime, beside the pooled
+    assert "## Intervals by regime" in (report / "eta_report.md").read_text()
+    # calibrating on a day the model is tested on is refused, in one line
+    assert main(["eval-eta", "--model", str(tmp_path / "model"), "--calibration-seeds", "0"]) == 2
+    assert "--calibration-seeds" in capsys.readouterr().err
     # a folder that holds no days, or days of another length, is a one-line error
     assert main(["eval-eta", "--model", str(tmp_path / "model"), "--days", str(tmp_path)]) == 2
     assert "expected a folder of days" in capsys.readouterr().err

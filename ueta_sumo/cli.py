@@ -186,6 +186,8 @@ def _add_eval_eta(sub: Subcommands) -> None:
                    "model's own test days")  # fmt: skip
     p.add_argument("--scale", help="the model's scale (default: the one it was trained for)")
     p.add_argument("--out", type=Path, help="report folder (default: the model folder, or <model>/eval_<days>)")
+    p.add_argument("--calibration-seeds", help="more days (1000…, neither trained nor tested on) to calibrate "
+                   "the intervals by regime on, with the validation days (e.g. 1012-1019)")  # fmt: skip
     p.add_argument("--jobs", type=int, default=2, help="processes and threads (default 2)")
     p.set_defaults(func=cmd_eval_eta)
 

@@ -228,7 +228,11 @@ def cmd_eval_eta(args: argparse.Namespace) -> int:
     from ueta_sumo.eta.pipeline import evaluate_eta
 
     out = eval_eta_out(args)
-    evaluate_eta(args.model, args.scale, Path("runs/days"), jobs=args.jobs, test_days=args.days, out=out)
+    from ueta_sumo.pipeline import parse_seeds
+
+    calibration = parse_seeds(args.calibration_seeds) if args.calibration_seeds else ()
+    evaluate_eta(args.model, args.scale, Path("runs/days"), jobs=args.jobs, test_days=args.days, out=out,
+                 calibration_seeds=calibration)  # fmt: skip
     print((out / "eta_report.md").read_text())
     return 0
 

@@ -26,6 +26,7 @@ from ueta_sumo.config import ScaleConfig, load_config
 from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.eta.dataset import Days, Snapshots, historical, load_days, snapshots
 from ueta_sumo.eta.metrics import pit_quantiles, reliability
+from ueta_sumo.eta.regimes import BY_REGIME, MIN_GROUP, fit_edge_scales, fit_trip_scales, with_edge_scales
 from ueta_sumo.eta.scoring import (
     EVAL_HORIZONS,
     Predictions,
@@ -41,6 +42,7 @@ from ueta_sumo.eta.scoring import (
 from ueta_sumo.fileio import atomic_path, write_csv_atomic, write_text_atomic
 from ueta_sumo.pipeline import day_folder, make_days
 from ueta_sumo.roadnet import RoadNetwork, load_network
+from ueta_sumo.seeds import TRAINING_SEED_BASE
 from ueta_sumo.sumo.network import scale_network
 from ueta_sumo.traffic.travel_times import travel_times_from_traces
 
@@ -185,6 +187,7 @@ def evaluate_eta(
     loaded: tuple[RoadNetwork, Days, Days, Days | None] | None = None,
     test_days: Path | None = None,
     out: Path | None = None,
+    calibration_seeds: Sequence[int] = (),
 ) -> pd.DataFrame:
     """Score free flow, the historical average and the saved ensemble; write the report to ``out``.
 
@@ -192,6 +195,8 @@ def evaluate_eta(
     names a folder of days (``day_<seed>/`` with traces) to score instead. The baselines'
     history and the calibration always come from the model's training and validation days.
     ``loaded`` (network, train, val, test days) saves reading the days again right after training.
+    ``calibration_seeds``: more days (1000…, neither training nor test days; made if missing) that the
+    intervals by regime are calibrated on, with the validation days, so that every regime is seen.
     """
     from ueta_sumo.eta import require_learn
 
@@ -239,16 +244,46 @@ def evaluate_eta(
     val_preds = predict_days(val, ha, network, ensemble, ff_cv)
     # edge intervals recalibrated on the validation days' PIT values (NLL and CRPS stay Gaussian)
     test_preds.pit["gnn_ensemble"] = pit_quantiles(standardised_errors(val, val_preds, network, "gnn_ensemble"))
+    # the same ensemble with intervals calibrated by regime on the validation days (eta/regimes.py)
+    calib, calib_preds = val, val_preds
+    if calibration_seeds:
+        calib = _calibration_days(config, split, own, network, calibration_seeds, jobs)
+        calib_preds = predict_days(calib, ha, network, ensemble, ff_cv)
+    edge_scales = fit_edge_scales(calib, calib_preds, network, config, "gnn_ensemble")
+    for days, preds in ((val, val_preds), (calib, calib_preds), (test, test_preds)):
+        with_edge_scales(days, preds, network, config, "gnn_ensemble", edge_scales, BY_REGIME)
     rho = {m: fit_rho(trip_predictions(val, val_preds, network, m, 2)) for m in test_preds.mu}
-    rows = edge_rows(test, test_preds, network, config) + trip_rows(test, test_preds, network, config, rho)
+    trip_scales = fit_trip_scales(calib, calib_preds, network, config, BY_REGIME, rho[BY_REGIME])
+    rows = edge_rows(test, test_preds, network, config) + trip_rows(
+        test, test_preds, network, config, rho, {BY_REGIME: trip_scales.factor}
+    )
     metrics = pd.DataFrame(rows)
     write_csv_atomic(out / "eta_metrics.csv", metrics)
     n_snap = test.count.shape[0] * test.n_slots * len(EVAL_HORIZONS)
     latency = {"inference_ms_per_network_snapshot": 1e3 * infer_s / max(1, n_snap), "rho": rho}
     tested = list(test.names) if test_days is not None else split.test
-    write_text_atomic(out / "eta_report.md", report_markdown(metrics, meta, latency, config.name, tested, test_days))
+    text = report_markdown(metrics, meta, latency, config.name, tested, test_days)
+    text += "\n".join(["", "## Intervals by regime: the validation days' groups", "",
+                        f"Calibrated on {', '.join(map(str, calib.names))}. A group with fewer than {MIN_GROUP} "
+                        "validation samples keeps the pooled factor (it cannot be calibrated on days that do not "
+                        f"show it): edge level {', '.join(edge_scales.fallback) or 'none'}; trip level "
+                        f"{', '.join(trip_scales.fallback) or 'none'}.", "",
+                        *edge_scales.table("edge"), "", *trip_scales.table("trip"), ""])  # fmt: skip
+    write_text_atomic(out / "eta_report.md", text)
     plot_reliability(test, test_preds, network, out / "plots" / "reliability.png")
     return metrics
+
+
+def _calibration_days(config: ScaleConfig, split: Split, folder: Path, network: RoadNetwork,
+                      seeds: Sequence[int], jobs: int) -> Days:  # fmt: skip
+    """The validation days and ``seeds`` (made if missing), refused where a seed is trained or tested on."""
+    clash = sorted(s for s in seeds if s < TRAINING_SEED_BASE or s in {*split.train, *split.test})
+    if clash:
+        raise ConfigError("--calibration-seeds", "calibration_seeds", f"days {TRAINING_SEED_BASE}… other than the "
+                          f"training days {list(split.train)} and the test days", clash)  # fmt: skip
+    make_days(config, scale_network(config), list(seeds), folder, jobs=jobs)
+    extra = [s for s in seeds if s not in split.val]
+    return load_days([day_folder(folder, s) for s in (*split.val, *extra)], network)
 
 
 def load_day_folder(folder: Path, network: RoadNetwork) -> Days:
@@ -300,15 +335,16 @@ def regime_table(metrics: pd.DataFrame, horizon_min: float = 10.0) -> list[str]:
     """MAE of each model and the GNN's gain over the historical average, PICP90, per level and regime."""
     at = metrics[(metrics.horizon_min == horizon_min) & ~metrics.model.str.contains("independent")]
     lines = ["| level | regime | n | MAE free flow [s] | MAE history [s] | MAE GNN [s] | GNN vs history | "
-             "PICP90 history | PICP90 GNN |", "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+             "PICP90 history | PICP90 GNN | PICP90 GNN by regime |", "|" + "---|" * 10]  # fmt: skip
     for (level, regime), g in at.groupby(["level", "regime"], sort=False):
         by = g.set_index("model")
         if "gnn_ensemble" not in by.index:
             continue
         ha, gnn = by.loc["historical_average"], by.loc["gnn_ensemble"]
+        by_regime = f"{by.loc[BY_REGIME].picp90:.3f}" if BY_REGIME in by.index else "—"
         gain = 1.0 - gnn.mae_s / ha.mae_s
         lines.append(f"| {level} | {regime} | {gnn.n:.0f} | {by.loc['free_flow'].mae_s:.2f} | {ha.mae_s:.2f} | "
-                     f"{gnn.mae_s:.2f} | {gain:+.1%} | {ha.picp90:.3f} | {gnn.picp90:.3f} |")  # fmt: skip
+                     f"{gnn.mae_s:.2f} | {gain:+.1%} | {ha.picp90:.3f} | {gnn.picp90:.3f} | {by_regime} |")  # fmt: skip
     return lines
 
 

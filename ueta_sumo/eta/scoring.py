@@ -177,9 +177,21 @@ def fit_rho(g: pd.DataFrame) -> float:
     return float(grid[int(np.argmin(nll))])
 
 
+def group_of(peak: np.ndarray, rain: np.ndarray, incident: np.ndarray) -> np.ndarray:
+    """The regime group 0…7 (peak × rain × incident) that :mod:`ueta_sumo.eta.regimes` calibrates by."""
+    return np.asarray(4 * peak.astype(np.int64) + 2 * rain.astype(np.int64) + incident.astype(np.int64))
+
+
 def trip_rows(
-    days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig, rho: dict[str, float]
+    days: Days,
+    preds: Predictions,
+    network: RoadNetwork,
+    config: ScaleConfig,
+    rho: dict[str, float],
+    trip_factor: dict[str, np.ndarray] | None = None,
 ) -> list[dict[str, object]]:
+    """Trip-level metrics per model, horizon and regime; ``trip_factor`` (model: a factor on trip σ per regime
+    group) for the models calibrated by regime."""
     out = []
     zone, rain_of_day = incident_zone(days, network), _rain(days)  # once, not per model and horizon
     for h in EVAL_HORIZONS:
@@ -191,6 +203,8 @@ def trip_rows(
                 if label != model and rho.get(model, 0.0) == 0.0:
                     continue
                 sig = trip_sigma(g, r).to_numpy()
+                if trip_factor and model in trip_factor and label == model:
+                    sig = sig * trip_factor[model][group_of(peak, rain, g.incident.to_numpy(dtype=bool))]
                 for regime, mask in _regimes(peak, g.incident.to_numpy(dtype=bool), rain):
                     if not mask.any():
                         continue
