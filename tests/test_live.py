@@ -87,17 +87,6 @@ def test_a_policy_told_at_the_ready_time_assigns_nothing_before_it(tiny_world) -
     assert all(r.t_assigned_s >= o.t_ready_s for o, r in assigned)
 
 
-def test_riders_held_for_the_latest_useful_departure_still_deliver(tiny_world) -> None:  # type: ignore[no-untyped-def]
-    env, kpis = play_episode(tiny_world, LIVE, "pareto@hold", 0)
-    assert env is not None and env.sim is not None
-    assert env.sim.holds > 0  # preparation outlasts the short drives of the 3x3 grid: plans were held
-    env.sim.check_invariants()
-    assert kpis["delivered"] > 0
-    assert kpis["delivered"] + kpis["rejected"] + kpis["undelivered"] == kpis["orders"]
-    with pytest.raises(ConfigError, match="only in the live world"):
-        play_episode(tiny_world, EnvConfig(), "pareto@hold", 0)
-
-
 def test_a_new_plan_never_restarts_the_stop_in_progress_and_a_delivery_is_dated_at_the_door(  # type: ignore[no-untyped-def]
     tiny_world, monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -90,9 +90,6 @@ class EnvConfig:
     noise: str = "none"
     world: str = "replay"  # where riders drive: "replay" (drawn from the day's traces) or "sumo" (live in SUMO)
     reveal: str = "placed"  # when an order becomes known: at placement, or ("ready", live world) at its ready time
-    # live world: a plan whose next stop is a pickup goes to SUMO only at the latest useful departure (the
-    # planner's ETA before the ready time), so the rider is not parked at a restaurant while orders wait
-    hold_pickups: bool = False
     gui: bool = False  # the live world in sumo-gui (needs a display)
     horizon_s: float = 0.0  # 0: the world's horizon; less: a shorter episode (runtime setting)
     observe: bool = True  # False: step() returns zeros (a caller that reads Decision.observation when it needs it)
@@ -122,8 +119,6 @@ class EnvConfig:
             raise ConfigError("--world", "world", f"one of {', '.join(WORLDS)}", self.world)
         if self.reveal not in REVEALS or (self.world == "replay" and self.reveal != "placed"):
             raise ConfigError("<env>", "reveal", "'placed', or 'ready' in the live world (--world sumo)", self.reveal)
-        if self.hold_pickups and self.world != "sumo":
-            raise ConfigError("<env>", "hold_pickups", "False in the replay world (a live-world setting)", True)
         if self.world == "sumo" and self.noise != "none":
             raise ConfigError("--world", "noise", "no noise in the live world (SUMO makes the travel times)",
                               self.noise)  # fmt: skip
@@ -231,7 +226,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         episode_key = int(self.np_random.integers(0, 2**63 - 1))
         self.sim = make_simulator(self._world, realised, self.config.sim, episode_key, kind=self.config.world,
                                   reveal=self.config.reveal, dispatch_period_s=self.config.dispatch_period_s,
-                                  gui=self.config.gui, hold_pickups=self.config.hold_pickups)  # fmt: skip
+                                  gui=self.config.gui)  # fmt: skip
         self._cache = CandidateCache(self._world.planning, self._kernel)
         self._rejected = 0
         self._outcome = 0.0

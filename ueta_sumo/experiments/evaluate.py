@@ -82,8 +82,6 @@ def run_fingerprint(
     if env["world"] == "replay":  # the fields of the live world, left off: replay results made before it resume
         env.pop("world")
         env.pop("reveal")
-    if not env["hold_pickups"]:  # (per method, like reveal: never set in the base config)
-        env.pop("hold_pickups")
     return {
         "env_config": env,
         "training_seeds": list(training_seeds),

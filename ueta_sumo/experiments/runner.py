@@ -38,7 +38,6 @@ from ueta_sumo.workers import run_parallel
 SUMO_METHODS = {f"sumo-{name}": name for name in ("greedy", "greedyClosest", "greedyShared", "routeExtension")}
 HINDSIGHT = "hindsight"  # the reference with perfect information (``ueta bound``; replay world only)
 READY_SUFFIX = "@ready"  # e.g. "pareto@ready": the policy told of each order at its ready time, as SUMO's are
-HOLD_SUFFIX = "@hold"  # e.g. "pareto@hold": riders leave for a pickup at the latest useful departure (live world)
 
 
 @dataclass(frozen=True)
@@ -103,10 +102,6 @@ def play_episode(
         if config.world != "sumo":
             raise ConfigError("--methods", "method", f"{method!r} only in the live world (--world sumo)", method)
         method, config = method.removesuffix(READY_SUFFIX), replace(config, reveal="ready")
-    if method.endswith(HOLD_SUFFIX):  # the policy in the live world, riders sent at the latest useful departure
-        if config.world != "sumo":
-            raise ConfigError("--methods", "method", f"{method!r} only in the live world (--world sumo)", method)
-        method, config = method.removesuffix(HOLD_SUFFIX), replace(config, hold_pickups=True)
     policy = make_method(method, seed, rl_model, rl_fallback)
     # policies read what they need from the Decision; no observation is encoded they would not use
     config = replace(env_config_for(policy, config), observe=False)

@@ -107,9 +107,8 @@ def for_live_world(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:
 
     Methods that move an assigned order to another rider (``reopt``, ``ortools``) are left
     out: SUMO's taxi dispatch cannot take a reservation back from a taxi. The final group
-    gains SUMO's four dispatchers, ``pareto@ready`` (Pareto told of each order at its
-    ready time, as SUMO's dispatchers are) and ``pareto@hold`` (told at placement, its riders
-    sent to a pickup at the latest useful departure), each tested against Pareto, and the two
+    gains SUMO's four dispatchers and ``pareto@ready`` (Pareto told of each order at its
+    ready time, as SUMO's dispatchers are), each tested against Pareto, and Pareto@ready
     against SUMO's. The noise group is refused: SUMO makes the travel times.
     """
     from ueta_sumo.sim.live import REPLAY_ONLY_METHODS
@@ -122,9 +121,8 @@ def for_live_world(experiments: Sequence[Experiment]) -> tuple[Experiment, ...]:
         methods = tuple(m for m in exp.methods if m not in REPLAY_ONLY_METHODS)
         comparisons = tuple(c for c in exp.comparisons if not set(c) & set(REPLAY_ONLY_METHODS))
         if exp.name == "final":
-            methods = (*methods, "pareto@ready", "pareto@hold", *SUMO_DISPATCHERS)
-            comparisons = (*comparisons, ("pareto@ready", "pareto"), ("pareto@hold", "pareto"),
-                           *(("pareto@hold", m) for m in SUMO_DISPATCHERS),
+            methods = (*methods, "pareto@ready", *SUMO_DISPATCHERS)
+            comparisons = (*comparisons, ("pareto@ready", "pareto"),
                            *((m, "pareto") for m in SUMO_DISPATCHERS),
                            *(("pareto@ready", m) for m in SUMO_DISPATCHERS))  # fmt: skip
         out.append(Experiment(exp.name, exp.settings, methods, comparisons))

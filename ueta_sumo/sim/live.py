@@ -59,7 +59,6 @@ class LiveSimulator(DispatchSimulator):
         reveal: str = "placed",
         dispatch_period_s: float = 30.0,
         gui: bool = False,
-        hold_pickups: bool = False,
     ) -> None:
         if reveal not in REVEALS:
             raise ConfigError("<live>", "reveal", f"one of {', '.join(REVEALS)}", reveal)
@@ -74,10 +73,6 @@ class LiveSimulator(DispatchSimulator):
         self._edge_index = world.network.edge_index()
         self._rider_index = {r.rider_id: k for k, r in enumerate(world.riders)}
         self._stop_done_s = [0.0] * len(world.riders)  # when the rider finishes the stop it serves
-        # hold_pickups: riders whose plan waits here for its latest useful departure, and when that is
-        self.hold_pickups, self._hold_margin_s = hold_pickups, dispatch_period_s
-        self._release_s: dict[int, float] = {}
-        self.holds = 0  # plans held for a later departure (once per plan)
         self.run = LiveRun(
             folder=world.folder,
             riders=[
@@ -138,19 +133,7 @@ class LiveSimulator(DispatchSimulator):
         return changed
 
     def _send(self, rider: int) -> None:
-        rs = self.riders[rider]
-        stops = rs.stops
-        if self.hold_pickups and stops and stops[0].kind == StopKind.PICKUP:
-            # leave at the latest useful departure: the planner's ETA to the pickup (and one dispatch period
-            # to spare) before the food is ready; until then the rider waits where it is, free to be re-planned
-            eta_s, _ = self.paths.eta_one(rs.edge, stops[0].location, self.now)
-            release = stops[0].ready_s - eta_s - self._hold_margin_s
-            if release > self.now:
-                self.holds += rider not in self._release_s
-                self._release_s[rider] = release
-                return
-        if self._release_s.pop(rider, None) is not None:
-            rs.left_at = {rs.edge: self.now}  # the leg starts now, not when the plan was made
+        stops = self.riders[rider].stops
         self.run.dispatch(self.world.riders[rider].rider_id, [(s.order_id, s.kind == StopKind.PICKUP) for s in stops])
 
     # --- time runs in SUMO --------------------------------------------------------------------
@@ -158,9 +141,6 @@ class LiveSimulator(DispatchSimulator):
     def advance(self, t_to_s: float) -> AdvanceEvents:
         """Run SUMO to ``t_to_s`` — or, past the horizon, only until every order is resolved (the
         replay jumps to the end for free; here every second is simulated)."""
-        for rider, release in list(self._release_s.items()):  # held plans now due go to SUMO
-            if release <= self.now + 1e-9:
-                self._send(rider)
         delivered: list[int] = []
         before = self.run.now
         had_stops = [bool(rs.stops) for rs in self.riders]
@@ -176,7 +156,7 @@ class LiveSimulator(DispatchSimulator):
             view = views[self.world.riders[r].rider_id]
             if self.passive:
                 rs.busy_s += (self.run.now - before) * view.busy
-            elif rs.stops and r not in self._release_s:  # (a rider held for its departure waits, idle)
+            elif rs.stops:
                 rs.busy_s += self.run.now - before
             elif had_stops[r]:  # the last stop was served in this advance
                 rs.busy_s += max(0.0, min(self.run.now, self._stop_done_s[r]) - before)
@@ -279,7 +259,6 @@ def make_simulator(
     reveal: str = "placed",
     dispatch_period_s: float = 30.0,
     gui: bool = False,
-    hold_pickups: bool = False,
 ) -> DispatchSimulator:
     """The simulator of a world kind: ``replay`` (riders on drawn times) or ``sumo`` (riders in SUMO)."""
     if kind not in WORLDS:
@@ -289,4 +268,4 @@ def make_simulator(
             raise ConfigError("<env>", "reveal", "'placed' in the replay world", reveal)
         return DispatchSimulator(world, realised, params, episode_key)
     return LiveSimulator(world, realised, params, episode_key, dispatcher=dispatcher, reveal=reveal,
-                         dispatch_period_s=dispatch_period_s, gui=gui, hold_pickups=hold_pickups)  # fmt: skip
+                         dispatch_period_s=dispatch_period_s, gui=gui)  # fmt: skip
