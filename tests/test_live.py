@@ -87,6 +87,26 @@ def test_a_policy_told_at_the_ready_time_assigns_nothing_before_it(tiny_world) -
     assert all(r.t_assigned_s >= o.t_ready_s for o, r in assigned)
 
 
+def test_a_leg_overhead_lengthens_every_planned_leg_once_and_changes_no_route(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    import numpy as np
+
+    from ueta_sumo.sim.world import planning_with_leg_overhead
+
+    slow = planning_with_leg_overhead(tiny_world, 30.0)
+    n = tiny_world.network.n_edges
+    u, v = np.meshgrid(np.arange(n), np.arange(n))
+    t = np.full(u.shape, 120.0)
+    before, _ = tiny_world.planning.eta(u, v, t)
+    after, _ = slow.planning.eta(u, v, t)
+    np.testing.assert_allclose(after - before, np.where(u == v, 0.0, 30.0))
+    assert slow.planning.path(0, n - 1, 120.0) == tiny_world.planning.path(0, n - 1, 120.0)
+    assert slow.truth is tiny_world.truth  # what riders really take is SUMO's, untouched
+    env, kpis = play_episode(tiny_world, replace(LIVE, leg_overhead_s=30.0), "pareto", 0)
+    assert env is not None and kpis["delivered"] > 0
+    with pytest.raises(ConfigError, match="leg_overhead_s"):
+        EnvConfig(leg_overhead_s=30.0)  # the replay's riders drive the tables' own times
+
+
 def test_a_new_plan_never_restarts_the_stop_in_progress_and_a_delivery_is_dated_at_the_door(  # type: ignore[no-untyped-def]
     tiny_world, monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -136,6 +136,9 @@ def _add_evaluate(sub: Subcommands) -> None:
         "SUMO's own taxi dispatchers",
     )
     p.add_argument("--gui", action="store_true", help="with --world sumo: watch the day in sumo-gui (a display)")
+    p.add_argument("--leg-overhead", type=float, default=0.0,
+                   help="with --world sumo: seconds added to every planned leg, what riders lose at a stop "
+                   "that traffic does not (learn it on planning days: scripts/studies/leg_overhead.py)")  # fmt: skip
     p.add_argument(
         "--scenario",
         type=Path,

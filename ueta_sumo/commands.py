@@ -167,11 +167,14 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
         experiments = with_bound(experiments)
         base = replace(base, hindsight=_hindsight_config(args))
+    if args.leg_overhead and args.world != "sumo":
+        raise UetaError(f"--leg-overhead {args.leg_overhead:g}: expected --world sumo (the replay's riders drive "
+                        "the tables' times)")  # fmt: skip
     if args.world == "sumo":
         from ueta_sumo.experiments.spec import for_live_world
 
         experiments = for_live_world(experiments)
-        base = replace(base, world="sumo", gui=args.gui)
+        base = replace(base, world="sumo", gui=args.gui, leg_overhead_s=args.leg_overhead)
         if args.gui:
             args.jobs = 1  # one sumo-gui window at a time
     if args.settings is not None:

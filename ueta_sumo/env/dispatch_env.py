@@ -61,7 +61,7 @@ from ueta_sumo.sim.kpis import OPEN
 from ueta_sumo.sim.live import WORLDS, make_simulator
 from ueta_sumo.sim.realised import RealisedTimes, noise_delta
 from ueta_sumo.sim.simulator import AdvanceEvents, DispatchSimulator, SimParams
-from ueta_sumo.sim.world import World, load_world, shortened
+from ueta_sumo.sim.world import World, load_world, planning_with_leg_overhead, shortened
 from ueta_sumo.sumo.live import REVEALS
 
 Obs = dict[str, npt.NDArray[np.float32]]
@@ -91,6 +91,9 @@ class EnvConfig:
     world: str = "replay"  # where riders drive: "replay" (drawn from the day's traces) or "sumo" (live in SUMO)
     reveal: str = "placed"  # when an order becomes known: at placement, or ("ready", live world) at its ready time
     gui: bool = False  # the live world in sumo-gui (needs a display)
+    # live world: every leg planned this much longer than the tables say, what riders lose at a stop that the
+    # background does not (braking into it, pulling out); learned on planning days (scripts/studies/leg_overhead.py)
+    leg_overhead_s: float = 0.0
     horizon_s: float = 0.0  # 0: the world's horizon; less: a shorter episode (runtime setting)
     observe: bool = True  # False: step() returns zeros (a caller that reads Decision.observation when it needs it)
     debug: bool = False  # check the order-state invariant after every step
@@ -119,6 +122,9 @@ class EnvConfig:
             raise ConfigError("--world", "world", f"one of {', '.join(WORLDS)}", self.world)
         if self.reveal not in REVEALS or (self.world == "replay" and self.reveal != "placed"):
             raise ConfigError("<env>", "reveal", "'placed', or 'ready' in the live world (--world sumo)", self.reveal)
+        if not (0.0 <= self.leg_overhead_s < 3600.0) or (self.leg_overhead_s and self.world != "sumo"):
+            raise ConfigError("--leg-overhead", "leg_overhead_s", "seconds in [0, 3600), in the live world only "
+                              "(--world sumo)", self.leg_overhead_s)  # fmt: skip
         if self.world == "sumo" and self.noise != "none":
             raise ConfigError("--world", "noise", "no noise in the live world (SUMO makes the travel times)",
                               self.noise)  # fmt: skip
@@ -194,6 +200,7 @@ class DispatchEnv(gym.Env[Obs, int]):
         )
         self._kernel = replace(self.config.kernel, service_s=world.service_s, top_k=0)
         world = shortened(world, self.config.horizon_s)  # a shorter day: its orders, then the usual drain
+        world = planning_with_leg_overhead(world, self.config.leg_overhead_s)
         self._world = world
         self._placed = np.array([o.t_placed_s for o in world.orders])
         self._deadline = np.array([o.deadline_s for o in world.orders])

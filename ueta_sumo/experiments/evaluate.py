@@ -82,6 +82,8 @@ def run_fingerprint(
     if env["world"] == "replay":  # the fields of the live world, left off: replay results made before it resume
         env.pop("world")
         env.pop("reveal")
+    if not env.get("leg_overhead_s"):  # added later: live results made before it (none) resume
+        env.pop("leg_overhead_s", None)
     return {
         "env_config": env,
         "training_seeds": list(training_seeds),

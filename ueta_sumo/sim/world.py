@@ -60,6 +60,37 @@ def shortened(world: World, horizon_s: float) -> World:
     return replace(world, horizon_s=horizon, orders=tuple(o for o in world.orders if o.t_placed_s < horizon))
 
 
+def with_leg_overhead(paths: SlotPaths, overhead_s: float) -> SlotPaths:
+    """``paths`` with every leg ``overhead_s`` longer (a leg from a location to itself stays 0).
+
+    A leg's time is the shortest path to its stop's edge plus that edge's own τ; the overhead goes on
+    the latter only, after the paths were found, so it counts once a leg and changes no route. What it
+    stands for: the time a rider loses to a stop that traffic does not — braking into it, pulling out.
+    """
+    if not overhead_s:
+        return paths
+    return replace(paths, tt=replace(paths.tt, mean_s=paths.tt.mean_s + overhead_s))
+
+
+@dataclass(frozen=True)
+class OverheadPlanner:
+    """A planner whose every table has the leg overhead of :func:`with_leg_overhead`."""
+
+    inner: Planner
+    overhead_s: float
+
+    def paths_at(self, t_s: float) -> SlotPaths:
+        return with_leg_overhead(self.inner.paths_at(t_s), self.overhead_s)
+
+
+def planning_with_leg_overhead(world: World, overhead_s: float) -> World:
+    """``world`` whose dispatcher plans every leg ``overhead_s`` longer (its truth unchanged)."""
+    if not overhead_s:
+        return world
+    planner = None if world.planner is None else OverheadPlanner(world.planner, overhead_s)
+    return replace(world, planning=with_leg_overhead(world.planning, overhead_s), planner=planner)
+
+
 def with_fleet(world: World, fraction: float) -> World:
     """``world`` with only its first ``ceil(fraction × riders)`` riders at work (the tight fleet)."""
     if fraction >= 1.0:
