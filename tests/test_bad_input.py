@@ -698,3 +698,24 @@ def test_a_scenario_copied_out_of_the_repository_finds_its_network_by_content(tm
     with pytest.raises(ScenarioError, match=r"field 'network': expected an existing \.net\.xml, got "
                        r"'\.\./\.\./networks/small\.net\.xml' \(looked for by its sha256 0a49062200c7"):  # fmt: skip
         load_scenario(mine)
+
+
+def test_a_full_disk_is_one_line(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                 capsys: pytest.CaptureFixture[str]) -> None:  # fmt: skip
+    """ENOSPC from any write (here the MDRP solution files: a real full disk is not cheap to make) is one line
+    naming where, not a traceback."""
+    import errno
+
+    import ueta_sumo.mdrp.solution as solution
+    from ueta_sumo.cli import main
+
+    def full(path: Path, text: str) -> None:
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(solution, "write_text_atomic", full)
+    example = Path(__file__).resolve().parents[1] / "examples" / "mdrp" / "example0"
+    assert main(["mdrp", str(example), "--methods", "greedy", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    line = err.strip().splitlines()[-1]  # (above it, the progress bar)
+    assert "Traceback" not in err and line.startswith("ueta: error: ") and "no space left on device" in line
+    assert str(tmp_path / "o") in line

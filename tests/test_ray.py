@@ -5,6 +5,9 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import json
+import socket
+import threading
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -119,6 +122,47 @@ def test_backend_errors_are_one_line(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(importlib, "import_module", without_ray)
     with pytest.raises(UetaError, match=r"needs the 'ray' extra: pip install -e '\.\[ray\]'"):
         require_ray()
+
+
+def test_an_address_where_no_ray_head_answers_is_one_line_within_seconds(
+    local_ray: None, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """``--ray-address 127.0.0.1:1``, a free port, a port whose listener is silent or speaks another protocol:
+    one line naming the option and what was expected, in seconds (Ray itself retries for minutes). A real
+    head's address passes."""
+    import ray
+
+    from ueta_sumo.cluster import check_head, connect
+
+    check_head(ray.get_runtime_context().gcs_address)  # the module's Ray: a head
+    monkeypatch.setattr(ray, "is_initialized", lambda: False)
+    monkeypatch.setattr(ray, "init", lambda **_: pytest.fail("ray.init was called where no head answers"))
+    with socket.socket() as free:
+        free.bind(("127.0.0.1", 0))
+        port = free.getsockname()[1]  # (nothing listens there once it is closed)
+    for address in ("127.0.0.1:1", f"127.0.0.1:{port}", f"ray://localhost:{port}"):
+        started = time.perf_counter()
+        with pytest.raises(UetaError, match=rf"^--ray-address {address}: nothing answers at .*expected the address "
+                           "of a running Ray head") as refused:  # fmt: skip
+            connect(Backend("ray", address), 1)
+        assert time.perf_counter() - started < 5 and "\n" not in str(refused.value)
+    with socket.create_server(("127.0.0.1", 0)) as silent:  # listens, never answers
+        address = f"127.0.0.1:{silent.getsockname()[1]}"
+        with pytest.raises(UetaError, match=rf"^--ray-address {address}: nothing answered .* within 0.5 s"):
+            check_head(address, timeout_s=0.5)
+    with socket.create_server(("127.0.0.1", 0)) as other:  # answers, but not as gRPC (an SSH server, say)
+        address = f"127.0.0.1:{other.getsockname()[1]}"
+
+        def greet() -> None:
+            conn, _ = other.accept()
+            with conn:
+                conn.sendall(b"SSH-2.0-OpenSSH_9.6\r\n")
+
+        greeter = threading.Thread(target=greet)
+        greeter.start()
+        with pytest.raises(UetaError, match=rf"^--ray-address {address}: what listens at .* is no Ray head"):
+            check_head(address)
+        greeter.join()
 
 
 def test_the_command_line_names_what_ray_cannot_do(simulated_day: Path, capsys: pytest.CaptureFixture[str]) -> None:

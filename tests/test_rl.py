@@ -538,18 +538,26 @@ def test_rollouts_inject_the_heads_forecast_into_the_env_that_takes_the_action()
     assert all(abs(c[3] / TIME_SCALE_S - (1.0 + c[1])) < 1.0 for env in envs for c in env.calls)
 
 
+class Killed(Exception):
+    """What the test's kill raises."""
+
+
 @pytest.mark.sumo
-@pytest.mark.slow
-def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resumes(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+def test_a_run_killed_or_given_more_steps_is_the_run_never_stopped(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    """A short run on the tiny grid: the model written is the learning curve's best point, and playing
-    it again on the validation days gives that point's value exactly (the checkpoint is the one evaluated).
-    Cut back to a middle checkpoint, the run resumes there without cloning again, and its curve goes on
-    with neither a repeated point nor a clock that starts over."""
+    """A short run on the tiny grid (two envs), killed as it wrote its last checkpoint (the checkpoint's files
+    and curve point are there, not its record) and run again, then given more steps, has the policy bytes and
+    the learning curve (but its clock) of one run of those steps, and nothing is unpickled on the way. The
+    model kept is the curve's best point: playing it again gives that point's value exactly."""
+    import pickle
+
+    import cloudpickle
+
     from ueta_sumo.config import load_config
     from ueta_sumo.pipeline import day_folder
-    from ueta_sumo.rl.checkpoints import LAST
+    from ueta_sumo.rl import ppo
+    from ueta_sumo.rl.checkpoints import checkpoint_steps, record_checkpoint
     from ueta_sumo.rl.config import rl_config
     from ueta_sumo.rl.train import train_rl
     from ueta_sumo.rl.validation import acting, play
@@ -558,58 +566,65 @@ def test_the_model_kept_is_the_best_validation_point_and_an_interrupted_run_resu
 
     from .conftest import TINY_TOML
 
-    small = {"planning_days": 1, "train_days": 1, "val_days": 1, "timesteps": 1024, "n_steps": 128,
-             "batch_size": 64, "bc_epochs": 2, "eval_every": 256, "n_envs": 1, "learning_rate": 3e-3}  # fmt: skip
-    out, days = tmp_path / "ueta", tmp_path / "days"
-    summary = train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
-    assert (out / "demos.npz").is_file() and (out / "demos.json").is_file()
-    curve = pd.read_csv(out / "learning_curve.csv")
+    small = {"planning_days": 1, "train_days": 1, "val_days": 1, "timesteps": 256, "n_envs": 2, "n_steps": 32,
+             "batch_size": 32, "bc_epochs": 2, "eval_every": 128, "learning_rate": 3e-3}  # fmt: skip
+    longer = {**small, "timesteps": 384}
+    days, whole, out = tmp_path / "days", tmp_path / "whole", tmp_path / "stopped"
+    summary = train_rl(str(TINY_TOML), whole, days, quick=True, jobs=1, overrides=longer)
+    curve = pd.read_csv(whole / "learning_curve.csv")
+    assert curve.timesteps.tolist() == [0, 128, 256, 384]  # a checkpoint between rollouts, one at the end
+
+    def killed_at_256(zipped: Path) -> None:
+        if checkpoint_steps(zipped) == 256:
+            raise Killed
+        record_checkpoint(zipped)
+
+    with monkeypatch.context() as patched:
+        patched.setattr(ppo, "record_checkpoint", killed_at_256)
+        with pytest.raises(Killed):
+            train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
+    assert pd.read_csv(out / "learning_curve.csv").timesteps.tolist() == [0, 128, 256]
+
+    def unpickled(*args: object, **kwargs: object) -> None:
+        raise AssertionError("a resume unpickled something")
+
+    with monkeypatch.context() as patched:
+        for module, name in ((pickle, "load"), (pickle, "loads"), (cloudpickle, "loads")):
+            patched.setattr(module, name, unpickled)
+        capsys.readouterr()
+        train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
+        printed = capsys.readouterr().out
+        assert f"resuming from {out / 'checkpoints' / 'ppo_128_steps.zip'}" in printed
+        assert "behaviour cloning" not in printed
+        train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=longer)
+        assert "ppo_256_steps.zip" in capsys.readouterr().out
+    for name in ("policy.pt", "last/policy.pt"):  # the model kept, and the last policy (trained on after the kill)
+        assert (out / name).read_bytes() == (whole / name).read_bytes(), name
+    resumed = pd.read_csv(out / "learning_curve.csv")
+    pd.testing.assert_frame_equal(resumed.drop(columns="wall_s"), curve.drop(columns="wall_s"))
+    assert resumed.wall_s.is_monotonic_increasing  # the clock goes on from the checkpoint's point
+
     kept = summary["kept"]
     assert kept["validation_outcome_return"] == pytest.approx(curve.outcome_return.max())
-    assert (out / LAST / "policy.pt").is_file()
     folder = days / load_config(str(TINY_TOML)).name
-    planning = [day_folder(folder, 1000)]
-    val = [load_world(day_folder(folder, RL_VAL_SEED_BASE), planning)]
-    again = play(val, rl_config(True, small).env_config(), acting(UetaModel.load(out)))
+    val = [load_world(day_folder(folder, RL_VAL_SEED_BASE), [day_folder(folder, 1000)])]
+    again = play(val, rl_config(True, small).env_config(), acting(UetaModel.load(whole)))
     assert again["outcome_return"] == pytest.approx(kept["validation_outcome_return"], abs=1e-9)
     assert summary["teacher_validation"] is None  # the teacher is Pareto: no other line on the curve
 
-    # an interruption after the middle checkpoint: what a killed run leaves
-    steps = sorted(int(p.stem.split("_")[1]) for p in (out / "checkpoints").glob("ppo_*_steps.zip"))
-    middle = steps[len(steps) // 2]
-    later = [s for s in steps if s > middle]
-    for step in later[1:]:
-        (out / "checkpoints" / f"ppo_{step}_steps.zip").unlink()
-    # the first later checkpoint's writing was cut before its record: it is not resumed from
-    (out / "checkpoints" / f"ppo_{later[0]}_steps.sha256.json").unlink()
-    (out / "training.json").unlink()
-    curve[curve.timesteps <= middle].to_csv(out / "learning_curve.csv", index=False)
-    capsys.readouterr()
-    train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
-    printed = capsys.readouterr().out
-    assert f"resuming from {out / 'checkpoints' / f'ppo_{middle}_steps.zip'}" in printed
-    assert "behaviour cloning" not in printed
-    resumed = pd.read_csv(out / "learning_curve.csv")
-    # one row per evaluation, then the last policy (which may share the last evaluation's step count)
-    assert resumed.timesteps.is_monotonic_increasing and resumed.timesteps.iloc[:-1].is_unique
-    assert resumed.wall_s.is_monotonic_increasing and len(resumed) > (curve.timesteps <= middle).sum()
-    assert resumed.timesteps.iloc[-1] >= small["timesteps"]
-
-    # the same run given more steps goes on from its last checkpoint; the old last point is dropped
-    last_checkpoint = max(int(p.stem.split("_")[1]) for p in (out / "checkpoints").glob("ppo_*_steps.zip"))
-    capsys.readouterr()
-    longer = train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides={**small, "timesteps": 1536})
-    assert f"ppo_{last_checkpoint}_steps.zip" in capsys.readouterr().out
-    extended = pd.read_csv(out / "learning_curve.csv")
-    assert extended.timesteps.iloc[:-1].is_unique and extended.timesteps.is_monotonic_increasing
-    assert longer["timesteps"] >= 1536 and extended.timesteps.iloc[-1] == longer["timesteps"]
-    assert not set(resumed.timesteps[resumed.timesteps > last_checkpoint]) & set(extended.timesteps.iloc[:-1])
-
     # the finished run asked again is kept as it is; asked for fewer steps than it was made for, refused
-    assert train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides={**small, "timesteps": 1536}) == longer
-    assert pd.read_csv(out / "learning_curve.csv").equals(extended)
-    with pytest.raises(UetaError, match="field 'timesteps': the checkpoints there are of a run of 1536 steps"):
-        train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides=small)
+    again_summary = train_rl(str(TINY_TOML), whole, days, quick=True, jobs=1, overrides=longer)
+    assert json.dumps(again_summary, sort_keys=True) == json.dumps(summary, sort_keys=True)  # (NaN is not NaN)
+    assert pd.read_csv(whole / "learning_curve.csv").equals(curve)
+    with pytest.raises(UetaError, match="field 'timesteps': the checkpoints there are of a run of 384 steps"):
+        train_rl(str(TINY_TOML), whole, days, quick=True, jobs=1, overrides=small)
+    # a checkpoint file that is not the one written is refused in one line naming it, before it is read
+    state = out / "checkpoints" / "ppo_resume_384_steps.npz"
+    state.write_bytes(state.read_bytes()[:-1] + b"!")
+    with pytest.raises(UetaError, match=r"ppo_resume_384_steps\.npz: not the file this run wrote") as refused:
+        train_rl(str(TINY_TOML), out, days, quick=True, jobs=1, overrides={**small, "timesteps": 512})
+    assert "\n" not in str(refused.value)
+    assert json.loads((out / "rl_config.json").read_text())["timesteps"] == 384  # the folder is as it was
 
 
 def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -644,16 +659,31 @@ def test_the_seed_evaluated_is_the_best_on_validation_days_and_a_bad_record_is_a
         resolve_model(tmp_path)
 
 
-def test_a_checkpoint_is_unpickled_only_if_it_is_the_one_the_run_wrote(tmp_path: Path) -> None:
-    from ueta_sumo.rl.checkpoints import check_checkpoint, record_checkpoint
+def test_a_checkpoint_is_read_only_if_it_is_the_one_the_run_wrote(tmp_path: Path) -> None:
+    from ueta_sumo.rl.checkpoints import (
+        check_checkpoint,
+        checkpoint_state,
+        checkpoint_stats,
+        record_checkpoint,
+        resumable_checkpoint,
+    )
 
-    zipped, stats = tmp_path / "ppo_256_steps.zip", tmp_path / "ppo_vecnormalize_256_steps.pkl"
-    zipped.write_bytes(b"model " * 100)
-    stats.write_bytes(b"stats " * 100)
+    zipped = tmp_path / "checkpoints" / "ppo_256_steps.zip"
+    stats, state = checkpoint_stats(zipped), checkpoint_state(zipped)
+    zipped.parent.mkdir()
+    for path in (zipped, stats, state):
+        path.write_bytes(path.name.encode() * 100)
+    assert resumable_checkpoint(tmp_path) is None  # its writing was cut before the record: the run starts over
     with pytest.raises(UetaError, match=r"ppo_256_steps\.sha256\.json: missing"):
-        check_checkpoint(zipped, stats)  # a checkpoint nothing vouches for (an older run, a copied one)
-    record_checkpoint(zipped, stats)
-    check_checkpoint(zipped, stats)
-    stats.write_bytes(b"stats " * 99 + b"evil! ")  # a pickle that is not the one written
-    with pytest.raises(UetaError, match=r"vecnormalize_256_steps\.pkl: not the file this run wrote"):
-        check_checkpoint(zipped, stats)
+        check_checkpoint(zipped, stats, state)  # a checkpoint nothing vouches for (an older run, a copied one)
+    record_checkpoint(zipped)
+    check_checkpoint(zipped, stats, state)
+    assert resumable_checkpoint(tmp_path) == zipped
+    stats.write_bytes(stats.read_bytes()[:-1] + b"!")  # statistics that are not the ones written
+    with pytest.raises(UetaError, match=r"ppo_vecnormalize_256_steps\.npz: not the file this run wrote \(its sha256"):
+        check_checkpoint(zipped, stats, state)
+    state.unlink()
+    with pytest.raises(UetaError, match=r"ppo_resume_256_steps\.npz: not the file this run wrote \(missing\)"):
+        check_checkpoint(zipped, state)
+    with pytest.raises(UetaError, match=r"checkpoints: no checkpoint there has its resume state"):
+        resumable_checkpoint(tmp_path)  # (an older ueta's checkpoints: their statistics are a pickle)

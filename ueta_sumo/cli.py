@@ -374,6 +374,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"ueta: error: {exc}", file=sys.stderr)
         return 2
     except OSError as exc:
+        if exc.errno in (errno.ENOSPC, errno.EDQUOT):  # a full disk (writes through file objects name no file)
+            where = exc.filename or output_folder(args) or "the output folder"
+            print(f"ueta: error: {where}: no space left on device; free some or use another --out, then rerun "
+                  "(finished files are complete and are kept)", file=sys.stderr)  # fmt: skip
+            return 2
         line = unwritable(args, exc)
         if line is None:
             raise

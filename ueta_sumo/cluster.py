@@ -20,6 +20,7 @@ import hashlib
 import importlib
 import io
 import ipaddress
+import os
 import socket
 import tarfile
 import tempfile
@@ -83,6 +84,44 @@ def ray_host_port(address: str) -> tuple[str, int] | None:
     return host, port
 
 
+HEAD_TIMEOUT_S = 3.0  # a head answers in milliseconds; Ray's own wait for one is minutes
+# what a gRPC client sends first (HTTP/2's connection preface and an empty SETTINGS frame): a Ray head, its GCS
+# or the Ray Client server behind ray://, answers with a SETTINGS frame (type 4 in the frame header's 4th byte)
+_GRPC_HELLO = b"PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n" + bytes([0, 0, 0, 4, 0, 0, 0, 0, 0])
+
+
+def check_head(address: str, timeout_s: float = HEAD_TIMEOUT_S) -> None:
+    """Refuse in seconds, in one line, a ``--ray-address`` HOST:PORT where no Ray head answers (nothing
+    listens, or something that does not speak gRPC): Ray itself retries there for minutes."""
+    where = ray_host_port(address)
+    if where is None:
+        return
+    host, port = where
+    expected = f"expected the address of a running Ray head (ray start --head prints it), {RAY_ADDRESS_FORMS}"
+    try:
+        socket.getaddrinfo(host, port)
+    except OSError as exc:  # a host no one knows
+        raise UetaError(f"--ray-address {address}: host {host!r} not found ({exc.strerror}); {expected}") from None
+    reply = b""
+    try:
+        with socket.create_connection(where, timeout=timeout_s) as sock:
+            if os.environ.get("RAY_USE_TLS", "0").lower() in ("1", "true"):
+                return  # (a head behind TLS answers the handshake, not plain gRPC: listening is all we check)
+            sock.sendall(_GRPC_HELLO)
+            while len(reply) < 9 and (chunk := sock.recv(9 - len(reply))):
+                reply += chunk
+    except TimeoutError:
+        if not reply:
+            raise UetaError(f"--ray-address {address}: nothing answered at {host}:{port} within {timeout_s:g} s; "
+                            f"{expected}") from None  # fmt: skip
+    except OSError as exc:  # refused, unreachable
+        raise UetaError(f"--ray-address {address}: nothing answers at {host}:{port} "
+                        f"({exc.strerror or type(exc).__name__}); {expected}") from None  # fmt: skip
+    if len(reply) < 9 or reply[3] != 4:
+        raise UetaError(f"--ray-address {address}: what listens at {host}:{port} is no Ray head (it does not "
+                        f"answer as a gRPC server); {expected}")  # fmt: skip
+
+
 def require_ray() -> None:
     """Raise a one-line UetaError naming the extra when Ray is not installed."""
     try:
@@ -97,15 +136,8 @@ def connect(backend: Backend, jobs: int) -> Any:
     import ray
 
     if not ray.is_initialized():
-        where = None if backend.address is None else ray_host_port(backend.address)
-        if where is not None:
-            try:  # a host no one knows: one line now, not Ray's minutes of retries
-                socket.getaddrinfo(*where)
-            except OSError as exc:
-                raise UetaError(
-                    f"--ray-address {backend.address}: host {where[0]!r} not found ({exc.strerror}); "
-                    f"expected the address of a running Ray head, {RAY_ADDRESS_FORMS}"
-                ) from None
+        if backend.address is not None:
+            check_head(backend.address)  # one line now, not Ray's minutes of retries
         try:
             ray.init(
                 address=backend.address,

@@ -5,9 +5,10 @@ The room, by concept: ``network`` (the candidate-scoring policy and its ETA head
 decisions where Pareto and pareto-admit differ); training: ``config`` (a run's settings),
 ``training_env`` (a day per episode), ``demos`` (the teacher's play), ``cloning`` (the warm
 start), ``eta_head`` (the joint ETA head's loss), ``inject`` (its predictions during the rollouts),
-``ppo`` (MaskablePPO's loop), ``checkpoints``, ``validation`` (play on the validation days),
-``curve`` (the learning curve), ``selection`` (the model kept), ``train`` (``train_rl``, composing
-them) and ``seeds`` (several training seeds, here or on Ray).
+``ppo`` (MaskablePPO's loop), ``checkpoints``, ``resume`` (what a checkpoint holds beyond SB3's
+zip), ``validation`` (play on the validation days), ``curve`` (the learning curve), ``selection``
+(the model kept), ``train`` (``train_rl``, composing them) and ``seeds`` (several training seeds,
+here or on Ray).
 
 Needs the ``rl`` extra (torch, sb3-contrib, tensorboard); :func:`require_rl` says so in one line.
 """

@@ -1,8 +1,9 @@
 """The learning curve (``learning_curve.csv`` and its plot): UETA's validation level at every evaluation.
 
-One row per evaluation (the clone's at 0 steps, then every ``eval_every`` steps), then the
-last policy's; beside each, Pareto's level on the same validation days. A resumed run cuts
-the curve back to its checkpoint's row and goes on from there, clock included.
+One row per evaluation (the clone's at 0 steps, then every ``eval_every`` steps, the last
+policy's last), each of a checkpoint; beside each, Pareto's level on the same validation
+days. A resumed run cuts the curve back to its checkpoint's row and goes on from there, clock
+included: its rows are the uninterrupted run's, but for the wall time.
 """
 
 from __future__ import annotations
@@ -24,6 +25,13 @@ def append_curve(path: Path, timesteps: int, wall_s: float, level: dict[str, flo
             writer.writerow(COLUMNS)
         writer.writerow([timesteps, round(wall_s, 1), level["outcome_return"], level["on_time_rate"],
                          pareto["outcome_return"], pareto["on_time_rate"]])  # fmt: skip
+
+
+def last_level(path: Path) -> dict[str, float]:
+    """The level of the curve's last point (the last policy's)."""
+    with path.open(newline="") as fh:
+        last = list(csv.DictReader(fh))[-1]
+    return {"outcome_return": float(last["outcome_return"]), "on_time_rate": float(last["on_time_rate"])}
 
 
 def cut_curve_at(path: Path, timesteps: int) -> float:

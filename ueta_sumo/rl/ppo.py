@@ -7,8 +7,12 @@ The joint ETA head's prediction for each chosen candidate is injected during the
 (Algorithm 2, line 12; :mod:`ueta_sumo.rl.inject`) and the head is fitted after each
 (:mod:`ueta_sumo.rl.eta_head`); ``eta_lambda = 0`` is the ablation: neither.
 
-Every ``eval_every`` steps the greedy policy plays the validation days (:class:`Evaluations`):
-a point of the learning curve and a checkpoint of exactly the policy evaluated.
+Between rollouts, once every ``eval_every`` steps (at the first rollout's end at or past each
+multiple of it, and at the end), the greedy policy plays the validation days (:class:`Evaluations`):
+a point of the learning curve and a checkpoint of exactly the policy evaluated, with what
+resuming needs (:mod:`~ueta_sumo.rl.resume`). A checkpoint's step count is thus a function
+of the settings alone, and a run resumed from it (killed, or asked for more steps) goes on
+as the run that was not stopped, to the bit. A rollout cut by a kill is played again.
 """
 
 from __future__ import annotations
@@ -27,7 +31,15 @@ from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.vec_env import SubprocVecEnv, VecNormalize
 
 from ueta_sumo.env.dispatch_env import EnvConfig
-from ueta_sumo.rl.checkpoints import check_checkpoint, checkpoint_stats, save_checkpoint
+from ueta_sumo.errors import UetaError
+from ueta_sumo.rl.checkpoints import (
+    check_checkpoint,
+    checkpoint_state,
+    checkpoint_stats,
+    pickled_entries,
+    record_checkpoint,
+    save_checkpoint,
+)
 from ueta_sumo.rl.config import RLConfig
 from ueta_sumo.rl.curve import CURVE, append_curve
 from ueta_sumo.rl.demos import Demos
@@ -35,6 +47,7 @@ from ueta_sumo.rl.eta_head import EtaHeadSteps
 from ueta_sumo.rl.inject import InjectVecEnv
 from ueta_sumo.rl.model import CLIP_OBS, UetaModel
 from ueta_sumo.rl.network import CandidatePolicy
+from ueta_sumo.rl.resume import RunState, load_stats, read_state, restore, restore_rngs
 from ueta_sumo.rl.training_env import DayPoolEnv
 from ueta_sumo.rl.validation import acting, mean_level, play_each
 from ueta_sumo.sim.world import World
@@ -65,13 +78,25 @@ def new_model(cfg: RLConfig, norm: VecNormalize, out: Path) -> MaskablePPO:
     )  # fmt: skip
 
 
-def resumed_model(checkpoint: Path, norm: VecNormalize, out: Path) -> tuple[MaskablePPO, VecNormalize]:
-    """The model and normalisation of ``checkpoint`` on ``norm``'s environments, once its files are checked."""
-    stats = checkpoint_stats(checkpoint)
-    check_checkpoint(checkpoint, stats)  # before anything of it is unpickled
-    if stats.exists():
-        norm = VecNormalize.load(str(stats), norm.venv)
-    return MaskablePPO.load(str(checkpoint), env=InjectVecEnv(norm), tensorboard_log=str(out / "tb")), norm
+def resumed_model(cfg: RLConfig, checkpoint: Path, norm: VecNormalize, out: Path) -> tuple[MaskablePPO, RunState]:
+    """The model of ``checkpoint`` on ``norm``'s environments (its statistics put back into ``norm``), and the
+    run's state saved with it; its files are checked first, and nothing of them is unpickled."""
+    stats, state = checkpoint_stats(checkpoint), checkpoint_state(checkpoint)
+    check_checkpoint(checkpoint, stats, state)
+    load_stats(stats, norm)
+    env = InjectVecEnv(norm)
+    # what SB3 would unpickle, made here: the model's own classes and spaces, and the state the run saved
+    made: dict[str, Any] = {"policy_class": CandidatePolicy, "observation_space": env.observation_space,
+                            "action_space": env.action_space, "clip_range": cfg.clip_range, "lr_schedule": None,
+                            "rollout_buffer_class": None, "_last_obs": None, "_last_episode_starts": None,
+                            "_last_original_obs": None, "ep_info_buffer": None, "ep_success_buffer": None}  # fmt: skip
+    pickled = pickled_entries(checkpoint)
+    if pickled - made.keys():
+        raise UetaError(f"{checkpoint}: holds pickled {', '.join(sorted(pickled - made.keys()))}, which a resume "
+                        f"does not read; delete {checkpoint.parent} to start over")  # fmt: skip
+    model = MaskablePPO.load(str(checkpoint), env=env, device="cpu", tensorboard_log=str(out / "tb"),
+                             custom_objects={name: made[name] for name in pickled})  # fmt: skip
+    return model, read_state(state)
 
 
 def start_normalisation(norm: VecNormalize, demos: Demos) -> tuple[np.ndarray, np.ndarray, float]:
@@ -92,39 +117,65 @@ def current_model(cfg: RLConfig, model: BaseAlgorithm, norm: VecNormalize) -> Ue
 
 
 class Evaluations(BaseCallback):  # type: ignore[misc]
-    """Every ``eval_every`` steps: the greedy policy on the validation worlds, logged, checkpointed and written
-    to the learning curve (the clock counts from ``started``, a ``time.perf_counter()``)."""
+    """Between rollouts, once every ``eval_every`` steps, and at the end: the greedy policy on the validation
+    worlds, logged, checkpointed and written to the learning curve (the clock counts from ``started``, a
+    ``time.perf_counter()``). A resumed run (``resumed``: its state, saved at ``evaluated`` steps) has its
+    global generators put back as training starts."""
 
     def __init__(self, cfg: RLConfig, norm: VecNormalize, val_worlds: Sequence[World], out: Path, started: float,
-                 pareto_level: dict[str, float], resumed_at: int) -> None:  # fmt: skip
+                 pareto_level: dict[str, float], eta_head: EtaHeadSteps, resumed: RunState | None = None,
+                 evaluated: int | None = None) -> None:  # fmt: skip
         super().__init__()
         self.cfg, self.norm, self.val_worlds, self.out = cfg, norm, val_worlds, out
-        self.started, self.pareto_level = started, pareto_level
-        self.next_eval = resumed_at + cfg.eval_every if resumed_at else 0  # not the checkpoint's point again
+        self.started, self.pareto_level, self.eta_head, self.resumed = started, pareto_level, eta_head, resumed
+        self.evaluated = evaluated  # the step count last evaluated (None: none yet)
+
+    def _on_training_start(self) -> None:
+        if self.resumed is not None:  # SB3's load seeded them again
+            restore_rngs(self.resumed)
+
+    def _on_rollout_start(self) -> None:
+        every = self.cfg.eval_every
+        if self.evaluated is None or self.num_timesteps // every > self.evaluated // every:
+            self._evaluate()
+
+    def _on_training_end(self) -> None:
+        if self.num_timesteps != self.evaluated:  # the last policy
+            self._evaluate()
+            self.logger.dump(self.num_timesteps)  # (SB3 wrote its logs before the last update)
 
     def _on_step(self) -> bool:
-        if self.num_timesteps >= self.next_eval:
-            self.next_eval = self.num_timesteps + self.cfg.eval_every
-            was_training = self.model.policy.training  # read first: UetaModel() puts the policy in eval mode
-            ueta = current_model(self.cfg, self.model, self.norm)
-            level = mean_level(play_each(self.val_worlds, self.cfg.env_config(), acting(ueta)))
-            self.model.policy.train(was_training)
-            self.logger.record("eval/outcome_return", level["outcome_return"])
-            self.logger.record("eval/on_time_rate", level["on_time_rate"])
-            save_checkpoint(self.model, self.norm, self.out, self.num_timesteps)
-            append_curve(self.out / CURVE, self.num_timesteps, time.perf_counter() - self.started,
-                         level, self.pareto_level)  # fmt: skip
         return True
 
+    def _evaluate(self) -> None:
+        was_training = self.model.policy.training  # read first: UetaModel() puts the policy in eval mode
+        ueta = current_model(self.cfg, self.model, self.norm)
+        level = mean_level(play_each(self.val_worlds, self.cfg.env_config(), acting(ueta)))
+        self.model.policy.train(was_training)
+        self.logger.record("eval/outcome_return", level["outcome_return"])
+        self.logger.record("eval/on_time_rate", level["on_time_rate"])
+        zipped = save_checkpoint(self.model, self.norm, self.eta_head, self.out, self.num_timesteps)
+        # the point before the record: a checkpoint recorded always has its point (a resume cuts the curve there)
+        append_curve(self.out / CURVE, self.num_timesteps, time.perf_counter() - self.started,
+                     level, self.pareto_level)  # fmt: skip
+        record_checkpoint(zipped)
+        self.evaluated = self.num_timesteps
 
-def run_ppo(cfg: RLConfig, model: MaskablePPO, norm: VecNormalize, out: Path, evaluations: Evaluations,
-            resumed: bool) -> None:  # fmt: skip
-    """PPO up to ``cfg.timesteps`` steps in all (a resumed model goes on from its count), with the
-    validation ``evaluations`` and the ETA head's steps after each rollout."""
+
+def run_ppo(cfg: RLConfig, model: MaskablePPO, norm: VecNormalize, out: Path, val_worlds: Sequence[World],
+            started: float, pareto_level: dict[str, float], resumed: RunState | None = None) -> None:  # fmt: skip
+    """PPO up to ``cfg.timesteps`` steps in all (rounded up to whole rollouts; a resumed model, with the
+    run's state ``resumed``, goes on from its count), with the validation evaluations and the ETA head's
+    steps after each rollout."""
     if cfg.eta_lambda > 0:
         cast(InjectVecEnv, model.get_env()).policy = cast(CandidatePolicy, model.policy)  # Algorithm 2, line 12
     eta_head = EtaHeadSteps(norm, cfg.eta_lambda, cfg.eta_steps, cfg.batch_size, cfg.seed)
+    evaluated = None
+    if resumed is not None:
+        restore(resumed, model, norm, eta_head)
+        evaluated = int(model.num_timesteps)  # the checkpoint's: not evaluated again
+    evaluations = Evaluations(cfg, norm, val_worlds, out, started, pareto_level, eta_head, resumed, evaluated)
     remaining = max(0, cfg.timesteps - model.num_timesteps)
     print(f"PPO: {remaining} steps on {cfg.n_envs} processes (TensorBoard: tensorboard --logdir {out / 'tb'})")
     model.learn(remaining, callback=CallbackList([evaluations, eta_head]), progress_bar=True,
-                reset_num_timesteps=not resumed)  # fmt: skip
+                reset_num_timesteps=resumed is None)  # fmt: skip

@@ -28,7 +28,7 @@ def keep_best(out: Path) -> dict[str, Any]:
     candidates: list[tuple[float, int, int | None]] = []
     rows = list(zip(curve["timesteps"].astype(int).tolist(), curve["outcome_return"].tolist(), strict=True))
     for row, (steps, value) in enumerate(rows):
-        # the last row is the last policy, even where an evaluation fell on the same step count
+        # the last row is the last policy (its checkpoint holds the same weights; last/ has its description)
         if row == len(rows) - 1:
             candidates.append((float(value), steps, None))
         elif steps in saved:

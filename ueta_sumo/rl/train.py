@@ -13,9 +13,10 @@ steps that live in their own modules:
    ETA head to the deliveries. The agreement with the teacher on a held-out day is in ``bc.json``.
 3. **PPO** (:mod:`~ueta_sumo.rl.ppo`, :mod:`~ueta_sumo.rl.eta_head`): MaskablePPO over ``n_envs``
    processes, the ETA head's predictions injected in the rollouts and the head fitted after each
-   (``--eta-lambda 0``: neither), TensorBoard logs, a checkpoint at every evaluation
-   (:mod:`~ueta_sumo.rl.checkpoints`): an interrupted run resumes from its last one, and a run
-   asked for more steps trains on.
+   (``--eta-lambda 0``: neither), TensorBoard logs, a checkpoint at every evaluation, between two
+   rollouts (:mod:`~ueta_sumo.rl.checkpoints`, :mod:`~ueta_sumo.rl.resume`): an interrupted run
+   resumes from its last one, and a run asked for more steps trains on, both to the bit as the
+   run never stopped.
 4. **Learning curve** (:mod:`~ueta_sumo.rl.curve`). Every evaluation, the greedy policy plays the
    validation days in every fleet; its outcome return is plotted against Pareto's (and the
    teacher's) on the same days.
@@ -30,6 +31,7 @@ assignment, nearly whole.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import time
 from dataclasses import dataclass, replace
@@ -70,8 +72,7 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     require_rl()
     from ueta_sumo.config import load_config
     from ueta_sumo.fileio import write_text_atomic
-    from ueta_sumo.rl.curve import CURVE, cut_curve_at
-    from ueta_sumo.rl.ppo import Evaluations, resumed_model, run_ppo, training_env
+    from ueta_sumo.rl.ppo import run_ppo, training_env
     from ueta_sumo.rl.validation import heuristic_level
 
     torch.set_num_threads(1)
@@ -83,26 +84,23 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
     scale_config = load_config(scale)
     days = run_days(scale_config, network, cfg, days_root, jobs)
     out.mkdir(parents=True, exist_ok=True)
-    write_text_atomic(out / RL_CONFIG, json.dumps(settings, indent=2) + "\n")
     started = time.perf_counter()
     norm = training_env(cfg, days.train, days.planning)
-    checkpoint = resumable_checkpoint(out)
-    if checkpoint is not None:  # the clone is in the checkpoint: no demonstrations to collect again
-        print(f"resuming from {checkpoint}")
-        resumed_at = checkpoint_steps(checkpoint)
-        started -= cut_curve_at(out / CURVE, resumed_at)  # the curve's clock goes on from there
-        model, norm = resumed_model(checkpoint, norm, out)
-        bc_agreement = json.loads((out / CLONED).read_text())["agreement"]
-    else:
-        resumed_at = 0
-        model, bc_agreement = warm_start(cfg, norm, out, days, scale_config, settings, jobs)
-    # the evaluation's Pareto (its own candidates), and the teacher where it is not Pareto (a line on the
-    # curve: has PPO added to the clone?)
-    pareto_level = heuristic_level(Pareto(), days.val_worlds)
-    teacher = TEACHERS[cfg.teacher]()
-    teacher_level = None if cfg.teacher == "pareto" else heuristic_level(teacher, days.val_worlds)
-    evaluations = Evaluations(cfg, norm, days.val_worlds, out, started, pareto_level, resumed_at)
-    run_ppo(cfg, model, norm, out, evaluations, resumed=checkpoint is not None)
+    try:
+        model, resumed, bc_agreement, wall_s = start_model(cfg, norm, out, days, scale_config, settings, jobs)
+        # (written once the checkpoint resumed is checked: a refused resume leaves the folder as it was)
+        write_text_atomic(out / RL_CONFIG, json.dumps(settings, indent=2) + "\n")
+        started -= wall_s  # the curve's clock goes on from its checkpoint
+        # the evaluation's Pareto (its own candidates), and the teacher where it is not Pareto (a line on the
+        # curve: has PPO added to the clone?)
+        pareto_level = heuristic_level(Pareto(), days.val_worlds)
+        teacher = TEACHERS[cfg.teacher]()
+        teacher_level = None if cfg.teacher == "pareto" else heuristic_level(teacher, days.val_worlds)
+        run_ppo(cfg, model, norm, out, days.val_worlds, started, pareto_level, resumed)
+    except BaseException:  # an interrupted or refused run leaves no training processes behind
+        with contextlib.suppress(Exception):  # (after Ctrl-C they may be gone already)
+            norm.close()
+        raise
     summary: dict[str, Any] = {
         "scale": scale, "wall_s": round(time.perf_counter() - started, 1), "timesteps": int(model.num_timesteps),
         "fleets": list(cfg.fleets), "injected_in_rollouts": injected(model), "bc_agreement": bc_agreement,
@@ -110,6 +108,25 @@ def train_rl(scale: str, out: Path, days_root: Path, quick: bool = False, jobs: 
         "teacher_level_of": teacher.name, "load_coverage": days.coverage,
     }  # fmt: skip
     return finish(cfg, model, norm, out, days, summary)
+
+
+def start_model(cfg: RLConfig, norm: Any, out: Path, days: RunDays, scale_config: Any, settings: dict[str, Any],
+                jobs: int) -> tuple[Any, Any, float, float]:  # fmt: skip
+    """The model PPO starts from: the newest checkpoint's, or a new one cloned from the teacher. Returns it, the
+    run's state saved with the checkpoint (None for a new one), the clone's agreement with the teacher, and
+    the wall time of the curve's last point kept (0 for a new one)."""
+    from ueta_sumo.rl.curve import CURVE, cut_curve_at
+    from ueta_sumo.rl.ppo import resumed_model
+
+    checkpoint = resumable_checkpoint(out)
+    if checkpoint is None:
+        (out / CURVE).unlink(missing_ok=True)  # a point whose checkpoint's writing was cut
+        model, bc_agreement = warm_start(cfg, norm, out, days, scale_config, settings, jobs)
+        return model, None, bc_agreement, 0.0
+    print(f"resuming from {checkpoint}")  # the clone is in the checkpoint: no demonstrations to collect again
+    model, resumed = resumed_model(cfg, checkpoint, norm, out)  # (its files checked before the curve is cut)
+    wall_s = cut_curve_at(out / CURVE, checkpoint_steps(checkpoint))
+    return model, resumed, json.loads((out / CLONED).read_text())["agreement"], wall_s
 
 
 def injected(model: Any) -> int:
@@ -192,13 +209,12 @@ def warm_start(cfg: RLConfig, norm: Any, out: Path, days: RunDays, scale_config:
 
 
 def finish(cfg: RLConfig, model: Any, norm: Any, out: Path, days: RunDays, summary: dict[str, Any]) -> dict[str, Any]:
-    """After PPO: the last policy saved and played on the validation days (the curve's last point), the model
+    """After PPO: the last policy saved (its level is the curve's last point, a checkpoint too), the model
     kept chosen, ``training.json`` and the curve's plot written. Returns the summary."""
     from ueta_sumo.fileio import write_text_atomic
-    from ueta_sumo.rl.curve import CURVE, append_curve, plot_curve
-    from ueta_sumo.rl.model import UetaModel, save_model
+    from ueta_sumo.rl.curve import CURVE, last_level, plot_curve
+    from ueta_sumo.rl.model import save_model
     from ueta_sumo.rl.selection import keep_best
-    from ueta_sumo.rl.validation import acting, play
 
     meta = cfg.model_meta(norm.obs_rms["global"].mean, norm.obs_rms["global"].var)
     meta = replace(meta, extra={"scale": summary["scale"], "train_seeds": cfg.seed_groups()[1],
@@ -206,10 +222,7 @@ def finish(cfg: RLConfig, model: Any, norm: Any, out: Path, days: RunDays, summa
                                 "bc_agreement": summary["bc_agreement"]})  # fmt: skip
     save_model(out / LAST, model.policy, meta)
     model.get_env().close()
-    summary["ueta_validation"] = play(days.val_worlds, cfg.env_config(), acting(UetaModel.load(out / LAST)))
-    # the last point is the last policy (PPO updates once more after the last evaluation)
-    append_curve(out / CURVE, int(model.num_timesteps), summary["wall_s"], summary["ueta_validation"],
-                 summary["pareto_validation"])  # fmt: skip
+    summary["ueta_validation"] = last_level(out / CURVE)
     summary["kept"] = keep_best(out)
     write_text_atomic(out / SUMMARY, json.dumps(summary, indent=2) + "\n")
     teacher = summary["teacher_validation"]

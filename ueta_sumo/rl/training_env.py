@@ -11,6 +11,11 @@ It also collects the labels of the joint ETA head: when a candidate is chosen, t
 observation and action are kept until the order is delivered; then ``info["eta_labels"]``
 carries ``(observation, action, delivery time after the decision in 10-minute units)``.
 Labels of orders never delivered are dropped with the episode.
+
+Each env keeps its episode as far as it went (:meth:`DayPoolEnv.episode`: the generator's
+state at the reset and every injection and action since), so that a resumed run can play it
+again (:meth:`DayPoolEnv.replay`) and go on from exactly where the checkpoint was: an
+episode is a function of those, and the simulation's state is too large to save.
 """
 
 from __future__ import annotations
@@ -28,6 +33,8 @@ from ueta_sumo.sim.simulator import OrderStatus
 from ueta_sumo.sim.world import World, load_world, with_fleet
 
 EtaLabel = tuple[Obs, int, float]
+# an episode so far: the generator's state at its reset, then [action] for a step, [action, μ_s, σ_s] for an injection
+Episode = dict[str, Any]
 
 
 class DayPoolEnv(gym.Env[Obs, int]):
@@ -49,6 +56,7 @@ class DayPoolEnv(gym.Env[Obs, int]):
         self.action_space = self.env.action_space
         self._waiting: dict[int, tuple[Obs, int, float]] = {}  # order -> (obs, action, decision time)
         self._obs: Obs | None = None
+        self._episode: Episode = {"rng": None, "events": []}
 
     def _world(self, day: Path) -> World:
         if day not in self._worlds:
@@ -57,6 +65,11 @@ class DayPoolEnv(gym.Env[Obs, int]):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Obs, dict[str, Any]]:
         super().reset(seed=seed)
+        return self._begin()
+
+    def _begin(self) -> tuple[Obs, dict[str, Any]]:
+        """A new episode from the generator as it stands (recorded first: the episode's one random input)."""
+        self._episode = {"rng": dict(self.np_random.bit_generator.state), "events": []}
         day = self.days[int(self.np_random.integers(len(self.days)))]
         fleet = self.fleets[int(self.np_random.integers(len(self.fleets)))]
         self.env = DispatchEnv(with_fleet(self._world(day), fleet), self.config)
@@ -69,6 +82,7 @@ class DayPoolEnv(gym.Env[Obs, int]):
         sim = self.env.sim
         assert sim is not None and self._obs is not None
         action = int(action)
+        self._episode["events"].append([action])
         decision = self.env.decision()
         if 0 <= action < decision.n_choices:
             self._waiting[int(decision.candidates.order[action])] = (self._obs, action, sim.now)
@@ -81,7 +95,24 @@ class DayPoolEnv(gym.Env[Obs, int]):
         return obs, reward, done, truncated, {**info, "eta_labels": labels}
 
     def inject(self, action: int, delivery_in_s: float, sigma_s: float) -> None:
+        self._episode["events"].append([int(action), float(delivery_in_s), float(sigma_s)])
         self.env.inject(action, delivery_in_s, sigma_s)
+
+    def episode(self) -> Episode:
+        """The episode so far, as JSON holds it: what :meth:`replay` needs to bring an env back to this state."""
+        return {"rng": self._episode["rng"], "events": [list(e) for e in self._episode["events"]]}
+
+    def replay(self, episode: Episode) -> Obs:
+        """Play ``episode`` (:meth:`episode` of an env of the same days) again from its reset; returns the
+        observation it ends at. Labels delivered on the way were already handed out when it was first played."""
+        self.np_random.bit_generator.state = episode["rng"]
+        obs, _ = self._begin()
+        for event in episode["events"]:
+            if len(event) == 3:
+                self.inject(int(event[0]), float(event[1]), float(event[2]))
+            else:
+                obs = self.step(int(event[0]))[0]
+        return obs
 
     def action_masks(self) -> np.ndarray:
         return self.env.action_masks()
