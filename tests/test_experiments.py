@@ -30,6 +30,7 @@ from ueta_sumo.experiments.spec import (
     FINAL,
     TIGHT,
     Experiment,
+    only_methods,
     only_settings,
     parse_scales,
     select,
@@ -68,6 +69,19 @@ def test_a_run_of_some_settings_is_the_same_episodes_as_those_of_the_whole_run()
         only_settings(groups, "final,tihgt")
     with pytest.raises(ConfigError, match=r"field 'setting'.* got 'tight'"):
         only_settings(select("runtime"), "tight")  # a setting of a group not chosen
+
+
+def test_a_run_of_some_methods_is_the_same_episodes_as_those_of_the_whole_run() -> None:
+    groups = select("final")
+    some = only_methods(groups, "pareto,ablation")
+    assert [e.methods for e in some] == [("pareto", "ablation")]
+    assert all(set(c) <= {"pareto", "ablation"} for e in some for c in e.comparisons) and some[0].comparisons
+    keys = set(episode_keys(groups, ["small"], [0, 1]))
+    part = set(episode_keys(some, ["small"], [0, 1]))
+    rest = set(episode_keys(only_methods(groups, "greedy,random"), ["small"], [0, 1]))
+    assert part and rest and not part & rest and part | rest <= keys
+    with pytest.raises(ConfigError, match=r"field 'method'.* got 'parteo'"):
+        only_methods(groups, "pareto,parteo")
 
 
 def test_paired_test_matches_scipy() -> None:

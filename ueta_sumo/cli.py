@@ -105,6 +105,8 @@ def _add_evaluate(sub: Subcommands) -> None:
         help="only these settings of the groups (e.g. final: the final group's normal fleet, not its tight one); "
         "the rest can follow into the same --out later (default: all)",
     )
+    p.add_argument("--methods", help="only these methods of the groups (e.g. pareto,sumo-greedyShared), with the "
+                   "comparisons among them; the rest can follow into the same --out later (default: all)")  # fmt: skip
     p.add_argument("--scales", default="small", help="comma-separated scales (default small)")
     p.add_argument("--seeds", default="0-9", help="evaluated days (default 0-9; never train on these)")
     add_many_days(p)

@@ -181,6 +181,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         from ueta_sumo.experiments.spec import only_settings
 
         experiments = only_settings(experiments, args.settings)
+    if args.methods is not None:
+        from ueta_sumo.experiments.spec import only_methods
+
+        experiments = only_methods(experiments, args.methods)
     evaluate(experiments, scales, seeds, args.out, args.days, args.train_days, args.jobs, base=base, models=models,
              scenarios=scenarios, backend=_backend(args))  # fmt: skip
     print((args.out / "tables.md").read_text())

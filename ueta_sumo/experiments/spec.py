@@ -162,6 +162,24 @@ def only_settings(experiments: Sequence[Experiment], names: str) -> tuple[Experi
     return tuple(out)
 
 
+def only_methods(experiments: Sequence[Experiment], names: str) -> tuple[Experiment, ...]:
+    """The groups restricted to the methods named (comma-separated), with the comparisons among them; a
+    group with none of them is left out. The rest can follow into the same folder later, as with settings."""
+    wanted = [n.strip() for n in names.split(",") if n.strip()]
+    known = list(dict.fromkeys(m for e in experiments for m in e.methods))
+    unknown = [n for n in wanted if n not in known]
+    if not wanted or unknown:
+        raise ConfigError("--methods", "method", f"some of {', '.join(known)} (the chosen groups' methods)",
+                          unknown[0] if unknown else names)  # fmt: skip
+    out = []
+    for exp in experiments:
+        methods = tuple(m for m in exp.methods if m in wanted)
+        if methods:
+            comparisons = tuple(c for c in exp.comparisons if set(c) <= set(methods))
+            out.append(Experiment(exp.name, exp.settings, methods, comparisons))
+    return tuple(out)
+
+
 def parse_scales(text: str) -> tuple[str, ...]:
     from ueta_sumo.config import SCALES
 
