@@ -29,6 +29,7 @@ from ueta_sumo.eta.scoring import (
     _regime,
     group_of,
     incident_zone,
+    standardised_traversals,
     trip_predictions,
     trip_sigma,
 )
@@ -88,20 +89,8 @@ def edge_groups(days: Days, network: RoadNetwork, config: ScaleConfig) -> np.nda
 def fit_edge_scales(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig,
                     model: str) -> RegimeScales:  # fmt: skip
     """Per group, the factor on ``model``'s σ making its 90% interval cover 90% of the days' traversals."""
-    index = network.edge_index()
-    groups = edge_groups(days, network, config)
-    z, g = [], []
-    for d, trav in enumerate(days.traversals):
-        s = (trav.t_enter_s // days.slot_s).astype(np.int64).to_numpy()
-        e = trav.edge_id.map(index).to_numpy()
-        y = (trav.t_exit_s - trav.t_enter_s).to_numpy()
-        for h in EVAL_HORIZONS:
-            ok = (s - h >= 0) & (s < days.n_slots)
-            mu = preds.mu[model][d, h, s[ok] - h, e[ok]]
-            sig = preds.sigma[model][d, h, s[ok] - h, e[ok]]
-            z.append((y[ok] - mu) / sig)
-            g.append(groups[d, s[ok], e[ok]])
-    return _fit(np.concatenate(z), np.concatenate(g))
+    z, d, s, e = standardised_traversals(days, preds, network, model)
+    return _fit(z, edge_groups(days, network, config)[d, s, e])
 
 
 def with_edge_scales(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig, model: str,

@@ -214,10 +214,13 @@ def trip_rows(
     return out
 
 
-def standardised_errors(days: Days, preds: Predictions, network: RoadNetwork, model: str) -> np.ndarray:
-    """(y − μ)/σ of ``model`` over every traversal of ``days``, pooled over horizons."""
+def standardised_traversals(
+    days: Days, preds: Predictions, network: RoadNetwork, model: str
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(y − μ)/σ of ``model`` over every traversal of ``days`` and horizon, with each one's day, (target)
+    slot and edge: z, d, s, e."""
     index = network.edge_index()
-    z = []
+    z, ds, ss, es = [], [], [], []
     for d, trav in enumerate(days.traversals):
         s = (trav.t_enter_s // days.slot_s).astype(np.int64).to_numpy()
         e = trav.edge_id.map(index).to_numpy()
@@ -227,7 +230,15 @@ def standardised_errors(days: Days, preds: Predictions, network: RoadNetwork, mo
             mu = preds.mu[model][d, h, s[ok] - h, e[ok]]
             sigma = preds.sigma[model][d, h, s[ok] - h, e[ok]]
             z.append((y[ok] - mu) / sigma)
-    return np.concatenate(z)
+            ds.append(np.full(int(ok.sum()), d))
+            ss.append(s[ok])
+            es.append(e[ok])
+    return np.concatenate(z), np.concatenate(ds), np.concatenate(ss), np.concatenate(es)
+
+
+def standardised_errors(days: Days, preds: Predictions, network: RoadNetwork, model: str) -> np.ndarray:
+    """(y − μ)/σ of ``model`` over every traversal of ``days``, pooled over horizons."""
+    return standardised_traversals(days, preds, network, model)[0]
 
 
 def conformal_scale(days: Days, preds: Predictions, network: RoadNetwork, level: float = 0.9) -> float:
