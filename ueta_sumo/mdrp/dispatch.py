@@ -28,7 +28,7 @@ from scipy.optimize import linear_sum_assignment
 from ueta_sumo.dispatch.pareto import best_on_front, non_dominated
 from ueta_sumo.errors import ConfigError
 from ueta_sumo.mdrp.instance import Instance
-from ueta_sumo.mdrp.plan import best_sequence, bundle_offsets, halves
+from ueta_sumo.mdrp.plan import best_sequence, halves
 
 IntArray = npt.NDArray[np.int64]
 Send = tuple[int, int, tuple[int, ...]]  # courier, restaurant, drop-off sequence
@@ -114,7 +114,7 @@ class Reopt:
 
     name: str = "reopt"
     lookahead_min: int = 10  # couriers becoming idle (or coming on duty) within this are matched too
-    max_bundle: int = 3
+    max_bundle: int = 3  # (at most plan.MAX_BUNDLE)
     ready_spread_min: int = 10  # orders of one restaurant bundle only if ready within this of each other
     overage_weight: float = 2.0  # each predicted minute past the target counts this much more
     serve_weight: float = 1000.0  # minutes a served order is worth: serve as many as possible first
@@ -169,12 +169,10 @@ class Reopt:
             group: list[int] = []
             for o in orders:
                 if group and (len(group) >= size or inst.ready[o] - inst.ready[group[0]] > self.ready_spread_min):
-                    seq, _ = best_sequence(inst, int(r), tuple(group))
-                    out.append((int(r), seq, bundle_offsets(inst, int(r), seq)))
+                    out.append((int(r), *best_sequence(inst, int(r), tuple(group))))
                     group = []
                 group.append(int(o))
-            seq, _ = best_sequence(inst, int(r), tuple(group))
-            out.append((int(r), seq, bundle_offsets(inst, int(r), seq)))
+            out.append((int(r), *best_sequence(inst, int(r), tuple(group))))
         return out
 
 

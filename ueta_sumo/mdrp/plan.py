@@ -20,7 +20,7 @@ from ueta_sumo.mdrp.instance import Instance
 
 IntArray = npt.NDArray[np.int64]
 
-MAX_EXACT_SEQUENCE = 4  # bundles up to this size get the best drop-off order by enumeration (4! = 24)
+MAX_BUNDLE = 4  # the largest bundle whose drop-off order is enumerated (4! = 24 orders)
 
 
 def halves(service_min: int) -> tuple[int, int]:
@@ -73,25 +73,16 @@ def time_assignment(inst: Instance, origin: int, depart: int, restaurant: int, s
     return Timing(depart, arrive_r, pickup, leave, tuple(arrive), tuple(drop), t)
 
 
-def best_sequence(inst: Instance, restaurant: int, orders: tuple[int, ...]) -> tuple[tuple[int, ...], int]:
-    """The drop-off order of a bundle with the least total click-to-door, and that total measured from the
-    pickup (minutes after the pickup summed, minus the placements): exact up to MAX_EXACT_SEQUENCE orders,
-    nearest neighbour beyond."""
-    placed = inst.placed
-    if len(orders) <= MAX_EXACT_SEQUENCE:
-        best: tuple[tuple[int, ...], int] | None = None
-        for seq in itertools.permutations(orders):
-            total = int(bundle_offsets(inst, restaurant, seq).sum() - placed[list(seq)].sum())
-            if best is None or total < best[1]:
-                best = (seq, total)
-        assert best is not None
-        return best
-    left, here = list(orders), inst.restaurant_point(restaurant)
-    chosen: list[int] = []
-    while left:
-        d = inst.minutes(here, inst.order_point(np.array(left)))
-        nxt = left.pop(int(np.argmin(d)))
-        chosen.append(nxt)
-        here = inst.order_point(nxt)
-    t = tuple(chosen)
-    return t, int(bundle_offsets(inst, restaurant, t).sum() - placed[list(t)].sum())
+def best_sequence(inst: Instance, restaurant: int, orders: tuple[int, ...]) -> tuple[tuple[int, ...], IntArray]:
+    """The drop-off order of a bundle with the least total click-to-door, and the minutes from the pickup to
+    each of its drop-offs. By enumeration (the placements are the same in every order, so the least sum of
+    offsets is the least click-to-door); bundles are small (at most MAX_BUNDLE orders)."""
+    if len(orders) > MAX_BUNDLE:
+        raise ValueError(f"a bundle of {len(orders)} orders: at most {MAX_BUNDLE} are enumerated")
+    best: tuple[tuple[int, ...], IntArray] | None = None
+    for seq in itertools.permutations(orders):
+        offsets = bundle_offsets(inst, restaurant, seq)
+        if best is None or offsets.sum() < best[1].sum():
+            best = (seq, offsets)
+    assert best is not None  # (orders is not empty)
+    return best

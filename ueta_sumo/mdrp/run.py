@@ -26,7 +26,7 @@ import pandas as pd
 from ueta_sumo.errors import ScenarioError, UetaError
 from ueta_sumo.fileio import write_csv_atomic
 from ueta_sumo.mdrp.dispatch import Method, make_methods
-from ueta_sumo.mdrp.instance import FILES, instance_folders, load_instance
+from ueta_sumo.mdrp.instance import FILES, Instance, instance_folders, load_instance
 from ueta_sumo.mdrp.simulate import play
 from ueta_sumo.mdrp.solution import check_solution, write_solution
 
@@ -44,14 +44,21 @@ COMPARED = {  # our figure: the evaluator's
 }
 
 
-def _inputs_sha(folder: Path, method: Method, evaluator: Path | None) -> str:
+def _inputs_sha(instance: hashlib._Hash, method: Method, evaluator: bytes | None) -> str:
+    """What a row depends on: the instance's files (``instance``, their running hash), the method and its
+    settings, and the evaluator's script."""
+    h = instance.copy()
+    h.update(repr((type(method).__name__, asdict(method))).encode())  # type: ignore[call-overload]
+    if evaluator is not None:
+        h.update(evaluator)
+    return h.hexdigest()
+
+
+def _files_hash(folder: Path) -> hashlib._Hash:
     h = hashlib.sha256()
     for name in FILES:
         h.update((folder / name).read_bytes())
-    h.update(repr((type(method).__name__, asdict(method))).encode())  # type: ignore[call-overload]
-    if evaluator is not None:
-        h.update(evaluator.read_bytes())
-    return h.hexdigest()
+    return h
 
 
 def _evaluate(evaluator: Path, instance: Path, solution: Path) -> dict[str, object]:
@@ -90,8 +97,7 @@ def _evaluate(evaluator: Path, instance: Path, solution: Path) -> dict[str, obje
     return figures
 
 
-def _solve(folder: Path, method: Method, solution: Path, evaluator: Path | None) -> dict[str, object]:
-    inst = load_instance(folder)
+def _solve(inst: Instance, method: Method, solution: Path, evaluator: Path | None) -> dict[str, object]:
     t0 = time.perf_counter()
     record = play(inst, method)
     wall = time.perf_counter() - t0
@@ -102,7 +108,7 @@ def _solve(folder: Path, method: Method, solution: Path, evaluator: Path | None)
                         f"first: {checked.violations[0]}")  # fmt: skip
     row: dict[str, object] = {"instance": inst.name, "method": method.name, **checked.figures, "wall_s": wall}
     if evaluator is not None:
-        row |= _evaluate(evaluator, folder, solution)
+        row |= _evaluate(evaluator, inst.folder, solution)
         if not row["feasible"]:
             raise UetaError(
                 f"{solution / EVALUATOR_DIR}: the official evaluator finds it infeasible, our check does not"
@@ -132,13 +138,16 @@ def run_mdrp(paths: Sequence[Path], method_names: Sequence[str], out: Path, eval
     from tqdm import tqdm
 
     bar = tqdm(folders, desc="MDRP instances", unit="instance", disable=not show_progress)
+    script = None if evaluator is None else Path(evaluator).read_bytes()
     for folder in bar:
+        files, inst = _files_hash(folder), None
         for method in methods:
             bar.set_postfix_str(f"{folder.name} {method.name}")
-            sha = _inputs_sha(folder, method, evaluator)
+            sha = _inputs_sha(files, method, script)
             row = done.get((folder.name, method.name, sha))
             if row is None:
-                row = _solve(folder, method, out / folder.name / method.name, evaluator) | {"inputs_sha": sha}
+                inst = inst or load_instance(folder)  # once per instance, and only if something is to be solved
+                row = _solve(inst, method, out / folder.name / method.name, evaluator) | {"inputs_sha": sha}
             rows.append(row)
         # after each instance, so that a stopped run resumes where it was
         others = kept[~kept.set_index(["instance", "method"]).index.isin([(r["instance"], r["method"]) for r in rows])]
