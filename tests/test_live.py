@@ -101,6 +101,12 @@ def test_a_leg_overhead_lengthens_every_planned_leg_once_and_changes_no_route(ti
     np.testing.assert_allclose(after - before, np.where(u == v, 0.0, 30.0))
     assert slow.planning.path(0, n - 1, 120.0) == tiny_world.planning.path(0, n - 1, 120.0)
     assert slow.truth is tiny_world.truth  # what riders really take is SUMO's, untouched
+    from ueta_sumo.sim.world import OverheadPlanner
+
+    learned = OverheadPlanner(tiny_world, 30.0)  # (a world is a planner too: its paths_at)
+    first = learned.paths_at(120.0)
+    assert learned.paths_at(300.0) is first  # the same inner tables are shifted once
+    np.testing.assert_allclose(first.eta(u, v, t)[0], after)
     env, kpis = play_episode(tiny_world, replace(LIVE, leg_overhead_s=30.0), "pareto", 0)
     assert env is not None and kpis["delivered"] > 0
     with pytest.raises(ConfigError, match="leg_overhead_s"):

@@ -250,7 +250,8 @@ def evaluate_eta(
         calib = _calibration_days(config, split, own, network, calibration_seeds, jobs)
         calib_preds = predict_days(calib, ha, network, ensemble, ff_cv)
     edge_scales = fit_edge_scales(calib, calib_preds, network, config, "gnn_ensemble")
-    for days, preds in ((val, val_preds), (calib, calib_preds), (test, test_preds)):
+    scored = [(val, val_preds), (test, test_preds)] + ([(calib, calib_preds)] if calib is not val else [])
+    for days, preds in scored:
         with_edge_scales(days, preds, network, config, "gnn_ensemble", edge_scales, BY_REGIME)
     rho = {m: fit_rho(trip_predictions(val, val_preds, network, m, 2)) for m in test_preds.mu}
     trip_scales = fit_trip_scales(calib, calib_preds, network, config, BY_REGIME, rho[BY_REGIME])

@@ -142,18 +142,24 @@ def select(names: str) -> tuple[Experiment, ...]:
     return tuple(chosen)
 
 
+def _chosen(names: str, offered: Sequence[str], field: str) -> list[str]:
+    """The comma-separated ``names``, each one of ``offered`` (``--settings`` or ``--methods``)."""
+    wanted = [n.strip() for n in names.split(",") if n.strip()]
+    known = list(dict.fromkeys(offered))
+    unknown = [n for n in wanted if n not in known]
+    if not wanted or unknown:
+        raise ConfigError(f"--{field}s", field, f"some of {', '.join(known)} (the chosen groups' {field}s)",
+                          unknown[0] if unknown else names)  # fmt: skip
+    return wanted
+
+
 def only_settings(experiments: Sequence[Experiment], names: str) -> tuple[Experiment, ...]:
     """The groups restricted to the settings named (comma-separated); a group with none of them is left out.
 
     A long run can do one setting first (the final group's normal fleet, say) and the rest
     later into the same folder: episodes are stored per setting, so the second run resumes.
     """
-    wanted = [n.strip() for n in names.split(",") if n.strip()]
-    known = list(dict.fromkeys(s.name for e in experiments for s in e.settings))
-    unknown = [n for n in wanted if n not in known]
-    if not wanted or unknown:
-        raise ConfigError("--settings", "setting", f"some of {', '.join(known)} (the chosen groups' settings)",
-                          unknown[0] if unknown else names)  # fmt: skip
+    wanted = _chosen(names, [s.name for e in experiments for s in e.settings], "setting")
     out = []
     for exp in experiments:
         settings = tuple(s for s in exp.settings if s.name in wanted)
@@ -165,12 +171,7 @@ def only_settings(experiments: Sequence[Experiment], names: str) -> tuple[Experi
 def only_methods(experiments: Sequence[Experiment], names: str) -> tuple[Experiment, ...]:
     """The groups restricted to the methods named (comma-separated), with the comparisons among them; a
     group with none of them is left out. The rest can follow into the same folder later, as with settings."""
-    wanted = [n.strip() for n in names.split(",") if n.strip()]
-    known = list(dict.fromkeys(m for e in experiments for m in e.methods))
-    unknown = [n for n in wanted if n not in known]
-    if not wanted or unknown:
-        raise ConfigError("--methods", "method", f"some of {', '.join(known)} (the chosen groups' methods)",
-                          unknown[0] if unknown else names)  # fmt: skip
+    wanted = _chosen(names, [m for e in experiments for m in e.methods], "method")
     out = []
     for exp in experiments:
         methods = tuple(m for m in exp.methods if m in wanted)

@@ -72,15 +72,20 @@ def with_leg_overhead(paths: SlotPaths, overhead_s: float) -> SlotPaths:
     return replace(paths, tt=replace(paths.tt, mean_s=paths.tt.mean_s + overhead_s))
 
 
-@dataclass(frozen=True)
 class OverheadPlanner:
-    """A planner whose every table has the leg overhead of :func:`with_leg_overhead`."""
+    """A planner whose every table has the leg overhead of :func:`with_leg_overhead`. The inner planner's
+    tables change once a slot (it caches them), so the last one shifted is kept: shifted once, not at
+    every decision."""
 
-    inner: Planner
-    overhead_s: float
+    def __init__(self, inner: Planner, overhead_s: float) -> None:
+        self.inner, self.overhead_s = inner, overhead_s
+        self._last: tuple[SlotPaths, SlotPaths] | None = None  # the inner tables, and them shifted
 
     def paths_at(self, t_s: float) -> SlotPaths:
-        return with_leg_overhead(self.inner.paths_at(t_s), self.overhead_s)
+        paths = self.inner.paths_at(t_s)
+        if self._last is None or self._last[0] is not paths:
+            self._last = (paths, with_leg_overhead(paths, self.overhead_s))
+        return self._last[1]
 
 
 def planning_with_leg_overhead(world: World, overhead_s: float) -> World:
