@@ -148,26 +148,6 @@ def test_reopt_bundles_when_couriers_are_scarce(tmp_path: Path) -> None:
     assert max(sizes) > 1
 
 
-def test_foresight_holds_a_courier_for_an_order_to_come(tmp_path: Path) -> None:
-    """One courier; order A (placed at 0) at a restaurant 20 minutes away, ready at 25; order B, placed at 8
-    at the courier's own door, ready at 9. reopt sees only A and sends the courier off at minute 3;
-    shown B ten minutes ahead, foresight keeps the courier for it and sends it no earlier than B's placement."""
-    folder = tmp_path / "held"
-    write_instance(folder, seed=0, orders=2, restaurants=2, couriers=1)  # the files, then overwritten
-    (folder / "restaurants.txt").write_text("restaurant\tx\ty\nr1\t6400\t0\nr2\t0\t0\n")
-    (folder / "orders.txt").write_text("order\tx\ty\tplacement_time\trestaurant\tready_time\n"
-                                       "oA\t6400\t320\t0\tr1\t25\noB\t0\t320\t8\tr2\t9\n")  # fmt: skip
-    (folder / "couriers.txt").write_text("courier\tx\ty\ton_time\toff_time\nc1\t0\t0\t0\t200\n")
-    inst = load_instance(folder)
-    first = {}
-    for name in ("reopt", "foresight"):
-        executed = play(inst, make_methods([name])[0]).executed
-        assert sorted(o for e in executed for o in e.sequence) == [0, 1]  # both delivered in the end
-        first[name] = executed[0]
-    assert first["reopt"].sequence == (0,) and first["reopt"].timing.depart == 3
-    assert first["foresight"].sequence == (1,) and first["foresight"].timing.depart >= inst.placed[1]
-
-
 # --- the checker: each rule can fail ------------------------------------------------------------------
 
 

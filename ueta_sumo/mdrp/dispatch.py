@@ -13,18 +13,13 @@ problem has no diversion and no assignment updates (Reyes et al., section 1), so
   bundles matched to couriers (idle, or becoming idle soon) by a minimum-cost assignment on the
   predicted click-to-door; an assignment is sent only when its courier is idle and must leave now for
   the pickup not to wait, so until then a later order can join the bundle or a better courier free up.
-* ``foresight``: the reference. ``reopt`` told of every order ``foresight_min`` minutes before it is
-  placed (its position, restaurant and ready time), as far ahead as it plans its couriers; it may hold
-  a courier for an order to come, and sends an order no earlier than its placement, as the problem
-  requires. What knowing the near future is worth to this rolling horizon — not a bound on every method
-  (the paper's clairvoyant optimum, known for the 16 seed-0 o50/r50 instances, is that).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import ClassVar, Protocol
+from typing import Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -58,10 +53,6 @@ class Fleet:
 class Method(Protocol):
     name: str
 
-    @property
-    def foresight_min(self) -> int:
-        """Orders are shown to it this many minutes before their placement (0: at placement)."""
-
     def decide(self, inst: Instance, t: int, waiting: IntArray, fleet: Fleet) -> list[Send]: ...
 
 
@@ -70,7 +61,6 @@ class Greedy:
     """Each order, oldest first, alone to the idle courier who picks it up first."""
 
     name: str = "greedy"
-    foresight_min: ClassVar[int] = 0
 
     def decide(self, inst: Instance, t: int, waiting: IntArray, fleet: Fleet) -> list[Send]:
         return _one_by_one(inst, t, waiting, fleet, lambda pickup, empty: pickup)
@@ -81,7 +71,6 @@ class Pareto:
     """Each order, oldest first, alone to a courier on the front of (pickup, empty driving): the best sum."""
 
     name: str = "pareto"
-    foresight_min: ClassVar[int] = 0
 
     def decide(self, inst: Instance, t: int, waiting: IntArray, fleet: Fleet) -> list[Send]:
         def choose(pickup: IntArray, empty: IntArray) -> npt.NDArray[np.float64]:
@@ -129,7 +118,6 @@ class Reopt:
     ready_spread_min: int = 10  # orders of one restaurant bundle only if ready within this of each other
     overage_weight: float = 2.0  # each predicted minute past the target counts this much more
     serve_weight: float = 1000.0  # minutes a served order is worth: serve as many as possible first
-    foresight_min: ClassVar[int] = 0
 
     def decide(self, inst: Instance, t: int, waiting: IntArray, fleet: Fleet) -> list[Send]:
         soon = np.flatnonzero(
@@ -148,8 +136,7 @@ class Reopt:
         for i, (r, seq, offsets) in enumerate(bundles):
             ready = int(inst.ready[list(seq)].max())
             empty = inst.minutes(fleet.point[soon], inst.restaurant_point(r))
-            placed = int(inst.placed[list(seq)].max())  # a foreseen order is sent no earlier than its placement
-            pickup = np.maximum(np.maximum(start, placed) + empty + before, ready)
+            pickup = np.maximum(start + empty + before, ready)
             ctd = pickup[:, None] + offsets[None, :] - inst.placed[list(seq)][None, :]
             over = np.maximum(ctd - target, 0).sum(axis=1)
             c = ctd.sum(axis=1) + self.overage_weight * over - self.serve_weight * len(seq)
@@ -168,8 +155,6 @@ class Reopt:
             if leave_by[i, j] > t:
                 continue  # leaving later loses nothing: keep the bundle open
             r, seq, _ = bundles[i]
-            if inst.placed[list(seq)].max() > t:
-                continue  # foreseen, not placed yet: its courier is held for it
             sends.append((c, r, seq))
         return sends
 
@@ -191,15 +176,7 @@ class Reopt:
         return out
 
 
-@dataclass
-class Foresight(Reopt):
-    """``reopt`` shown every order as far ahead as it plans its couriers (``lookahead_min``)."""
-
-    name: str = "foresight"
-    foresight_min: ClassVar[int] = Reopt.lookahead_min
-
-
-METHODS: dict[str, Callable[[], Method]] = {"greedy": Greedy, "pareto": Pareto, "reopt": Reopt, "foresight": Foresight}
+METHODS: dict[str, type] = {"greedy": Greedy, "pareto": Pareto, "reopt": Reopt}
 
 
 def make_methods(names: Sequence[str]) -> list[Method]:

@@ -39,8 +39,8 @@ class DayRecord:
 
 
 def play(inst: Instance, method: Method) -> DayRecord:
-    """Every minute from the first placement to the last off-time: the waiting orders (placed, or within
-    ``method.foresight_min`` of their placement) and the fleet to ``method``, and what it sends executed."""
+    """Every minute from the first placement to the last off-time: the waiting orders and the fleet to
+    ``method``, and what it sends executed."""
     fleet = Fleet.at_start(inst)
     moved = np.zeros(inst.n_couriers, dtype=bool)
     assigned = np.zeros(inst.n_orders, dtype=bool)
@@ -48,12 +48,11 @@ def play(inst: Instance, method: Method) -> DayRecord:
     record = DayRecord(inst, method.name)
     t_end = int(inst.off_time.max())
     n_placed = 0
-    ahead = method.foresight_min  # a method may be shown orders before their placement (the reference)
-    for t in range(int(inst.placed.min()) - ahead, t_end + 1):
-        while n_placed < inst.n_orders and inst.placed[by_placement[n_placed]] <= t + ahead:
+    for t in range(int(inst.placed.min()), t_end + 1):
+        while n_placed < inst.n_orders and inst.placed[by_placement[n_placed]] <= t:
             n_placed += 1
-        shown = by_placement[:n_placed]
-        waiting = shown[~assigned[shown]]
+        placed = by_placement[:n_placed]
+        waiting = placed[~assigned[placed]]
         if waiting.size == 0:
             if n_placed == inst.n_orders:
                 break
