@@ -20,7 +20,10 @@ Expected wall time on a 2-core machine, for small and main:
   days (evaluated 0-9, planning 1000-1009)                 ~2 min small, ~4 min main (21 s a day)
   Table I: the final and admission groups, both fleets,
   with the hindsight reference (100 solutions a solve)      ~12 min small, ~30 min main
+  UETA at main: clone of pareto-admit, 200k PPO steps         ~20 min
   confirmation: the same groups on days 10-29, no hindsight ~7 min main
+  routing at main (OR-Tools every epoch), days 0-9 and 10-29 ~30 min
+  live small: the leg overhead on planning days, then 10-29   ~10 min
 PLAN
 
 step() { printf '\n== %s  (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
@@ -30,10 +33,17 @@ keep() {  # keep RUN: copy a finished run's raw files (not its plots) to docs/re
   cp -r "$1/episodes" "$1"/episodes.csv "$1"/summary.csv "$1"/stats.csv "$1"/tables.md "$1"/manifest.json "$dest/"
 }
 
+rl() {  # the UETA column: at main, the model trained below (the one recipe that earned its place)
+  if [ "$1" = main ]; then echo --rl-model runs/ueta_main; fi
+}
+if [[ " $SCALES " == *" main "* ]]; then
+  step "UETA at main: Pareto-admit cloned, then MaskablePPO on days 2000-2011 (validation 2100-2101), lambda_eta 0"
+  "$UETA" train-rl --scale main --teacher pareto-admit --eta-lambda 0 --out runs/ueta_main --jobs "$JOBS" | tail -n 1
+fi
 for scale in $SCALES; do
   step "Table I at $scale: final and admission groups with the hindsight reference, days 0-9"
   "$UETA" evaluate --experiment final,admission --scales "$scale" --with-bound --out "runs/table1_$scale" \
-    --jobs "$JOBS" | tail -n 1
+    --jobs "$JOBS" $(rl "$scale") | tail -n 1
   keep "runs/table1_$scale"
   cp "runs/table1_$scale/plots/final.png" "docs/results/table1_$scale.png"
 done
@@ -41,9 +51,30 @@ for scale in $SCALES; do
   [ "$scale" = small ] && continue  # small is the calm check world; its claims are not headline claims
   step "Confirmation at $scale: the same groups on days 10-29 (each headline claim once), no hindsight"
   "$UETA" evaluate --experiment final,admission --scales "$scale" --seeds 10-29 --out "runs/confirm_$scale" \
-    --jobs "$JOBS" | tail -n 1
+    --jobs "$JOBS" $(rl "$scale") | tail -n 1
   keep "runs/confirm_$scale"
 done
+if [[ " $SCALES " == *" main "* ]]; then
+  step "Routing at main: Pareto, reopt and OR-Tools every epoch, both fleets on days 0-9, normal fleet on 10-29"
+  for run in "routing_main table1_main 0-9 final,tight" "routing_confirm_main confirm_main 10-29 final"; do
+    set -- $run  # the heuristics' episodes are copied from Table I's run of the same days: only OR-Tools runs
+    mkdir -p "runs/$1/episodes" && cp -n "runs/$2/episodes/"*.json "runs/$1/episodes/"
+    "$UETA" evaluate --experiment routing --settings "$4" --scales main --seeds "$3" --out "runs/$1" \
+      --jobs "$JOBS" | tail -n 1
+    keep "runs/$1"
+  done
+fi
+if [[ " $SCALES " == *" small "* ]]; then
+  step "Live at small: the leg overhead learned on planning days 1010-1014, then days 10-29 without and with it"
+  "$UETA" evaluate --world sumo --experiment final --settings final --scales small --seeds 1010-1014 \
+    --out runs/live_small_planning --jobs "$JOBS" | tail -n 1
+  overhead=$("$PY" scripts/studies/leg_overhead.py runs/live_small_planning | sed -n 's/^--leg-overhead \([0-9.]*\).*/\1/p')
+  "$UETA" evaluate --world sumo --experiment final --settings final --scales small --seeds 10-29 \
+    --out runs/live_small_confirm --jobs "$JOBS" | tail -n 1
+  "$UETA" evaluate --world sumo --experiment final --settings final --scales small --seeds 10-29 \
+    --leg-overhead "$overhead" --out runs/live_small_overhead_confirm --jobs "$JOBS" | tail -n 1
+  for run in live_small_planning live_small_confirm live_small_overhead_confirm; do keep "runs/$run"; done
+fi
 if [[ " $SCALES " == *" main "* ]]; then
   step "Planning on the GNN at main: the ensemble, then the final group's normal fleet on days 0-9 and 10-29"
   "$UETA" train-eta --scale main --out runs/eta_main --jobs "$JOBS" | tail -n 1

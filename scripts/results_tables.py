@@ -5,9 +5,10 @@
 Reads only committed files: ``docs/results/raw/table1_<scale>/`` (``summary.csv`` and ``stats.csv`` of
 ``ueta evaluate --experiment final,admission --scales <scale> --with-bound``, days 0–9) and
 ``docs/results/raw/confirm_<scale>/`` (the same groups on the confirmation days 10–29, without the
-hindsight reference), see ``docs/results/raw/README.md``. A scale whose Table I folder is missing is left
-out with a line naming the command that makes it. The README's block lies between ``<!-- results:begin -->`` and
-``<!-- results:end -->``; the rest of the README is kept as it is.
+hindsight reference), and ``routing_<scale>/`` / ``routing_confirm_<scale>/`` where they exist (the
+routing group: OR-Tools' rows join the table), see ``docs/results/raw/README.md``. A scale whose Table I
+folder is missing is left out with a line naming the command that makes it. The README's block lies
+between ``<!-- results:begin -->`` and ``<!-- results:end -->``; the rest of the README is kept as it is.
 ``--check`` writes nothing and fails when either file is not what the raw files give (CI-friendly).
 """
 
@@ -23,9 +24,11 @@ import pandas as pd
 BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
 SCALES = ("small", "main", "large")
 FLEETS = (("final", "normal"), ("tight", "tight (2/3)"))
-METHODS = ("greedy", "pareto", "pareto-admit", "ablation", "reopt", "random", "ueta", "hindsight")
+METHODS = ("greedy", "pareto", "pareto-admit", "ablation", "reopt", "ortools", "random", "ueta", "hindsight")
 LABELS = {"greedy": "Greedy", "pareto": "Pareto", "pareto-admit": "pareto-admit", "ablation": "Ablation (no σ)",
-          "reopt": "reopt", "random": "Random", "ueta": "UETA", "hindsight": "hindsight (reference)"}  # fmt: skip
+          "reopt": "reopt", "ortools": "OR-Tools", "random": "Random", "ueta": "UETA",
+          "hindsight": "hindsight (reference)"}  # fmt: skip
+ROUTING = {"table1": "routing", "confirm": "routing_confirm"}  # the routing group's run beside each Table I run
 COLUMNS = (
     ("outcome_return", "outcome return", "{:.1f}", 1.0),
     ("on_time_rate", "on time", "{:.3f}", 1.0),
@@ -49,7 +52,14 @@ def _load(raw: Path, scale: str, run: str = "table1") -> tuple[pd.DataFrame, pd.
         return None
     summary = pd.read_csv(folder / "summary.csv")  # the final group, and the admission group's pareto-admit
     summary = summary[summary.experiment.isin(["final", "admission"])].drop_duplicates(["setting", "method"])
-    return summary, pd.read_csv(folder / "stats.csv")
+    stats = pd.read_csv(folder / "stats.csv")
+    routing = raw / f"{ROUTING.get(run, run)}_{scale}"
+    if (routing / "summary.csv").is_file() and (routing / "stats.csv").is_file():  # OR-Tools, on the same days
+        extra, extra_stats = pd.read_csv(routing / "summary.csv"), pd.read_csv(routing / "stats.csv")
+        extra = extra[extra.method == "ortools"]
+        summary = pd.concat([summary, extra], ignore_index=True).drop_duplicates(["setting", "method"])
+        stats = pd.concat([stats, extra_stats[extra_stats.method == "ortools"]], ignore_index=True)
+    return summary, stats
 
 
 def _holm_vs_pareto(stats: pd.DataFrame, setting: str, method: str, metric: str = "outcome_return") -> float:
@@ -116,7 +126,7 @@ def results_md(raw: Path) -> str:
 
 def headline(raw: Path) -> str:
     """The README's block: per scale and fleet, each heuristic's outcome return and on-time rate."""
-    methods = ("greedy", "pareto", "ablation", "reopt", "ueta", "hindsight")
+    methods = ("greedy", "pareto", "ablation", "reopt", "ortools", "ueta", "hindsight")
     lines = ["| scale | fleet | " + " | ".join(LABELS[m] for m in methods) + " |", "|---" * (len(methods) + 2) + "|"]
     notes = []
     runs = [(scale, run) for scale in SCALES for run in ("table1", "confirm")]
