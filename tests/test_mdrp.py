@@ -89,7 +89,7 @@ def test_missing_file_and_unknown_method(tmp_path: Path, instance_dir: Path) -> 
     with pytest.raises(ScenarioError, match=r"couriers\.txt: missing"):
         load_instance(instance_dir)
     with pytest.raises(ConfigError, match="--methods"):
-        make_methods(["greedy", "ortools"])
+        make_methods(["greedy", "clairvoyant"])
 
 
 # --- the timing -----------------------------------------------------------------------------------
@@ -146,6 +146,26 @@ def test_reopt_bundles_when_couriers_are_scarce(tmp_path: Path) -> None:
     record = play(inst, make_methods(["reopt"])[0])
     sizes = [len(e.sequence) for e in record.executed]
     assert max(sizes) > 1
+
+
+def test_ortools_serves_the_short_bundle_first_where_reopt_starves_the_old_order(tmp_path: Path) -> None:
+    """One courier, on duty from minute 30; A (placed at 0) is one minute from its restaurant, B (placed at
+    29) 29 minutes from its own. Their click-to-door through this courier: A 38, B 37, so reopt's matching
+    takes B first and A waits for B's long trip; OR-Tools routes both and serves the short one first."""
+    folder = write_instance(tmp_path / "two", seed=0, orders=2, restaurants=2, couriers=1)  # then overwritten
+    x0 = 10_000  # metres; 320 a minute
+    (folder / "restaurants.txt").write_text(f"restaurant\tx\ty\nrA\t{x0 + 320}\t0\nrB\t{x0 - 320}\t0\n")
+    (folder / "orders.txt").write_text("order\tx\ty\tplacement_time\trestaurant\tready_time\n"
+                                       f"oA\t{x0 + 640}\t0\t0\trA\t30\noB\t{x0 - 9600}\t0\t29\trB\t30\n")  # fmt: skip
+    (folder / "couriers.txt").write_text(f"courier\tx\ty\ton_time\toff_time\nc1\t{x0}\t0\t30\t300\n")
+    inst = load_instance(folder)
+    ctd, first = {}, {}
+    for name in ("reopt", "ortools"):
+        executed = play(inst, make_methods([name])[0]).executed
+        first[name] = executed[0].sequence
+        ctd[name] = sum(d - inst.placed[o] for e in executed for o, d in zip(e.sequence, e.timing.dropoff, strict=True))
+    assert first == {"reopt": (1,), "ortools": (0,)}
+    assert ctd["ortools"] < ctd["reopt"]
 
 
 # --- the checker: each rule can fail ------------------------------------------------------------------

@@ -235,7 +235,11 @@ def _add_mdrp(sub: Subcommands) -> None:
     p = sub.add_parser("mdrp", help="Grubhub's MDRP instances: solve, check, score (the field's shared yardstick)")
     p.add_argument("instances", nargs="+", type=Path,
                    help="instance folders, or folders of them (a clone's public_instances)")  # fmt: skip
-    p.add_argument("--methods", default="greedy,pareto,reopt", help="comma-separated (default greedy,pareto,reopt)")
+    p.add_argument(
+        "--methods",
+        default="greedy,pareto,reopt",
+        help="comma-separated, of greedy, pareto, reopt, ortools (default greedy,pareto,reopt)",
+    )
     p.add_argument("--out", type=Path, required=True, help="folder for the solutions and results.csv")
     p.add_argument("--evaluator", type=Path,
                    help="the official evaluator, MDRP_code/compute_performance_summary.py of a clone of "

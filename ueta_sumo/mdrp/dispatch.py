@@ -13,6 +13,8 @@ problem has no diversion and no assignment updates (Reyes et al., section 1), so
   bundles matched to couriers (idle, or becoming idle soon) by a minimum-cost assignment on the
   predicted click-to-door; an assignment is sent only when its courier is idle and must leave now for
   the pickup not to wait, so until then a later order can join the bundle or a better courier free up.
+* ``ortools``: reopt's bundles and couriers routed by OR-Tools, a courier taking several bundles in a row
+  where that is better (:mod:`~ueta_sumo.mdrp.ortools_bundles`; the ``ortools`` extra).
 """
 
 from __future__ import annotations
@@ -108,6 +110,35 @@ def _one_by_one(
     return sends
 
 
+Bundle = tuple[int, tuple[int, ...], IntArray]  # restaurant, drop-off sequence, minutes from pickup to each drop-off
+
+
+@dataclass
+class Matching:
+    """One minute's bundles (rows) and couriers free soon (columns, ``soon``), which pairs can be served
+    (``servable``: the pickup within the courier's shift), when each pair must leave (``leave_by``), and the
+    pairs chosen (bundle, courier column)."""
+
+    bundles: list[Bundle]
+    soon: IntArray
+    start: IntArray  # when each courier of ``soon`` can leave
+    servable: npt.NDArray[np.bool_]
+    leave_by: IntArray
+    pairs: list[tuple[int, int]]
+
+    def due(self, inst: Instance, t: int, fleet: Fleet) -> npt.NDArray[np.bool_]:
+        """Pairs that would be sent now if chosen: the courier idle and on duty, the departure not deferrable."""
+        couriers = self.soon
+        idle = (self.start <= t) & (fleet.free_at[couriers] <= t) & (inst.on_time[couriers] <= t)
+        return self.servable & idle[None, :] & (self.leave_by <= t)
+
+    def sends(self, inst: Instance, t: int, fleet: Fleet, pairs: Sequence[tuple[int, int]]) -> list[Send]:
+        """What of ``pairs`` must go now: its courier can be told and leaving later would delay the pickup;
+        the rest stays open, so that a later order can join a bundle or a better courier free up."""
+        due = self.due(inst, t, fleet)
+        return [(int(self.soon[j]), self.bundles[i][0], self.bundles[i][1]) for i, j in pairs if due[i, j]]
+
+
 @dataclass
 class Reopt:
     """The rolling horizon: bundle, match, and send only what must leave now."""
@@ -120,11 +151,16 @@ class Reopt:
     serve_weight: float = 1000.0  # minutes a served order is worth: serve as many as possible first
 
     def decide(self, inst: Instance, t: int, waiting: IntArray, fleet: Fleet) -> list[Send]:
+        m = self.match(inst, t, waiting, fleet)
+        return [] if m is None else m.sends(inst, t, fleet, m.pairs)
+
+    def match(self, inst: Instance, t: int, waiting: IntArray, fleet: Fleet) -> Matching | None:
+        """This minute's bundles, the couriers free within the lookahead, and the least-cost matching of them."""
         soon = np.flatnonzero(
             (np.maximum(fleet.free_at, inst.on_time) <= t + self.lookahead_min) & (inst.off_time >= t)
         )
         if soon.size == 0 or waiting.size == 0:
-            return []
+            return None
         size = int(np.clip(np.ceil(waiting.size / soon.size), 1, self.max_bundle))
         bundles = self._bundles(inst, waiting, size)
         start = np.maximum(np.maximum(fleet.free_at[soon], inst.on_time[soon]), t)
@@ -145,20 +181,12 @@ class Reopt:
             leave_by[i] = ready - before - empty  # the latest departure that does not delay the pickup
         finite = np.isfinite(cost)
         if not finite.any():
-            return []
+            return None
         rows, cols = linear_sum_assignment(np.where(finite, cost, 1e12))
-        sends: list[Send] = []
-        for i, j in zip(rows, cols, strict=True):
-            c = int(soon[j])
-            if not finite[i, j] or start[j] > t or fleet.free_at[c] > t or inst.on_time[c] > t:
-                continue  # not matched, or its courier cannot be told yet
-            if leave_by[i, j] > t:
-                continue  # leaving later loses nothing: keep the bundle open
-            r, seq, _ = bundles[i]
-            sends.append((c, r, seq))
-        return sends
+        pairs = [(int(i), int(j)) for i, j in zip(rows, cols, strict=True) if finite[i, j]]
+        return Matching(bundles, soon, start, finite, leave_by, pairs)
 
-    def _bundles(self, inst: Instance, waiting: IntArray, size: int) -> list[tuple[int, tuple[int, ...], IntArray]]:
+    def _bundles(self, inst: Instance, waiting: IntArray, size: int) -> list[Bundle]:
         """The waiting orders grouped by restaurant, by ready time, at most ``size`` to a bundle; each with its
         best drop-off sequence and the minutes from the pickup to each drop-off."""
         out = []
@@ -176,7 +204,13 @@ class Reopt:
         return out
 
 
-METHODS: dict[str, type] = {"greedy": Greedy, "pareto": Pareto, "reopt": Reopt}
+def _ortools() -> Method:
+    from ueta_sumo.mdrp.ortools_bundles import OrtoolsBundles  # the ortools extra, only when asked for
+
+    return OrtoolsBundles()
+
+
+METHODS: dict[str, Callable[[], Method]] = {"greedy": Greedy, "pareto": Pareto, "reopt": Reopt, "ortools": _ortools}
 
 
 def make_methods(names: Sequence[str]) -> list[Method]:
