@@ -63,7 +63,7 @@ def _table(frame: pd.DataFrame, methods: list[str], published: bool) -> list[str
 
 
 def _paired(frame: pd.DataFrame, methods: list[str], metric: str) -> list[str]:
-    wide = frame.pivot(index="instance", columns="method", values=metric).dropna()
+    wide = frame.pivot(index="instance", columns="method", values=metric)[methods].dropna()
     rows = []
     for a, b in itertools.combinations(methods, 2):
         d = (wide[a] - wide[b]).to_numpy()
@@ -108,6 +108,11 @@ def build(results: Path, out: Path) -> str:
     frame = pd.concat([frame, parts], axis=1)
     methods = [m for m in ("greedy", "pareto", "reopt", "ortools", "hindsight", "ueta") if m in set(frame.method)]
     n = frame.instance.nunique()
+    # a slower method may have run on some instances only (the 26): the tables over all instances and
+    # by family are of the methods that ran on every one; the others join where they ran
+    full = [m for m in methods if frame[frame.method == m].instance.nunique() == n]
+    some = [m for m in methods if m not in full]
+    subset = frame[frame.instance.isin(frame[frame.method.isin(some)].instance)]
     lines = [
         "# Results on Grubhub's MDRP instances",
         "",
@@ -119,11 +124,11 @@ def build(results: Path, out: Path) -> str:
         "",
         "## All instances",
         "",
-        *_table(frame, methods, published=True),
+        *_table(frame, full, published=True),
         "",
         "Paired by instance:",
         "",
-        *_paired(frame, methods, "click_to_door_mean_min"),
+        *_paired(frame, full, "click_to_door_mean_min"),
         "",
         "## The 16 seed-0 o50/r50 instances",
         "",
@@ -134,11 +139,15 @@ def build(results: Path, out: Path) -> str:
               f"{CLAIRVOYANT_SEED0} min click-to-door.", "", "## By family", ""]  # fmt: skip
     for key, values in FAMILIES:
         for v in values:
-            lines += [f"### {LABEL[key]}{v}", "", *_table(frame[frame[key] == v], methods, published=False), ""]
+            lines += [f"### {LABEL[key]}{v}", "", *_table(frame[frame[key] == v], full, published=False), ""]
     lines += ["## The 10 seed instances (o100, s1, t100, p100)", ""]
     base = frame[(frame["size"] == "o100") & (frame.sched == "1") & (frame.speed == "100") & (frame.prep == "100")]
     lines += _table(base, methods, published=False)
-    _figure(frame, methods, out / "mdrp_families.png")
+    if some:
+        lines += ["", f"## Where {', '.join(some)} ran ({subset.instance.nunique()} instances)", "",
+                  *_table(subset, methods, published=False), "", "Paired by instance:", "",
+                  *_paired(subset, methods, "click_to_door_mean_min")]  # fmt: skip
+    _figure(frame, full, out / "mdrp_families.png")
     lines += ["", "![click-to-door by family](mdrp_families.png)", ""]
     text = "\n".join(lines)
     (out / "mdrp.md").write_text(text)

@@ -91,6 +91,12 @@ if [ -n "${MDRPLIB:-}" ]; then
   step "Grubhub's MDRP instances: greedy, pareto, reopt on all 240, checked by the official evaluator (~20 min)"
   "$UETA" mdrp "$MDRPLIB/public_instances" --methods greedy,pareto,reopt --out runs/mdrp \
     --evaluator "$MDRPLIB/MDRP_code/compute_performance_summary.py" | tail -n 1
+  step "MDRP: the slower ortools on the 26 instances the issue names (the 10 o100t100s1p100 seeds, the 16 seed-0 o50/r50)"
+  some=$(for s in 0 1 2 3 4 5 6 7 8 9; do echo "$MDRPLIB/public_instances/${s}o100t100s1p100"; done
+         ls -d "$MDRPLIB"/public_instances/0o50* "$MDRPLIB"/public_instances/0r50*)
+  # shellcheck disable=SC2086  # one folder a word
+  "$UETA" mdrp $some --methods ortools --out runs/mdrp \
+    --evaluator "$MDRPLIB/MDRP_code/compute_performance_summary.py" | tail -n 1
   mkdir -p docs/results/raw/mdrp && cp runs/mdrp/results.csv docs/results/raw/mdrp/
   "$PY" scripts/mdrp_table.py | tail -n 1
 fi
