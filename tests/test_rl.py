@@ -641,6 +641,29 @@ def test_the_fall_back_is_chosen_by_name(tmp_path: Path, capsys: pytest.CaptureF
     assert "--rl-fallback: invalid choice: 'smart'" in capsys.readouterr().err
 
 
+def test_methods_may_name_ueta_beside_a_model(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """`ueta evaluate --rl-model M --methods pareto,ueta` runs UETA and Pareto, tested against each other
+    (the learned method joins the groups before --methods chooses among them), in either world."""
+    import ueta_sumo.experiments.evaluate as evaluate_module
+    from ueta_sumo.cli import main
+
+    save_model(tmp_path / "m", make_policy_net(K, 32), meta())
+    asked = []
+
+    def fake_evaluate(experiments, scales, seeds, out, *args, **kwargs):  # type: ignore[no-untyped-def]
+        asked.append(experiments)
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "tables.md").write_text("")
+
+    monkeypatch.setattr(evaluate_module, "evaluate", fake_evaluate)
+    for world in ("replay", "sumo"):
+        command = ["evaluate", "--experiment", "final", "--scales", "small", "--world", world, "--out",
+                   str(tmp_path / world), "--rl-model", str(tmp_path / "m"), "--methods", "pareto,ueta"]  # fmt: skip
+        assert main(command) == 0
+        (group,) = asked.pop()
+        assert set(group.methods) == {"pareto", "ueta"} and ("ueta", "pareto") in group.comparisons
+
+
 def test_the_seed_evaluated_is_the_best_on_validation_days_and_a_bad_record_is_a_clear_error(tmp_path: Path) -> None:
     from ueta_sumo.rl.seeds import SELECTED, resolve_model, seed_folder, select_seed
 

@@ -181,6 +181,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         from ueta_sumo.experiments.spec import only_settings
 
         experiments = only_settings(experiments, args.settings)
+    if models.rl_model is not None:
+        from ueta_sumo.experiments.spec import with_ueta
+
+        experiments = with_ueta(experiments)  # before --methods, which may name ueta
     if args.methods is not None:
         from ueta_sumo.experiments.spec import only_methods
 

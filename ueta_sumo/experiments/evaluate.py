@@ -160,7 +160,8 @@ def evaluate(
         variant = file_sha256(rl_model / WEIGHTS)[:12]
         if models.rl_fallback != "greedy":  # another fall-back, other results: their own files
             variant += "-" + models.rl_fallback
-        experiments = with_ueta(experiments)
+        if not any("ueta" in e.methods for e in experiments):  # (`ueta evaluate` adds it before --methods)
+            experiments = with_ueta(experiments)
     if any({"ortools", HINDSIGHT} & set(e.methods) for e in experiments):
         from ueta_sumo.dispatch.ortools_plan import require_ortools
 
