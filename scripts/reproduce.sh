@@ -33,6 +33,9 @@ keep() {  # keep RUN: copy a finished run's raw files (not its plots) to docs/re
   cp -r "$1/episodes" "$1"/episodes.csv "$1"/summary.csv "$1"/stats.csv "$1"/tables.md "$1"/manifest.json "$dest/"
 }
 
+bound() {  # the hindsight reference solves a whole day at once; not run at large (not timed there: main took 35 min)
+  if [ "$1" != large ]; then echo --with-bound; fi
+}
 rl() {  # the UETA column: at main, the model trained below (the one recipe that earned its place)
   if [ "$1" = main ]; then echo --rl-model runs/ueta_main; fi
 }
@@ -41,8 +44,8 @@ if [[ " $SCALES " == *" main "* ]]; then
   "$UETA" train-rl --scale main --teacher pareto-admit --eta-lambda 0 --out runs/ueta_main --jobs "$JOBS" | tail -n 1
 fi
 for scale in $SCALES; do
-  step "Table I at $scale: final and admission groups with the hindsight reference, days 0-9"
-  "$UETA" evaluate --experiment final,admission --scales "$scale" --with-bound --out "runs/table1_$scale" \
+  step "Table I at $scale: final and admission groups (with the hindsight reference but at large), days 0-9"
+  "$UETA" evaluate --experiment final,admission --scales "$scale" $(bound "$scale") --out "runs/table1_$scale" \
     --jobs "$JOBS" $(rl "$scale") | tail -n 1
   keep "runs/table1_$scale"
   cp "runs/table1_$scale/plots/final.png" "docs/results/table1_$scale.png"
