@@ -86,7 +86,9 @@ def table(summary: pd.DataFrame, stats: pd.DataFrame, setting: str, days: str = 
             cells.append("—" if not math.isfinite(float(mean)) else fmt.format(float(mean) * scale))
         p = "" if method == "pareto" else _p(_holm_vs_pareto(stats, setting, method))
         lines.append(f"| {LABELS[method]} | " + " | ".join(cells) + f" | {p} |")
-    return [*lines, "", f"Means over {n} days ({days})."]
+    note = (" OR-Tools' row is the routing group's run of the same days (`routing_*`), its p Holm-corrected over"
+            " that run's comparisons." if "ortools" in rows.index else "")  # fmt: skip
+    return [*lines, "", f"Means over {n} days ({days}).{note}"]
 
 
 def results_md(raw: Path) -> str:
