@@ -87,6 +87,23 @@ def test_a_policy_told_at_the_ready_time_assigns_nothing_before_it(tiny_world) -
     assert all(r.t_assigned_s >= o.t_ready_s for o, r in assigned)
 
 
+def test_a_leg_overhead_is_not_read_as_traffic_by_the_observation(tiny_world) -> None:  # type: ignore[no-untyped-def]
+    """The overhead sits on every edge's τ of the planning tables; the observation's congestion (mean τ over
+    free flow) must not double with it, or a policy trained without it refuses everything live."""
+    from ueta_sumo.env.dispatch_env import DispatchEnv
+
+    congestion = {}
+    for overhead in (0.0, 30.0):
+        env = DispatchEnv(tiny_world, replace(LIVE, leg_overhead_s=overhead))
+        try:
+            obs, _ = env.reset(seed=0)
+            congestion[overhead] = float(obs["global"][-1])
+        finally:
+            env.close()
+    assert congestion[0.0] > 0
+    assert congestion[30.0] == pytest.approx(congestion[0.0], rel=1e-4)
+
+
 def test_a_leg_overhead_lengthens_every_planned_leg_once_and_changes_no_route(tiny_world) -> None:  # type: ignore[no-untyped-def]
     import numpy as np
 

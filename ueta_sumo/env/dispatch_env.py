@@ -445,6 +445,7 @@ class DispatchEnv(gym.Env[Obs, int]):
             pick = np.array([self._world.orders[k].pickup for k in pending], dtype=np.int64)
             own = np.array([self._world.orders[k].pickup for k in orders.tolist()], dtype=np.int64)
             eta, _ = sim.paths.eta(own[:, None], pick[None, :], np.full((own.size, pick.size), sim.now))
+            eta = eta - self.config.leg_overhead_s  # the distance between pickups, not what a stop costs
             out[orders] = (eta <= NEAR_S).sum(axis=1) - 1  # minus itself (a candidate's order is pending)
         return out
 
@@ -453,7 +454,10 @@ class DispatchEnv(gym.Env[Obs, int]):
         sim = self._require_sim()
         if self._congestion_at is None or self._congestion_at[0] != sim.now:
             tt = sim.paths.tt
-            ratio = float(np.mean(tt.mean_at(np.arange(tt.n_edges), sim.now + 900.0))) / self._ff_mean
+            # the live world's leg overhead sits on every edge's τ (a stop's cost, once a leg: with_leg_overhead);
+            # it is not traffic, and a policy trained without it would read it as twice the congestion
+            mean = float(np.mean(tt.mean_at(np.arange(tt.n_edges), sim.now + 900.0))) - self.config.leg_overhead_s
+            ratio = mean / self._ff_mean
             self._congestion_at = (sim.now, ratio)
         return self._congestion_at[1]
 
