@@ -25,6 +25,7 @@ from __future__ import annotations
 import importlib
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 
@@ -279,12 +280,7 @@ def solve_pdp(
     if on_solution is not None:  # (a benchmark counts the solutions a time budget finds)
         model.AddAtSolutionCallback(on_solution)
     model.CloseModelWithParameters(search)
-    start_from = model.ReadAssignmentFromRoutes(initial_routes, True)
-    solution = (
-        model.SolveFromAssignmentWithParameters(start_from, search)
-        if start_from is not None
-        else model.SolveWithParameters(search)
-    )
+    solution = solve_from_routes(model, search, initial_routes)
     if solution is None:
         return None
     out = []
@@ -298,6 +294,15 @@ def solve_pdp(
             index = solution.Value(model.NextVar(index))
         out.append(replace(route, stops=tuple(stops)))
     return out
+
+
+def solve_from_routes(model: Any, search: Any, routes: list[list[int]]) -> Any:
+    """Solve a closed routing model from ``routes`` (node indices per vehicle) where it can read them as a
+    solution, else from scratch; the solution, or None."""
+    start_from = model.ReadAssignmentFromRoutes(routes, True)
+    if start_from is not None:
+        return model.SolveFromAssignmentWithParameters(start_from, search)
+    return model.SolveWithParameters(search)
 
 
 def solve_epoch(

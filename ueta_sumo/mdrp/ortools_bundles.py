@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ueta_sumo.dispatch.ortools_plan import require_ortools
+from ueta_sumo.dispatch.ortools_plan import require_ortools, solve_from_routes
 from ueta_sumo.mdrp.dispatch import Fleet, IntArray, Matching, Reopt, Send
 from ueta_sumo.mdrp.instance import Instance
 from ueta_sumo.mdrp.plan import halves
@@ -92,12 +92,7 @@ class OrtoolsBundles:
         initial: list[list[int]] = [[] for _ in range(n_v)]
         for b, v in m.pairs:
             initial[v].append(manager.NodeToIndex(b))
-        start_from = model.ReadAssignmentFromRoutes(initial, True)
-        solution = (
-            model.SolveFromAssignmentWithParameters(start_from, search)
-            if start_from is not None
-            else model.SolveWithParameters(search)
-        )
+        solution = solve_from_routes(model, search, initial)
         if solution is None:
             return m.pairs
         firsts = []
