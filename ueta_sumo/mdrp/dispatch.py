@@ -126,16 +126,15 @@ class Matching:
     leave_by: IntArray
     pairs: list[tuple[int, int]]
 
-    def due(self, inst: Instance, t: int, fleet: Fleet) -> npt.NDArray[np.bool_]:
+    def due(self, t: int) -> npt.NDArray[np.bool_]:
         """Pairs that would be sent now if chosen: the courier idle and on duty, the departure not deferrable."""
-        couriers = self.soon
-        idle = (self.start <= t) & (fleet.free_at[couriers] <= t) & (inst.on_time[couriers] <= t)
+        idle = self.start <= t  # (start: the later of the courier's free time, its on-time and t)
         return self.servable & idle[None, :] & (self.leave_by <= t)
 
-    def sends(self, inst: Instance, t: int, fleet: Fleet, pairs: Sequence[tuple[int, int]]) -> list[Send]:
+    def sends(self, t: int, pairs: Sequence[tuple[int, int]]) -> list[Send]:
         """What of ``pairs`` must go now: its courier can be told and leaving later would delay the pickup;
         the rest stays open, so that a later order can join a bundle or a better courier free up."""
-        due = self.due(inst, t, fleet)
+        due = self.due(t)
         return [(int(self.soon[j]), self.bundles[i][0], self.bundles[i][1]) for i, j in pairs if due[i, j]]
 
 
@@ -152,7 +151,7 @@ class Reopt:
 
     def decide(self, inst: Instance, t: int, waiting: IntArray, fleet: Fleet) -> list[Send]:
         m = self.match(inst, t, waiting, fleet)
-        return [] if m is None else m.sends(inst, t, fleet, m.pairs)
+        return [] if m is None else m.sends(t, m.pairs)
 
     def match(self, inst: Instance, t: int, waiting: IntArray, fleet: Fleet) -> Matching | None:
         """This minute's bundles, the couriers free within the lookahead, and the least-cost matching of them."""

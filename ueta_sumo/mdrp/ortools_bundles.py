@@ -40,15 +40,11 @@ class OrtoolsBundles:
     def __post_init__(self) -> None:
         require_ortools()
 
-    @property
-    def foresight_min(self) -> int:
-        return 0
-
     def decide(self, inst: Instance, t: int, waiting: IntArray, fleet: Fleet) -> list[Send]:
         m = self.reopt.match(inst, t, waiting, fleet)
-        if m is None or not m.due(inst, t, fleet).any():
+        if m is None or not m.due(t).any():
             return []  # nothing can be sent this minute, whatever the plan
-        return m.sends(inst, t, fleet, self.first_bundles(inst, t, fleet, m))
+        return m.sends(t, self.first_bundles(inst, t, fleet, m))
 
     def first_bundles(self, inst: Instance, t: int, fleet: Fleet, m: Matching) -> list[tuple[int, int]]:
         """Each courier's first bundle in the solver's routes, as (bundle, courier column) pairs."""
