@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 from pathlib import Path
 
 import numpy as np
@@ -52,6 +53,45 @@ def test_incident_zone_is_two_hops_around_the_edge_while_it_lasts(grid3: RoadNet
     assert (hops > 2).any()  # the grid is large enough for the regime to leave edges out
 
 
+def test_what_the_platform_is_told_is_a_feature_from_the_moment_it_is_known(grid3: RoadNetwork) -> None:
+    """``incident_near`` is 1 on the incident's edge, ½ and ⅓ one and two hops away, from the first slot that
+    starts after it began until it is over; ``rain`` is the day's weather."""
+    from ueta_sumo.eta.dataset import incident_proximity, line_graph_hops
+
+    n_s, slot, e = 6, 60.0, 5
+    incident = Incident(grid3.edge_ids[e], 70.0, 200.0, "slowdown", 0.1)  # under way at 120 and 180 s
+    mean = np.full((1, grid3.n_edges, n_s), np.nan)
+    wet = DayConditions(rain=True, incidents=(incident,))
+    days = _days(grid3, mean, slot, (wet,))
+    near = incident_proximity(days, 0, grid3, line_graph_hops(grid3))
+    hops = shortest_path(line_graph_adjacency(grid3), unweighted=True)[e]
+    expected = np.where(hops <= 2, 1.0 / (1.0 + hops), 0.0)
+    for k in (2, 3):
+        np.testing.assert_allclose(near[k], expected)
+    assert not near[[0, 1, 4, 5]].any()  # at 60 s it had not begun (a planner at 60 s is not told of it)
+    ha = _history(grid3, n_s, slot)
+    column = {name: i for i, name in enumerate(DYNAMIC_FEATURES)}
+    f = dynamic_features(days, 0, 2, 1, ha, 6, neighbour_mean(grid3), near[2])
+    np.testing.assert_allclose(f[:, column["incident_near"]], expected)
+    assert (f[:, column["rain"]] == 1.0).all()
+    dry = _days(grid3, mean, slot, (DayConditions(),))
+    assert (dynamic_features(dry, 0, 2, 1, ha, 6, neighbour_mean(grid3))[:, column["rain"]] == 0.0).all()
+
+
+def test_validation_days_are_chosen_to_show_rain_and_surges(grid3: RoadNetwork) -> None:
+    from ueta_sumo.eta.split import VALIDATION_FROM, choose_validation, drawn_conditions
+
+    calm = load_config(DATA / "tiny.toml")
+    varied = dataclasses.replace(calm, conditions=ConditionsConfig(preset="varied", **CONDITION_PRESETS["varied"]))
+    chosen = choose_validation(varied, grid3, exclude=(VALIDATION_FROM + 1,))
+    days = [drawn_conditions(varied, grid3, s) for s in chosen]
+    assert sum(d.rain for d in days) >= 2 and sum(bool(d.surges) for d in days) >= 2
+    assert VALIDATION_FROM + 1 not in chosen and min(chosen) >= VALIDATION_FROM
+    assert all(d.rain or d.surges for d in days[2:])  # beyond the first two, a day is taken for what it adds
+    # a scale without rain or surges asks for neither: the first two days
+    assert choose_validation(calm, grid3, exclude=()) == (VALIDATION_FROM, VALIDATION_FROM + 1)
+
+
 def test_anomaly_features_see_how_long_an_edge_has_run_slow_and_its_neighbours(grid3: RoadNetwork) -> None:
     n_s, slot = 8, 60.0
     ha = _history(grid3, n_s, slot)
@@ -97,6 +137,20 @@ def test_eval_eta_scores_days_made_with_another_scale_file(tmp_path: Path, capsy
     assert "day_005, day_006" in (report / "eta_report.md").read_text()
     assert "gnn_ensemble (by regime)" in set(metrics.model)  # intervals calibrated per regime, beside the pooled
     assert "## Intervals by regime" in (report / "eta_report.md").read_text()
+    assert "Factors as stored with the model" in (report / "eta_report.md").read_text()
+    # the factors travel with the model; a damaged entry is named, in one line
+    meta_path = tmp_path / "model" / "ensemble.json"
+    kept = meta_path.read_text()
+    meta = json.loads(kept)
+    assert set(meta["regime_calibration"]) == {"edge", "trip", "rho", "days"}
+    meta["regime_calibration"]["edge"]["factor"] = [[1.0]]
+    meta_path.write_text(json.dumps(meta))
+    capsys.readouterr()
+    assert main(["eval-eta", "--model", str(tmp_path / "model"), "--days", str(tmp_path / "stormy")]) == 2
+    err = capsys.readouterr().err
+    assert "field 'regime_calibration'.edge: expected 7 × 8 positive factors" in err
+    assert len([line for line in err.splitlines() if line.startswith("ueta: error")]) == 1
+    meta_path.write_text(kept)
     # calibrating on a day the model is tested on is refused, in one line
     assert main(["eval-eta", "--model", str(tmp_path / "model"), "--calibration-seeds", "0"]) == 2
     assert "--calibration-seeds" in capsys.readouterr().err

@@ -365,7 +365,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     done(f"2/4 experiments ({groups}) on the historical average")
     print("3/4 the GNN ETA ensemble against free flow and the historical average")
     small = EnsembleConfig.quick() if args.demo else None
-    metrics = train_eta(args.scale, root / "eta", days, jobs=args.jobs, test_seeds=seeds, ensemble_config=small)
+    calibration = () if args.demo else None  # the demo's intervals by regime: on its validation days only
+    metrics = train_eta(args.scale, root / "eta", days, jobs=args.jobs, test_seeds=seeds, ensemble_config=small,
+                        calibration_seeds=calibration)  # fmt: skip
     at = metrics[(metrics.regime == "peak") & (metrics.horizon_min == 10.0) & ~metrics.model.str.contains("indep")]
     print(at[["model", "level", "mae_s", "rmse_s", "nll", "picp90"]].to_string(index=False))
     done("3/4 GNN ensemble: training and scoring")

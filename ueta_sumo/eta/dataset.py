@@ -18,6 +18,10 @@ neighbours' (``nbr_log_anomaly1``, the mean over the edges it feeds and is fed b
 slots in a row it has run well above history (``anomaly_age``: the time since an
 anomaly began) and the network's level today (``day_level``: the median over observed
 edges of log(observed / historical) in the last slot, which rain and busy days raise).
+What a platform is told rather than sees is a feature too: whether it rains today (``rain``)
+and how close the edge is to an incident already under way (``incident_near``: 1 on its
+edge, ½ and ⅓ one and two line-graph hops away), so that a rainy day is not learned as
+an average of wet and dry ones.
 """
 
 from __future__ import annotations
@@ -41,9 +45,10 @@ FloatArray = npt.NDArray[np.float64]
 STATIC_FEATURES = ("log_length", "speed", "lanes", "tls", "in_degree", "out_degree")
 DYNAMIC_FEATURES = ("log_ha_ratio", "ha_cv", "log_recent1_ratio", "recent1_known", "log_recent2_ratio",
                     "log_anomaly1", "nbr_log_anomaly1", "anomaly_age", "day_level", "tod_sin", "tod_cos",
-                    "horizon")  # fmt: skip
+                    "horizon", "rain", "incident_near")  # fmt: skip
 ANOMALY_RATIO = 1.5  # an edge runs "anomalously" in a slot when it is this much slower than its history
 MAX_AGE_SLOTS = 6
+INCIDENT_HOPS = 2  # how far from an incident's edge ``incident_near`` reaches
 
 
 @dataclass(frozen=True)
@@ -148,6 +153,34 @@ def neighbour_mean(network: RoadNetwork) -> sparse.csr_matrix:
     return sparse.csr_matrix(sparse.diags(1.0 / np.maximum(degree, 1.0)) @ a)
 
 
+def line_graph_hops(network: RoadNetwork, max_hops: int = INCIDENT_HOPS) -> npt.NDArray[np.int64]:
+    """(E, E) line-graph hops from edge e to e' (either direction), ``max_hops + 1`` beyond ``max_hops``."""
+    a = line_graph_adjacency(network)
+    hops = np.full((network.n_edges, network.n_edges), max_hops + 1, dtype=np.int64)
+    reach = sparse.identity(network.n_edges, format="csr")
+    for h in range(max_hops + 1):
+        hops[(reach > 0).toarray() & (hops > h)] = h
+        reach = reach + reach @ a
+    return hops
+
+
+def incident_proximity(days: Days, d: int, network: RoadNetwork, hops: npt.NDArray[np.int64]) -> FloatArray:
+    """(S, E) ``incident_near`` at the start of each slot of day ``d``: 1 / (1 + hops) to the nearest
+    incident under way then (begun, not yet over), 0 beyond :data:`INCIDENT_HOPS`; ``hops`` is
+    :func:`line_graph_hops` of ``network``."""
+    near = np.zeros((days.n_slots, network.n_edges))
+    if not days.conditions:
+        return near
+    index = network.edge_index()
+    starts = np.arange(days.n_slots) * days.slot_s
+    for incident in days.conditions[d].incidents:
+        row = hops[index[incident.edge_id]]
+        value = np.where(row <= INCIDENT_HOPS, 1.0 / (1.0 + row), 0.0)
+        on = (incident.t_start_s <= starts) & (starts < incident.t_end_s)
+        near[on] = np.maximum(near[on], value[None, :])
+    return near
+
+
 def observed_ratio(days: Days, d: int, slot: int, ha: TravelTimes) -> tuple[FloatArray, npt.NDArray[np.bool_]]:
     """(observed / historical mean, known) per edge in ``slot`` of day ``d``; 1 where unobserved."""
     obs = days.observed[d, :, slot] / ha.mean_s[:, slot]
@@ -156,10 +189,18 @@ def observed_ratio(days: Days, d: int, slot: int, ha: TravelTimes) -> tuple[Floa
 
 
 def dynamic_features(
-    days: Days, d: int, k: int, h: int, ha: TravelTimes, horizon_max: int, neighbours: sparse.csr_matrix
+    days: Days,
+    d: int,
+    k: int,
+    h: int,
+    ha: TravelTimes,
+    horizon_max: int,
+    neighbours: sparse.csr_matrix,
+    incident_near: FloatArray | None = None,
 ) -> FloatArray:
     """(E, len(DYNAMIC_FEATURES)) for day ``d``, decision slot ``k``, target slot ``k + h``;
-    ``neighbours`` is :func:`neighbour_mean` of the network."""
+    ``neighbours`` is :func:`neighbour_mean` of the network, ``incident_near`` the (E,) row of
+    :func:`incident_proximity` at slot ``k`` (None: no incident)."""
     ff = ha.free_flow_s
     target = min(k + h, days.n_slots - 1)
     # ratios on a log scale: on a gridlocked day an edge runs 30 × free flow, and the head predicts
@@ -195,7 +236,9 @@ def dynamic_features(
 
     cols = (ha_ratio, ha_cv, recent[0][0], recent[0][1], recent[1][0], anomaly,
             neighbours @ anomaly, age / MAX_AGE_SLOTS, const(level),
-            const(np.sin(phase)), const(np.cos(phase)), const(h / max(horizon_max, 1)))  # fmt: skip
+            const(np.sin(phase)), const(np.cos(phase)), const(h / max(horizon_max, 1)),
+            const(float(bool(days.conditions) and days.conditions[d].rain)),
+            np.zeros_like(ff) if incident_near is None else incident_near)  # fmt: skip
     return np.stack(cols, axis=1)
 
 
@@ -218,14 +261,17 @@ def snapshots(
     """Every (day, decision slot, horizon) whose target slot lies in the day (decision slots ``slots``, or all)."""
     static = static_features(network)
     neighbours = neighbour_mean(network)
+    hops = line_graph_hops(network)
     hmax = max(horizons)
     xs, cs, ms, vs, hm, hs, keys = [], [], [], [], [], [], []
     for d in range(len(days.names)):
+        near = incident_proximity(days, d, network, hops)
         for k in range(days.n_slots) if slots is None else slots:
             for h in horizons:
                 if k + h >= days.n_slots:
                     continue
-                xs.append(np.concatenate([static, dynamic_features(days, d, k, h, ha, hmax, neighbours)], axis=1))
+                dynamic = dynamic_features(days, d, k, h, ha, hmax, neighbours, near[k])
+                xs.append(np.concatenate([static, dynamic], axis=1))
                 cs.append(days.count[d, :, k + h])
                 ms.append(np.nan_to_num(days.mean[d, :, k + h]))
                 vs.append(days.var[d, :, k + h])

@@ -34,23 +34,28 @@ class EnsembleConfig:
     members: int = 5
     hidden: int = 64
     layers: int = 2
-    epochs: int = 40
+    epochs: int = 15
     batch: int = 16
-    lr: float = 3e-3
-    beta_nll: float = 0.5
-    patience: int = 6
+    lr: float = 1e-3  # the peak of a one-cycle schedule
+    # β = 1: μ's gradient is the squared error's, so a heavy-tailed cell inflating its own σ cannot pull
+    # the shared μ up (with β = 0.5 the committed model ran 7-13% above the truth on its own training days)
+    beta_nll: float = 1.0
+    patience: int = 15
+    clip_norm: float = 1.0  # on the gradient: an incident cell's squared error is 100 × a calm one's
     seed: int = 0
     horizons: tuple[int, ...] = (0, 1, 2, 3, 4, 6)  # slots ahead
 
     @classmethod
     def quick(cls) -> EnsembleConfig:
         """A small ensemble for a first look (``train-eta --quick``, ``ueta run --demo``)."""
-        return cls(members=2, epochs=8, patience=3)
+        return cls(members=2, epochs=8, patience=8)
 
     def __post_init__(self) -> None:
         for name in ("members", "hidden", "layers", "epochs", "batch", "patience"):
             if getattr(self, name) < 1:
                 raise ConfigError("<eta>", name, "an integer >= 1", getattr(self, name))
+        if not self.clip_norm > 0:
+            raise ConfigError("<eta>", "clip_norm", "a number > 0", self.clip_norm)
         if not 0.0 <= self.beta_nll <= 1.0:
             raise ConfigError("<eta>", "beta_nll", "a number in [0, 1]", self.beta_nll)
 
@@ -90,11 +95,14 @@ def train_member(
     train: Snapshots, val: Snapshots, edge_index: torch.Tensor, config: EnsembleConfig, seed: int,
     progress: Callable[[int, float, float], None] | None = None,
 ) -> tuple[EdgeGNN, TrainHistory]:  # fmt: skip
-    """One member, trained with Adam on β-NLL; the epoch with the best validation NLL is kept."""
+    """One member, trained with Adam on β-NLL under a one-cycle learning rate, the gradient's norm clipped;
+    the epoch with the best validation NLL is kept."""
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
     model = EdgeGNN(train.x.shape[2], config.hidden, config.layers)
     opt = torch.optim.Adam(model.parameters(), lr=config.lr)
+    steps = config.epochs * math.ceil(len(train.keys) / config.batch)
+    schedule = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=config.lr, total_steps=steps)
     history = TrainHistory()
     best, best_state, stale = math.inf, copy.deepcopy(model.state_dict()), 0
     val_idx = np.arange(len(val.keys))
@@ -106,7 +114,9 @@ def train_member(
             opt.zero_grad()
             loss = _loss(model, train, order[start : start + config.batch], edge_index, config.beta_nll)
             loss.backward()  # type: ignore[no-untyped-call]
+            torch.nn.utils.clip_grad_norm_(model.parameters(), config.clip_norm)
             opt.step()
+            schedule.step()
             losses.append(float(loss.detach()))
         model.eval()
         with torch.no_grad():

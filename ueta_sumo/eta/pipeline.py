@@ -1,9 +1,9 @@
 """Composition root of ETA learning: days → baselines and GNN ensemble → metrics, report, checkpoint.
 
-Days are split by whole day: training days (seeds 1000–1009, the same family the
-dispatcher plans on), validation days (1010–1011: early stopping, σ calibration and the
-trip-level correlation ρ) and test days (0–9, the days dispatch is evaluated on) —
-the days of ``ueta simulate --scale S --seeds 0-9,1000-1011``. ``ueta eval-eta --days
+Days are split by whole day (:mod:`ueta_sumo.eta.split`): training days (1000–1009),
+validation days chosen by their conditions, calibration days for the intervals by regime
+(4000…) and test days (0–9, the days dispatch is evaluated on); the days missing are made.
+``ueta eval-eta --days
 DIR`` scores a model on any other folder of days of its network (days made with
 another scale file: conditions it never saw), against the historical average of its
 own training days.
@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -26,7 +26,7 @@ from ueta_sumo.config import ScaleConfig, load_config
 from ueta_sumo.errors import ConfigError, ScenarioError
 from ueta_sumo.eta.dataset import Days, Snapshots, historical, load_days, snapshots
 from ueta_sumo.eta.metrics import pit_quantiles, reliability
-from ueta_sumo.eta.regimes import BY_REGIME, MIN_GROUP, fit_edge_scales, fit_trip_scales, with_edge_scales
+from ueta_sumo.eta.regimes import BY_REGIME, MIN_GROUP, RegimeCalibration, calibrate, known_incidents
 from ueta_sumo.eta.scoring import (
     EVAL_HORIZONS,
     Predictions,
@@ -39,6 +39,7 @@ from ueta_sumo.eta.scoring import (
     trip_predictions,
     trip_rows,
 )
+from ueta_sumo.eta.split import CALIBRATION_SEEDS, Split
 from ueta_sumo.fileio import atomic_path, write_csv_atomic, write_text_atomic
 from ueta_sumo.pipeline import day_folder, make_days
 from ueta_sumo.roadnet import RoadNetwork, load_network
@@ -48,27 +49,6 @@ from ueta_sumo.traffic.travel_times import travel_times_from_traces
 
 if TYPE_CHECKING:  # the ensemble's module imports torch (the learn extra): only where it trains
     from ueta_sumo.eta.ensemble import EnsembleConfig
-
-
-@dataclass(frozen=True)
-class Split:
-    train: tuple[int, ...]
-    val: tuple[int, ...]
-    test: tuple[int, ...]
-
-    @classmethod
-    def default(cls, quick: bool) -> Split:
-        if quick:
-            return cls((1000, 1001, 1002), (1003,), (0,))
-        return cls(tuple(range(1000, 1010)), (1010, 1011), tuple(range(10)))
-
-    def with_train(self, seeds: Sequence[int]) -> Split:
-        """The split with other training days; they may be neither a validation nor a test day."""
-        clash = sorted(set(seeds) & {*self.val, *self.test})
-        if clash:
-            raise ConfigError("--train-seeds", "train_seeds", f"days other than the validation days {list(self.val)} "
-                              f"and the test days {list(self.test)}", clash)  # fmt: skip
-        return Split(tuple(sorted(set(seeds))), self.val, self.test)
 
 
 def _concat(parts: Sequence[Snapshots]) -> Snapshots:
@@ -119,12 +99,15 @@ def train_eta(
     train_seeds: Sequence[int] | None = None,
     test_seeds: Sequence[int] | None = None,
     ensemble_config: EnsembleConfig | None = None,
+    calibration_seeds: Sequence[int] | None = None,
 ) -> pd.DataFrame:
     """Train the ensemble of ``scale``, evaluate every model on the test days, write everything to ``out``.
 
     ``train_seeds`` replaces the default training days (1000–1009), e.g. to learn from more days;
     ``test_seeds`` the test days (0–9; ``ueta run --demo`` scores its own few); ``ensemble_config``
-    the ensemble's size and training budget (the default's, or the quick one's with ``quick``).
+    the ensemble's size and training budget (the default's, or the quick one's with ``quick``);
+    ``calibration_seeds`` the days beside the validation days that the intervals by regime are fitted on
+    (default 4000–4009; none with ``quick``).
     """
     from ueta_sumo.eta import require_learn
 
@@ -143,6 +126,7 @@ def train_eta(
         split = replace(split, test=tuple(sorted(set(test_seeds))))
     if train_seeds is not None:
         split = split.with_train(train_seeds)
+    split = split.with_validation(config, load_network(scale_network(config)))
     eta_config = ensemble_config or (EnsembleConfig.quick() if quick else EnsembleConfig())
     loaded = prepare_days(config, split, days_root, jobs)
     network, train, val, _ = loaded
@@ -168,10 +152,20 @@ def train_eta(
     ff_cv = free_flow_cv(train, network)
     nll_scale = ensemble.calibrate(val_snaps)
     ensemble.scale = 1.0
-    scale_c = conformal_scale(val, predict_days(val, ha, network, ensemble, ff_cv), network)
+    val_preds = predict_days(val, ha, network, ensemble, ff_cv)
+    scale_c = conformal_scale(val, val_preds, network)
     ensemble.scale = scale_c
+    val_preds.sigma["gnn_ensemble"] *= scale_c  # as the ensemble now predicts
+    extra_days = (() if quick else CALIBRATION_SEEDS) if calibration_seeds is None else tuple(calibration_seeds)
+    calib, calib_preds = val, val_preds
+    if extra_days:
+        calib = _calibration_days(config, split, days_root / config.name, network, extra_days, jobs)
+        calib_preds = predict_days(calib, ha, network, ensemble, ff_cv)
+    regimes = calibrate(calib, calib_preds, val, val_preds, network, config)
     train_s = time.perf_counter() - started
     extra = {"scale": scale, "split": split.__dict__, "train_wall_s": train_s, "sigma_scale": scale_c,
+             "validation_conditions": {name: c.label for name, c in zip(val.names, val.conditions, strict=True)},
+             "regime_calibration": regimes.to_json(),
              "days_folder": str((days_root / config.name).resolve()), "features": list(DYNAMIC_FEATURES),
              "sigma_scale_nll_optimal": nll_scale,
              "free_flow_cv": ff_cv, "history": [h.__dict__ for h in histories]}  # fmt: skip
@@ -244,19 +238,31 @@ def evaluate_eta(
     val_preds = predict_days(val, ha, network, ensemble, ff_cv)
     # edge intervals recalibrated on the validation days' PIT values (NLL and CRPS stay Gaussian)
     test_preds.pit["gnn_ensemble"] = pit_quantiles(standardised_errors(val, val_preds, network, "gnn_ensemble"))
-    # the same ensemble with intervals calibrated by regime on the validation days (eta/regimes.py)
-    calib, calib_preds = val, val_preds
+    # the same ensemble with intervals calibrated by regime and lead time (eta/regimes.py): as trained, or
+    # again on the days asked for
+    meta_path = f"{model_dir / 'ensemble.json'}: field 'regime_calibration'"
     if calibration_seeds:
         calib = _calibration_days(config, split, own, network, calibration_seeds, jobs)
-        calib_preds = predict_days(calib, ha, network, ensemble, ff_cv)
-    edge_scales = fit_edge_scales(calib, calib_preds, network, config, "gnn_ensemble")
-    scored = [(val, val_preds), (test, test_preds)] + ([(calib, calib_preds)] if calib is not val else [])
-    for days, preds in scored:
-        with_edge_scales(days, preds, network, config, "gnn_ensemble", edge_scales, BY_REGIME)
-    rho = {m: fit_rho(trip_predictions(val, val_preds, network, m, 2)) for m in test_preds.mu}
-    trip_scales = fit_trip_scales(calib, calib_preds, network, config, BY_REGIME, rho[BY_REGIME])
+        regimes = calibrate(calib, predict_days(calib, ha, network, ensemble, ff_cv), val, val_preds, network, config)
+        how = "calibrated again, as asked"
+    elif "regime_calibration" in meta:
+        regimes = RegimeCalibration.from_json(meta["regime_calibration"], meta_path)
+        regimes.apply(val, val_preds, network, config)
+        how = "as stored with the model"
+    else:  # a model trained before the factors were stored: its validation days
+        regimes = calibrate(val, val_preds, val, val_preds, network, config)
+        how = "on the validation days (the model stores no factors)"
+    regimes.apply(test, test_preds, network, config)
+    rho = {m: fit_rho(trip_predictions(val, val_preds, network, m, 2)) for m in test_preds.mu if m != BY_REGIME}
+    rho[BY_REGIME] = regimes.rho
     rows = edge_rows(test, test_preds, network, config) + trip_rows(
-        test, test_preds, network, config, rho, {BY_REGIME: trip_scales.factor}
+        test,
+        test_preds,
+        network,
+        config,
+        rho,
+        {BY_REGIME: regimes.trip_factor(test, config)},
+        known_incidents(test, network),
     )
     metrics = pd.DataFrame(rows)
     write_csv_atomic(out / "eta_metrics.csv", metrics)
@@ -264,12 +270,19 @@ def evaluate_eta(
     latency = {"inference_ms_per_network_snapshot": 1e3 * infer_s / max(1, n_snap), "rho": rho}
     tested = list(test.names) if test_days is not None else split.test
     text = report_markdown(metrics, meta, latency, config.name, tested, test_days)
-    text += "\n".join(["", "## Intervals by regime: the validation days' groups", "",
-                        f"Calibrated on {', '.join(map(str, calib.names))}. A group with fewer than {MIN_GROUP} "
-                        "validation samples keeps the pooled factor (it cannot be calibrated on days that do not "
-                        f"show it): edge level {', '.join(edge_scales.fallback) or 'none'}; trip level "
-                        f"{', '.join(trip_scales.fallback) or 'none'}.", "",
-                        *edge_scales.table("edge"), "", *trip_scales.table("trip"), ""])  # fmt: skip
+    covered = meta.get("validation_conditions")
+    seen = (
+        ("Validation days, chosen by their conditions: " + ", ".join(f"{k} ({v})" for k, v in covered.items()) + ". ")
+        if isinstance(covered, dict)
+        else ""
+    )
+    edge, trip = regimes.edge, regimes.trip
+    text += "\n".join(["", "## Intervals by regime and lead time: the factors on σ", "",
+                        f"{seen}Factors {how}, fitted on {', '.join(regimes.days)}. A group (regime and lead "
+                        f"time) with fewer than {MIN_GROUP} calibration samples keeps the pooled factor: it "
+                        "cannot be calibrated on days that do not show it. Regimes with such a group: edge level "
+                        f"{', '.join(edge.fallback) or 'none'}; trip level {', '.join(trip.fallback) or 'none'}.",
+                        "", *edge.table("edge", test.slot_s), "", *trip.table("trip", test.slot_s), ""])  # fmt: skip
     write_text_atomic(out / "eta_report.md", text)
     plot_reliability(test, test_preds, network, out / "plots" / "reliability.png")
     return metrics

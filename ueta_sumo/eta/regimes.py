@@ -1,44 +1,48 @@
-"""Intervals calibrated by regime (Mondrian split-conformal), at edge and at trip level.
+"""Intervals calibrated by regime and lead time (Mondrian split-conformal), at edge and at trip level.
 
-One σ scale for every traversal cannot fit both weathers, both levels of traffic and the
-neighbourhood of an incident: an interval that covers 90% overall may cover 94% at the peak and
-86% outside it. Here each regime — peak or free × rain or dry × near an incident or not, eight
-groups — gets its own factor on σ, the one that makes the central 90% interval cover 90% of that
-group's validation traversals (trips: of its validation trips, σ from the legs with the fitted
-correlation). A group the validation days hold too little of keeps the pooled factor, and the
-report says which (a regime never seen cannot be calibrated, only guessed).
+One σ scale for every traversal cannot fit both weathers, both levels of traffic, the
+neighbourhood of an incident and every lead time: an interval that covers 90% overall may
+cover 94% at the peak and 86% outside it, and more the further ahead it looks. Here each
+group — peak or free × rain or dry × near an incident or not, eight regimes, at each of the
+lead times scored (0 … 30 min) — gets its own factor on σ, the one that makes the central 90%
+interval cover 90% of that group's calibration traversals (trips: of its calibration trips, σ
+from the legs with the fitted correlation). A group the calibration days hold too little of
+keeps the pooled factor, and the report says which: a regime never seen cannot be
+calibrated, only guessed.
 
-Only where the regime of a prediction is known when it is made: the slot's time of day, the day's
-weather and the incidents announced so far, as the planner of a real platform would know them.
+A group is what is known when the prediction is made: the target slot's time of day, the day's
+weather and the incidents already under way (``incident_near`` of :mod:`ueta_sumo.eta.dataset`),
+as the planner of a real platform would know them, so the planner can use the same factors.
+The scores by regime (:mod:`ueta_sumo.eta.scoring`) are by what happened instead; an incident
+that begins after the prediction is made is in the scored regime but not in the group.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pandas as pd
 from scipy import stats
 
 from ueta_sumo.config import ScaleConfig
-from ueta_sumo.eta.dataset import Days
-from ueta_sumo.eta.scoring import (
-    EVAL_HORIZONS,
-    Predictions,
-    _rain,
-    _regime,
-    group_of,
-    incident_zone,
-    standardised_traversals,
-    trip_predictions,
-    trip_sigma,
-)
+from ueta_sumo.errors import ScenarioError
+from ueta_sumo.eta.dataset import Days, incident_proximity, line_graph_hops
+from ueta_sumo.eta.scoring import EVAL_HORIZONS, Predictions, _rain, _regime, fit_rho, trip_predictions, trip_sigma
 from ueta_sumo.roadnet import RoadNetwork
 
 BY_REGIME = "gnn_ensemble (by regime)"  # the model name of the ensemble calibrated here
 LEVEL = 0.9
-MIN_GROUP = 200  # validation traversals (or trips) below which a group keeps the pooled factor
+MIN_GROUP = 200  # calibration traversals (or trips) below which a group keeps the pooled factor
 N_GROUPS = 8
+N_LEADS = len(EVAL_HORIZONS)
+
+
+def group_of(peak: np.ndarray, rain: np.ndarray, incident: np.ndarray) -> np.ndarray:
+    """The regime group 0…7 (peak × rain × incident)."""
+    return np.asarray(4 * peak.astype(np.int64) + 2 * rain.astype(np.int64) + incident.astype(np.int64))
 
 
 def group_name(g: int) -> str:
@@ -49,76 +53,170 @@ def group_name(g: int) -> str:
 
 @dataclass(frozen=True)
 class RegimeScales:
-    """A factor on σ per group, the pooled one, and how many validation samples each group had."""
+    """A factor on σ per lead time and group, the pooled one, and the calibration samples of each."""
 
-    factor: np.ndarray  # (N_GROUPS,)
+    factor: np.ndarray  # (N_LEADS, N_GROUPS)
     pooled: float
-    count: np.ndarray  # (N_GROUPS,)
+    count: np.ndarray  # (N_LEADS, N_GROUPS)
 
     @property
     def fallback(self) -> list[str]:
-        return [group_name(g) for g in range(N_GROUPS) if self.count[g] < MIN_GROUP]
+        """The regimes some lead time of which keeps the pooled factor."""
+        return [group_name(g) for g in range(N_GROUPS) if (self.count[:, g] < MIN_GROUP).any()]
 
-    def table(self, level: str) -> list[str]:
-        lines = [f"| {level} group | validation n | factor on σ |", "|---|---|---|"]
+    def table(self, level: str, slot_s: float) -> list[str]:
+        leads = [f"{h * slot_s / 60:g} min" for h in range(N_LEADS)]
+        lines = [f"| {level} group | calibration n | " + " | ".join(leads) + " |", "|---" * (2 + N_LEADS) + "|"]
         for g in range(N_GROUPS):
-            how = f"{self.factor[g]:.3f}" if self.count[g] >= MIN_GROUP else f"{self.pooled:.3f} (pooled: too few)"
-            lines.append(f"| {group_name(g)} | {int(self.count[g])} | {how} |")
+            cells = [f"{self.factor[h, g]:.2f}" + ("*" if self.count[h, g] < MIN_GROUP else "") for h in range(N_LEADS)]
+            lines.append(f"| {group_name(g)} | {int(self.count[:, g].sum())} | " + " | ".join(cells) + " |")
+        if (self.count < MIN_GROUP).any():
+            lines += ["", "\\* too few calibration samples: the pooled factor."]
         return lines
 
+    def to_json(self) -> dict[str, Any]:
+        return {"factor": self.factor.round(4).tolist(), "pooled": round(self.pooled, 4), "count": self.count.tolist()}
 
-def _fit(z: np.ndarray, groups: np.ndarray) -> RegimeScales:
+    @classmethod
+    def from_json(cls, raw: Any, where: str) -> RegimeScales:
+        try:
+            factor, count = np.asarray(raw["factor"], dtype=float), np.asarray(raw["count"], dtype=np.int64)
+            pooled = float(raw["pooled"])
+        except (KeyError, TypeError, ValueError):
+            raise ScenarioError(f"{where}: expected {{factor, pooled, count}} written by `ueta train-eta`") from None
+        if factor.shape != (N_LEADS, N_GROUPS) or count.shape != factor.shape or not (factor > 0).all():
+            raise ScenarioError(f"{where}: expected {N_LEADS} × {N_GROUPS} positive factors, got shape {factor.shape}")
+        return cls(factor, pooled, count)
+
+
+def _fit(z: np.ndarray, lead: np.ndarray, groups: np.ndarray) -> RegimeScales:
     crit = float(stats.norm.ppf(0.5 + LEVEL / 2))
     pooled = float(np.quantile(np.abs(z), LEVEL)) / crit if z.size else 1.0
-    count = np.bincount(groups, minlength=N_GROUPS)
-    factor = np.full(N_GROUPS, pooled)
-    for g in range(N_GROUPS):
-        if count[g] >= MIN_GROUP:
-            factor[g] = float(np.quantile(np.abs(z[groups == g]), LEVEL)) / crit
+    cell = lead * N_GROUPS + groups
+    count = np.bincount(cell, minlength=N_LEADS * N_GROUPS).reshape(N_LEADS, N_GROUPS)
+    factor = np.full((N_LEADS, N_GROUPS), pooled)
+    for h in range(N_LEADS):
+        for g in range(N_GROUPS):
+            if count[h, g] >= MIN_GROUP:
+                factor[h, g] = float(np.quantile(np.abs(z[cell == h * N_GROUPS + g]), LEVEL)) / crit
     return RegimeScales(factor, pooled, count)
 
 
+def known_incidents(days: Days, network: RoadNetwork) -> np.ndarray:
+    """(D, S, E) bool: at the start of slot k, an incident under way within two hops of the edge."""
+    hops = line_graph_hops(network)
+    return np.stack([incident_proximity(days, d, network, hops) > 0 for d in range(len(days.names))])
+
+
 def edge_groups(days: Days, network: RoadNetwork, config: ScaleConfig) -> np.ndarray:
-    """(D, S, E) group of every edge and (target) slot."""
-    zone = incident_zone(days, network)  # (D, E, S)
-    peak = _regime(np.arange(zone.shape[2]), days.slot_s, config)
+    """(D, H, K, E) group of every prediction: decision slot k, lead h, target slot k + h."""
+    known = known_incidents(days, network)  # (D, K, E)
+    n_s = days.n_slots
     rain = _rain(days)
-    return group_of(peak[None, :, None], rain[:, None, None], zone.transpose(0, 2, 1))
+    out = np.empty((known.shape[0], N_LEADS, n_s, known.shape[2]), dtype=np.int64)
+    for h in range(N_LEADS):
+        peak = _regime(np.minimum(np.arange(n_s) + h, n_s - 1), days.slot_s, config)
+        out[:, h] = group_of(peak[None, :, None], rain[:, None, None], known)
+    return out
+
+
+def _edge_z(days: Days, preds: Predictions, network: RoadNetwork, model: str,
+            groups: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
+    """(y − μ)/σ of every traversal and lead time, with its lead and group."""
+    index = network.edge_index()
+    z, leads, gs = [], [], []
+    for d, trav in enumerate(days.traversals):
+        s = (trav.t_enter_s // days.slot_s).astype(np.int64).to_numpy()
+        e = trav.edge_id.map(index).to_numpy()
+        y = (trav.t_exit_s - trav.t_enter_s).to_numpy()
+        for h in EVAL_HORIZONS:
+            ok = (s - h >= 0) & (s < days.n_slots)
+            k, e_ok = s[ok] - h, e[ok]
+            z.append((y[ok] - preds.mu[model][d, h, k, e_ok]) / preds.sigma[model][d, h, k, e_ok])
+            leads.append(np.full(int(ok.sum()), h))
+            gs.append(groups[d, h, k, e_ok])
+    return np.concatenate(z), np.concatenate(leads), np.concatenate(gs)
 
 
 def fit_edge_scales(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig,
                     model: str) -> RegimeScales:  # fmt: skip
-    """Per group, the factor on ``model``'s σ making its 90% interval cover 90% of the days' traversals."""
-    z, d, s, e = standardised_traversals(days, preds, network, model)
-    return _fit(z, edge_groups(days, network, config)[d, s, e])
+    """Per lead and group, the factor on ``model``'s σ making its 90% interval cover 90% of the days' traversals."""
+    return _fit(*_edge_z(days, preds, network, model, edge_groups(days, network, config)))
 
 
 def with_edge_scales(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig, model: str,
                      scales: RegimeScales, name: str) -> None:  # fmt: skip
-    """Add model ``name`` to ``preds``: ``model`` with σ times its regime's factor (by the target slot)."""
-    groups = edge_groups(days, network, config)  # (D, S, E)
-    sigma = preds.sigma[model].copy()  # (D, H, S, E): decision slot k, horizon h, target slot k + h
-    n_s = sigma.shape[2]
-    for h in EVAL_HORIZONS:
-        target = np.minimum(np.arange(n_s) + h, n_s - 1)
-        sigma[:, h] *= scales.factor[groups[:, target, :]]
+    """Add model ``name`` to ``preds``: ``model`` with σ times its lead's and group's factor."""
+    groups = edge_groups(days, network, config)  # (D, H, K, E), as preds' σ
+    lead = np.arange(N_LEADS)[None, :, None, None]
     preds.mu[name] = preds.mu[model]
-    preds.sigma[name] = sigma
+    preds.sigma[name] = preds.sigma[model] * scales.factor[lead, groups]
 
 
 def trip_groups(days: Days, g: pd.DataFrame, config: ScaleConfig) -> np.ndarray:
+    """Group of each trip of :func:`trip_predictions` (with ``known``): its start's time of day, the day's
+    weather, an incident under way near one of its edges when it was predicted."""
     peak = _regime(g.start.to_numpy(), days.slot_s, config)
-    return group_of(peak, _rain(days)[g.d.to_numpy()], g.incident.to_numpy(dtype=bool))
+    return group_of(peak, _rain(days)[g.d.to_numpy()], g.incident_known.to_numpy(dtype=bool))
+
+
+def trip_factors(days: Days, g: pd.DataFrame, config: ScaleConfig, h: int, scales: RegimeScales) -> np.ndarray:
+    return np.asarray(scales.factor[min(h, N_LEADS - 1), trip_groups(days, g, config)])
+    return scales.factor[min(h, N_LEADS - 1), trip_groups(days, g, config)]
 
 
 def fit_trip_scales(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig, model: str,
                     rho: float) -> RegimeScales:  # fmt: skip
-    """Per group, the factor on trips' σ (from ``model``'s legs with correlation ``rho``) making their 90%
-    interval cover 90% of the days' trips, pooled over horizons."""
-    zone = incident_zone(days, network)
-    z, groups = [], []
+    """Per lead and group, the factor on trips' σ (from ``model``'s legs with correlation ``rho``) making their
+    90% interval cover 90% of the days' trips."""
+    known = known_incidents(days, network)
+    z, leads, groups = [], [], []
     for h in EVAL_HORIZONS:
-        g = trip_predictions(days, preds, network, model, h, zone)
+        g = trip_predictions(days, preds, network, model, h, known=known)
         z.append(((g.y - g.mu) / trip_sigma(g, rho)).to_numpy())
+        leads.append(np.full(len(g), h))
         groups.append(trip_groups(days, g, config))
-    return _fit(np.concatenate(z), np.concatenate(groups))
+    return _fit(np.concatenate(z), np.concatenate(leads), np.concatenate(groups))
+
+
+@dataclass(frozen=True)
+class RegimeCalibration:
+    """What :func:`calibrate` fits and ``train-eta`` stores with the model: edge and trip factors, the trip
+    correlation of the edge-calibrated σ, and the days they were fitted on."""
+
+    edge: RegimeScales
+    trip: RegimeScales
+    rho: float
+    days: tuple[str, ...]
+
+    def to_json(self) -> dict[str, Any]:
+        return {"edge": self.edge.to_json(), "trip": self.trip.to_json(), "rho": self.rho, "days": list(self.days)}
+
+    @classmethod
+    def from_json(cls, raw: Any, where: str) -> RegimeCalibration:
+        if not isinstance(raw, dict) or not {"edge", "trip", "rho", "days"} <= set(raw):
+            raise ScenarioError(f"{where}: expected {{edge, trip, rho, days}} written by `ueta train-eta`")
+        return cls(RegimeScales.from_json(raw["edge"], f"{where}.edge"),
+                   RegimeScales.from_json(raw["trip"], f"{where}.trip"), float(raw["rho"]),
+                   tuple(map(str, raw["days"])))  # fmt: skip
+
+    def apply(self, days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig,
+              model: str = "gnn_ensemble") -> None:  # fmt: skip
+        """Add :data:`BY_REGIME` to ``preds``: ``model`` with the edge factors."""
+        with_edge_scales(days, preds, network, config, model, self.edge, BY_REGIME)
+
+    def trip_factor(self, days: Days, config: ScaleConfig) -> Callable[[pd.DataFrame, int], np.ndarray]:
+        """The factor on the trips' σ of ``days`` (for :func:`~ueta_sumo.eta.scoring.trip_rows`)."""
+        return lambda g, h: trip_factors(days, g, config, h, self.trip)
+
+
+def calibrate(days: Days, preds: Predictions, val: Days, val_preds: Predictions, network: RoadNetwork,
+              config: ScaleConfig, model: str = "gnn_ensemble") -> RegimeCalibration:  # fmt: skip
+    """Fit the factors on ``days`` (the calibration days, the validation days among them) and ρ on ``val``;
+    adds :data:`BY_REGIME` to both predictions."""
+    edge = fit_edge_scales(days, preds, network, config, model)
+    for d, p in ((days, preds), (val, val_preds)):
+        with_edge_scales(d, p, network, config, model, edge, BY_REGIME)
+    rho = fit_rho(trip_predictions(val, val_preds, network, BY_REGIME, 2))
+    trip = fit_trip_scales(days, preds, network, config, BY_REGIME, rho)
+    return RegimeCalibration(edge, trip, rho, days.names)

@@ -13,6 +13,7 @@ the weather of the day, ``rain`` or ``dry``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -27,6 +28,7 @@ from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.traffic.travel_times import TravelTimes
 
 EVAL_HORIZONS = tuple(range(7))  # slots ahead scored (0 … 30 min at 5-min slots)
+TripFactor = Callable[[pd.DataFrame, int], np.ndarray]  # (trips of trip_predictions, lead) → factor on their σ
 
 
 @dataclass(frozen=True)
@@ -142,10 +144,18 @@ def trips(days: Days, network: RoadNetwork, min_edges: int = 3) -> pd.DataFrame:
 
 
 def trip_predictions(
-    days: Days, preds: Predictions, network: RoadNetwork, model: str, h: int, zone: np.ndarray | None = None
+    days: Days,
+    preds: Predictions,
+    network: RoadNetwork,
+    model: str,
+    h: int,
+    zone: np.ndarray | None = None,
+    known: np.ndarray | None = None,
 ) -> pd.DataFrame:
     """Per trip: realised time, Σμ, Σσ², Σσ and the start slot, predicted ``h`` slots before it starts;
-    ``zone`` is :func:`incident_zone` of the days (computed here when not given)."""
+    ``zone`` is :func:`incident_zone` of the days (computed here when not given). With ``known`` ((D, K, E):
+    an incident under way near the edge at the start of slot k), also ``incident_known``: one was near one
+    of the trip's edges when the prediction was made."""
     t = trips(days, network)
     start = t.groupby("trip").s.transform("min")
     k = start - h
@@ -158,10 +168,11 @@ def trip_predictions(
     slot = np.minimum(t.s.to_numpy(), days.n_slots - 1)
     zone = incident_zone(days, network) if zone is None else zone
     frame = pd.DataFrame({"trip": t.trip.to_numpy(), "y": t.y.to_numpy(), "mu": mu, "s2": sig**2, "s1": sig,
-                          "start": start[ok].to_numpy(), "d": d, "incident": zone[d, e, slot]})  # fmt: skip
+                          "start": start[ok].to_numpy(), "d": d, "incident": zone[d, e, slot],
+                          "incident_known": False if known is None else known[d, s, e]})  # fmt: skip
     return frame.groupby("trip").agg(
         y=("y", "sum"), mu=("mu", "sum"), s2=("s2", "sum"), s1=("s1", "sum"), start=("start", "first"),
-        d=("d", "first"), incident=("incident", "max"),
+        d=("d", "first"), incident=("incident", "max"), incident_known=("incident_known", "max"),
     )  # fmt: skip
 
 
@@ -177,26 +188,22 @@ def fit_rho(g: pd.DataFrame) -> float:
     return float(grid[int(np.argmin(nll))])
 
 
-def group_of(peak: np.ndarray, rain: np.ndarray, incident: np.ndarray) -> np.ndarray:
-    """The regime group 0…7 (peak × rain × incident) that :mod:`ueta_sumo.eta.regimes` calibrates by."""
-    return np.asarray(4 * peak.astype(np.int64) + 2 * rain.astype(np.int64) + incident.astype(np.int64))
-
-
 def trip_rows(
     days: Days,
     preds: Predictions,
     network: RoadNetwork,
     config: ScaleConfig,
     rho: dict[str, float],
-    trip_factor: dict[str, np.ndarray] | None = None,
+    trip_factor: dict[str, TripFactor] | None = None,
+    known: np.ndarray | None = None,
 ) -> list[dict[str, object]]:
-    """Trip-level metrics per model, horizon and regime; ``trip_factor`` (model: a factor on trip σ per regime
-    group) for the models calibrated by regime."""
+    """Trip-level metrics per model, horizon and regime; ``trip_factor`` (model: the factor on each trip's σ,
+    from the trips and the lead) for the models calibrated by regime, ``known`` as :func:`trip_predictions`."""
     out = []
     zone, rain_of_day = incident_zone(days, network), _rain(days)  # once, not per model and horizon
     for h in EVAL_HORIZONS:
         for model in preds.mu:
-            g = trip_predictions(days, preds, network, model, h, zone)
+            g = trip_predictions(days, preds, network, model, h, zone, known)
             peak = _regime(g.start.to_numpy(), days.slot_s, config)
             rain = rain_of_day[g.d.to_numpy()]
             for label, r in ((model, rho.get(model, 0.0)), (f"{model} (independent σ)", 0.0)):
@@ -204,7 +211,7 @@ def trip_rows(
                     continue
                 sig = trip_sigma(g, r).to_numpy()
                 if trip_factor and model in trip_factor and label == model:
-                    sig = sig * trip_factor[model][group_of(peak, rain, g.incident.to_numpy(dtype=bool))]
+                    sig = sig * trip_factor[model](g, h)
                 for regime, mask in _regimes(peak, g.incident.to_numpy(dtype=bool), rain):
                     if not mask.any():
                         continue
