@@ -24,6 +24,8 @@ Expected wall time on a 2-core machine, for small and main:
   confirmation: the same groups on days 10-29, no hindsight ~7 min main
   routing at main (OR-Tools every epoch), days 0-9 and 10-29 ~30 min
   live small: the leg overhead on planning days, then 10-29   ~10 min
+  ETA at main: 27 training days, 14 calibration, two unlike-days
+  variants (5 days each), then planning on it on 0-9, 10-29   ~25 min
 PLAN
 
 step() { printf '\n== %s  (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
@@ -79,8 +81,19 @@ if [[ " $SCALES " == *" small "* ]]; then
   for run in live_small_planning live_small_confirm live_small_overhead_confirm; do keep "runs/$run"; done
 fi
 if [[ " $SCALES " == *" main "* ]]; then
-  step "Planning on the GNN at main: the ensemble, then the final group's normal fleet on days 0-9 and 10-29"
-  "$UETA" train-eta --scale main --out runs/eta_main --jobs "$JOBS" | tail -n 1
+  step "The GNN at main: 27 training days, intervals by regime; days unlike them; then planning on it, 0-9 and 10-29"
+  ETA_TRAIN=1000-1009,1012,1013,1015-1019,1021,1022,1024-1031  # 1000-1031 but the validation days (and 1023, left out by mistake)
+  "$UETA" train-eta --scale main --train-seeds "$ETA_TRAIN" --out runs/eta_main --jobs "$JOBS" | tail -n 1
+  mkdir -p docs/results/eta_regimes_main/test
+  cp -r runs/eta_main/eta_report.md runs/eta_main/eta_metrics.csv runs/eta_main/plots docs/results/eta_regimes_main/test/
+  for v in main_late_rush main_stormy; do
+    "$UETA" simulate --scale "configs/variants/$v.toml" --network networks/main.net.xml --seeds 0-4 \
+      --out "runs/days/$v" --jobs "$JOBS" | tail -n 1
+    "$UETA" eval-eta --model runs/eta_main --days "runs/days/$v" --out "docs/results/eta_regimes_main/$v" | tail -n 1
+  done
+  "$PY" scripts/eta_coverage_plot.py docs/results/eta_regimes_main --out docs/results/eta_coverage_main.png
+  "$PY" scripts/studies/eta_cell_oracle.py --scale main --train-seeds "$ETA_TRAIN" --seeds 0-9 \
+    --out docs/results/eta_cell_oracle_main.md | tail -n 1
   for run in "gnn_main 0-9 table1_main" "gnn_confirm_main 10-29 confirm_main"; do
     set -- $run
     "$UETA" evaluate --experiment final --settings final --scales main --seeds "$2" --eta-model runs/eta_main \

@@ -224,10 +224,12 @@ def test_learned_tables_are_clipped_to_the_history_or_what_was_seen_today(
 
 def _future_scrambled(days: object, t_s: float, network: RoadNetwork) -> object:
     """``days`` (one day) with everything not known at ``t_s`` changed: traversals that end after it,
-    and every cell of a slot that has a traversal still running at ``t_s`` (its mean, count, variance)."""
+    every cell of a slot that has a traversal still running at ``t_s`` (its mean, count, variance), and an
+    incident that begins just after it."""
     from dataclasses import replace
 
     from ueta_sumo.eta.dataset import censored_means
+    from ueta_sumo.scenario.conditions import DayConditions, Incident
 
     slot_s = days.slot_s  # type: ignore[attr-defined]
     k = int(t_s // slot_s)
@@ -243,7 +245,11 @@ def _future_scrambled(days: object, t_s: float, network: RoadNetwork) -> object:
     edges.loc[edges.t_begin_s >= (k - 1) * slot_s, "mean_tt_s"] = 999.0
     known = censored_means(trav, network.edge_index(), slot_s, mean.shape[1:])[None]
     assert not np.array_equal(known[:, :, k - 1 :], days.observed[:, :, k - 1 :], equal_nan=True)  # type: ignore[attr-defined]
-    return replace(days, mean=mean, var=var, count=count, edges=(edges,), traversals=(trav,), known=known)  # type: ignore[type-var]
+    today = days.conditions[0] if days.conditions else DayConditions()  # type: ignore[attr-defined]
+    coming = Incident(network.edge_ids[0], t_s + 1.0, t_s + 3600.0)
+    conditions = (replace(today, incidents=(*today.incidents, coming)),)
+    return replace(days, mean=mean, var=var, count=count, edges=(edges,), traversals=(trav,), known=known,  # type: ignore[type-var]
+                   conditions=conditions)  # fmt: skip
 
 
 @pytest.mark.sumo
@@ -303,3 +309,12 @@ def test_recalibrated_intervals_cover_every_level() -> None:
     assert max(abs(plain[f"picp{level}"] - level / 100) for level in (50, 90, 95)) > 0.02  # the premise
     for level in (50, 90, 95):
         assert fixed[f"picp{level}"] == pytest.approx(level / 100, abs=0.01)
+
+
+def test_a_model_of_other_features_is_refused_by_name(tmp_path: Path) -> None:
+    """A model trained before a feature was added cannot be read by this code: one line names the field."""
+    from ueta_sumo.eta.ensemble import read_ensemble_meta
+
+    (tmp_path / "ensemble.json").write_text(json.dumps({"config": {}, "features": ["log_ha_ratio"]}))
+    with pytest.raises(ScenarioError, match=r"ensemble\.json: field 'features': the model was trained on"):
+        read_ensemble_meta(tmp_path, with_split=False)

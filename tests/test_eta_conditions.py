@@ -16,10 +16,12 @@ from ueta_sumo.eta.dataset import (
     ANOMALY_RATIO,
     DYNAMIC_FEATURES,
     MAX_AGE_SLOTS,
+    STATIC_FEATURES,
     Days,
     dynamic_features,
     line_graph_adjacency,
     neighbour_mean,
+    snapshots,
 )
 from ueta_sumo.eta.scoring import incident_zone
 from ueta_sumo.roadnet import RoadNetwork
@@ -76,6 +78,14 @@ def test_what_the_platform_is_told_is_a_feature_from_the_moment_it_is_known(grid
     assert (f[:, column["rain"]] == 1.0).all()
     dry = _days(grid3, mean, slot, (DayConditions(),))
     assert (dynamic_features(dry, 0, 2, 1, ha, 6, neighbour_mean(grid3))[:, column["rain"]] == 0.0).all()
+    # the snapshots a model is trained and asked on: at decision slot 1 (60 s) nothing is known of the
+    # incident, whatever the target slot; from slot 2 on it is, for every target
+    snaps = snapshots(days, ha, grid3, horizons=(0, 1, 2), slots=[1, 2])
+    at = {key: row for row, key in enumerate(snaps.keys)}
+    feature = len(STATIC_FEATURES) + column["incident_near"]
+    for h in (0, 1, 2):
+        assert not snaps.x[at[(0, 1, h)], :, feature].any()
+        np.testing.assert_allclose(snaps.x[at[(0, 2, h)], :, feature], expected)
 
 
 def test_validation_days_are_chosen_to_show_rain_and_surges(grid3: RoadNetwork) -> None:
@@ -148,7 +158,7 @@ def test_eval_eta_scores_days_made_with_another_scale_file(tmp_path: Path, capsy
     capsys.readouterr()
     assert main(["eval-eta", "--model", str(tmp_path / "model"), "--days", str(tmp_path / "stormy")]) == 2
     err = capsys.readouterr().err
-    assert "field 'regime_calibration'.edge: expected 7 × 8 positive factors" in err
+    assert "ensemble.json: field 'regime_calibration.edge': expected 7 × 8 factors" in err
     assert len([line for line in err.splitlines() if line.startswith("ueta: error")]) == 1
     meta_path.write_text(kept)
     # calibrating on a day the model is tested on is refused, in one line

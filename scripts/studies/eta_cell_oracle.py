@@ -1,4 +1,4 @@
-"""How much of the historical average's edge MAE could any predictor of an edge's slot remove?
+"""How much of the historical average's edge MAE could a predictor of an edge's slot remove? A reference.
 
     python scripts/studies/eta_cell_oracle.py --scale main --train-seeds 1000-1009 --seeds 0-9 \
         --out docs/results/eta_cell_oracle_main.md
@@ -7,8 +7,9 @@ The reference is a predictor told the slot's own outcome: for each traversal of 
 mean of the *other* traversals of the same edge, entered in the same 5-min slot of the same day
 (leave-one-out; traversals alone in their slot are left out). What it still misses is the spread
 between vehicles in one slot — a red light or a green one, a car turning in front — which no
-prediction per edge and slot can know. Its gain over the history is a ceiling on the GNN's edge-MAE
-gain, which predicts 10 min before the slot begins. Regimes as `ueta eval-eta` scores them (peak,
+prediction per edge and slot can know. Its gain over the history is a reference for the GNN's edge-MAE
+gain, which predicts 10 min before the slot begins — not a strict bound: the mean is not what minimises
+the absolute error, and the traversals alone in their slot are left out. Regimes as `ueta eval-eta` scores them (peak,
 incident: within two hops of an incident active in the slot); the first two slots are left out, as
 there (no 10-min-ahead prediction exists for them).
 """
@@ -69,7 +70,7 @@ def main() -> None:
     train = load_days([day_folder(folder, s) for s in parse_seeds(args.train_seeds)], network)
     test = load_days([day_folder(folder, s) for s in parse_seeds(args.seeds)], network)
     t, left_out = traversals(test, historical(train, network), network, config)
-    lines = [f"# The edge-MAE ceiling on {config.name}: history of {args.train_seeds}, test days {args.seeds}", "",
+    lines = [f"# The edge-MAE reference on {config.name}: history of {args.train_seeds}, test days {args.seeds}", "",
              "| regime | traversals | MAE history [s] | MAE told the slot's own mean [s] | its gain over history |",
              "|---|---|---|---|---|"]  # fmt: skip
     for name, mask in (("all", t.y >= 0), ("peak", t.peak), ("free", ~t.peak), ("incident", t.incident),

@@ -40,7 +40,7 @@ class EnsembleConfig:
     # β = 1: μ's gradient is the squared error's, so a heavy-tailed cell inflating its own σ cannot pull
     # the shared μ up (with β = 0.5 the committed model ran 7-13% above the truth on its own training days)
     beta_nll: float = 1.0
-    patience: int = 15
+    patience: int = 15  # = epochs: the one-cycle schedule runs to its end; the best epoch is kept
     clip_norm: float = 1.0  # on the gradient: an incident cell's squared error is 100 × a calm one's
     seed: int = 0
     horizons: tuple[int, ...] = (0, 1, 2, 3, 4, 6)  # slots ahead
@@ -245,7 +245,8 @@ class Ensemble:
 
 
 def read_ensemble_meta(folder: Path, with_split: bool = True) -> dict[str, Any]:
-    """``ensemble.json`` of a model folder, checked: a config table and (``with_split``) the days' seeds."""
+    """``ensemble.json`` of a model folder, checked: a config table, the features this code computes and
+    (``with_split``) the days' seeds."""
     path = folder / "ensemble.json"
     expected = "a JSON object written by `ueta train-eta`"
     try:
@@ -256,6 +257,11 @@ def read_ensemble_meta(folder: Path, with_split: bool = True) -> dict[str, Any]:
         raise ScenarioError(f"{path}: expected {expected}, got unreadable JSON ({exc})") from None
     if not isinstance(meta, dict) or not isinstance(meta.get("config"), dict):
         raise ScenarioError(f"{path}: field 'config': expected {expected}")
+    from ueta_sumo.eta.dataset import DYNAMIC_FEATURES
+
+    if meta.get("features", list(DYNAMIC_FEATURES)) != list(DYNAMIC_FEATURES):
+        raise ScenarioError(f"{path}: field 'features': the model was trained on {meta['features']}, this code "
+                            f"computes {list(DYNAMIC_FEATURES)}; train it again")  # fmt: skip
     if not with_split:
         return meta
     split = meta.get("split")

@@ -156,7 +156,9 @@ def train_eta(
     scale_c = conformal_scale(val, val_preds, network)
     ensemble.scale = scale_c
     val_preds.sigma["gnn_ensemble"] *= scale_c  # as the ensemble now predicts
-    extra_days = (() if quick else CALIBRATION_SEEDS) if calibration_seeds is None else tuple(calibration_seeds)
+    if calibration_seeds is None:  # the default: the calibration family's first days, unless trained on
+        calibration_seeds = () if quick else [s for s in CALIBRATION_SEEDS if s not in split.train]
+    extra_days = tuple(calibration_seeds)
     calib, calib_preds = val, val_preds
     if extra_days:
         calib = _calibration_days(config, split, days_root / config.name, network, extra_days, jobs)
@@ -208,11 +210,6 @@ def evaluate_eta(
         raise ScenarioError(f"{model_dir / 'ensemble.json'}: field 'scale': expected {scale!r} (--scale), "
                             f"got {trained_for!r}")  # fmt: skip
     config = load_config(scale or str(trained_for))
-    if meta.get("features", list(DYNAMIC_FEATURES)) != list(DYNAMIC_FEATURES):
-        raise ScenarioError(
-            f"{model_dir / 'ensemble.json'}: field 'features': the model was trained on {meta['features']}, "
-            f"this code computes {list(DYNAMIC_FEATURES)}; train it again"
-        )
     split = Split(*(tuple(meta["split"][k]) for k in ("train", "val", "test")))
     own = Path(str(meta["days_folder"])) if meta.get("days_folder") else days_root / config.name
     if loaded is None:  # the model's own test days only when they are the ones scored
@@ -240,13 +237,12 @@ def evaluate_eta(
     test_preds.pit["gnn_ensemble"] = pit_quantiles(standardised_errors(val, val_preds, network, "gnn_ensemble"))
     # the same ensemble with intervals calibrated by regime and lead time (eta/regimes.py): as trained, or
     # again on the days asked for
-    meta_path = f"{model_dir / 'ensemble.json'}: field 'regime_calibration'"
     if calibration_seeds:
         calib = _calibration_days(config, split, own, network, calibration_seeds, jobs)
         regimes = calibrate(calib, predict_days(calib, ha, network, ensemble, ff_cv), val, val_preds, network, config)
         how = "calibrated again, as asked"
     elif "regime_calibration" in meta:
-        regimes = RegimeCalibration.from_json(meta["regime_calibration"], meta_path)
+        regimes = RegimeCalibration.from_json(meta["regime_calibration"], str(model_dir / "ensemble.json"))
         regimes.apply(val, val_preds, network, config)
         how = "as stored with the model"
     else:  # a model trained before the factors were stored: its validation days

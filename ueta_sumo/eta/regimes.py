@@ -30,7 +30,16 @@ from scipy import stats
 from ueta_sumo.config import ScaleConfig
 from ueta_sumo.errors import ScenarioError
 from ueta_sumo.eta.dataset import Days, incident_proximity, line_graph_hops
-from ueta_sumo.eta.scoring import EVAL_HORIZONS, Predictions, _rain, _regime, fit_rho, trip_predictions, trip_sigma
+from ueta_sumo.eta.scoring import (
+    EVAL_HORIZONS,
+    Predictions,
+    _rain,
+    _regime,
+    fit_rho,
+    standardised_traversals,
+    trip_predictions,
+    trip_sigma,
+)
 from ueta_sumo.roadnet import RoadNetwork
 
 BY_REGIME = "gnn_ensemble (by regime)"  # the model name of the ensemble calibrated here
@@ -66,10 +75,11 @@ class RegimeScales:
 
     def table(self, level: str, slot_s: float) -> list[str]:
         leads = [f"{h * slot_s / 60:g} min" for h in range(N_LEADS)]
-        lines = [f"| {level} group | calibration n | " + " | ".join(leads) + " |", "|---" * (2 + N_LEADS) + "|"]
+        head = f"| {level} group | calibration n (fewest of a lead) | " + " | ".join(leads) + " |"
+        lines = [head, "|---" * (2 + N_LEADS) + "|"]
         for g in range(N_GROUPS):
             cells = [f"{self.factor[h, g]:.2f}" + ("*" if self.count[h, g] < MIN_GROUP else "") for h in range(N_LEADS)]
-            lines.append(f"| {group_name(g)} | {int(self.count[:, g].sum())} | " + " | ".join(cells) + " |")
+            lines.append(f"| {group_name(g)} | {int(self.count[:, g].min())} | " + " | ".join(cells) + " |")
         if (self.count < MIN_GROUP).any():
             lines += ["", "\\* too few calibration samples: the pooled factor."]
         return lines
@@ -78,14 +88,21 @@ class RegimeScales:
         return {"factor": self.factor.round(4).tolist(), "pooled": round(self.pooled, 4), "count": self.count.tolist()}
 
     @classmethod
-    def from_json(cls, raw: Any, where: str) -> RegimeScales:
+    def from_json(cls, raw: Any, path: str, field: str) -> RegimeScales:
+        """Read :meth:`to_json`'s form back; ``path`` and ``field`` name where it was, for the errors."""
+        where = f"{path}: field '{field}'"
         try:
             factor, count = np.asarray(raw["factor"], dtype=float), np.asarray(raw["count"], dtype=np.int64)
             pooled = float(raw["pooled"])
-        except (KeyError, TypeError, ValueError):
+        except (KeyError, TypeError, ValueError, IndexError):
             raise ScenarioError(f"{where}: expected {{factor, pooled, count}} written by `ueta train-eta`") from None
-        if factor.shape != (N_LEADS, N_GROUPS) or count.shape != factor.shape or not (factor > 0).all():
-            raise ScenarioError(f"{where}: expected {N_LEADS} × {N_GROUPS} positive factors, got shape {factor.shape}")
+        if factor.shape != (N_LEADS, N_GROUPS) or count.shape != factor.shape:
+            raise ScenarioError(f"{where}: expected {N_LEADS} × {N_GROUPS} factors and counts (lead × regime), "
+                                f"got shapes {factor.shape} and {count.shape}")  # fmt: skip
+        bad = np.argwhere(~(np.isfinite(factor) & (factor > 0)))
+        if bad.size or not (np.isfinite(pooled) and pooled > 0):
+            at = f"factor[{bad[0][0]}][{bad[0][1]}] = {factor[tuple(bad[0])]}" if bad.size else f"pooled = {pooled}"
+            raise ScenarioError(f"{where}: expected positive finite factors, got {at}")
         return cls(factor, pooled, count)
 
 
@@ -120,28 +137,11 @@ def edge_groups(days: Days, network: RoadNetwork, config: ScaleConfig) -> np.nda
     return out
 
 
-def _edge_z(days: Days, preds: Predictions, network: RoadNetwork, model: str,
-            groups: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
-    """(y − μ)/σ of every traversal and lead time, with its lead and group."""
-    index = network.edge_index()
-    z, leads, gs = [], [], []
-    for d, trav in enumerate(days.traversals):
-        s = (trav.t_enter_s // days.slot_s).astype(np.int64).to_numpy()
-        e = trav.edge_id.map(index).to_numpy()
-        y = (trav.t_exit_s - trav.t_enter_s).to_numpy()
-        for h in EVAL_HORIZONS:
-            ok = (s - h >= 0) & (s < days.n_slots)
-            k, e_ok = s[ok] - h, e[ok]
-            z.append((y[ok] - preds.mu[model][d, h, k, e_ok]) / preds.sigma[model][d, h, k, e_ok])
-            leads.append(np.full(int(ok.sum()), h))
-            gs.append(groups[d, h, k, e_ok])
-    return np.concatenate(z), np.concatenate(leads), np.concatenate(gs)
-
-
 def fit_edge_scales(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig,
                     model: str) -> RegimeScales:  # fmt: skip
     """Per lead and group, the factor on ``model``'s σ making its 90% interval cover 90% of the days' traversals."""
-    return _fit(*_edge_z(days, preds, network, model, edge_groups(days, network, config)))
+    z, d, h, k, e = standardised_traversals(days, preds, network, model)
+    return _fit(z, h, edge_groups(days, network, config)[d, h, k, e])
 
 
 def with_edge_scales(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig, model: str,
@@ -161,8 +161,8 @@ def trip_groups(days: Days, g: pd.DataFrame, config: ScaleConfig) -> np.ndarray:
 
 
 def trip_factors(days: Days, g: pd.DataFrame, config: ScaleConfig, h: int, scales: RegimeScales) -> np.ndarray:
+    """The factor on each trip's σ, predicted ``h`` slots before it starts."""
     return np.asarray(scales.factor[min(h, N_LEADS - 1), trip_groups(days, g, config)])
-    return scales.factor[min(h, N_LEADS - 1), trip_groups(days, g, config)]
 
 
 def fit_trip_scales(days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig, model: str,
@@ -193,12 +193,18 @@ class RegimeCalibration:
         return {"edge": self.edge.to_json(), "trip": self.trip.to_json(), "rho": self.rho, "days": list(self.days)}
 
     @classmethod
-    def from_json(cls, raw: Any, where: str) -> RegimeCalibration:
+    def from_json(cls, raw: Any, path: str, field: str = "regime_calibration") -> RegimeCalibration:
+        """Read :meth:`to_json`'s form back from ``path`` (the model's ensemble.json), naming what is wrong."""
+        where = f"{path}: field '{field}'"
         if not isinstance(raw, dict) or not {"edge", "trip", "rho", "days"} <= set(raw):
             raise ScenarioError(f"{where}: expected {{edge, trip, rho, days}} written by `ueta train-eta`")
-        return cls(RegimeScales.from_json(raw["edge"], f"{where}.edge"),
-                   RegimeScales.from_json(raw["trip"], f"{where}.trip"), float(raw["rho"]),
-                   tuple(map(str, raw["days"])))  # fmt: skip
+        rho, days = raw["rho"], raw["days"]
+        if isinstance(rho, bool) or not isinstance(rho, int | float) or not 0.0 <= rho <= 1.0:
+            raise ScenarioError(f"{path}: field '{field}.rho': expected a correlation in [0, 1], got {rho!r}")
+        if not isinstance(days, list) or not all(isinstance(d, str) for d in days):
+            raise ScenarioError(f"{path}: field '{field}.days': expected a list of day names, got {days!r}")
+        edge = RegimeScales.from_json(raw["edge"], path, f"{field}.edge")
+        return cls(edge, RegimeScales.from_json(raw["trip"], path, f"{field}.trip"), float(rho), tuple(days))
 
     def apply(self, days: Days, preds: Predictions, network: RoadNetwork, config: ScaleConfig,
               model: str = "gnn_ensemble") -> None:  # fmt: skip

@@ -223,24 +223,24 @@ def trip_rows(
 
 def standardised_traversals(
     days: Days, preds: Predictions, network: RoadNetwork, model: str
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(y − μ)/σ of ``model`` over every traversal of ``days`` and horizon, with each one's day, (target)
-    slot and edge: z, d, s, e."""
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(y − μ)/σ of ``model`` over every traversal of ``days`` and horizon, with each one's day, horizon h,
+    decision slot k (its entry slot less h) and edge: z, d, h, k, e."""
     index = network.edge_index()
-    z, ds, ss, es = [], [], [], []
+    z, ds, hs, ks, es = [], [], [], [], []
     for d, trav in enumerate(days.traversals):
         s = (trav.t_enter_s // days.slot_s).astype(np.int64).to_numpy()
         e = trav.edge_id.map(index).to_numpy()
         y = (trav.t_exit_s - trav.t_enter_s).to_numpy()
         for h in EVAL_HORIZONS:
             ok = (s - h >= 0) & (s < days.n_slots)
-            mu = preds.mu[model][d, h, s[ok] - h, e[ok]]
-            sigma = preds.sigma[model][d, h, s[ok] - h, e[ok]]
-            z.append((y[ok] - mu) / sigma)
-            ds.append(np.full(int(ok.sum()), d))
-            ss.append(s[ok])
-            es.append(e[ok])
-    return np.concatenate(z), np.concatenate(ds), np.concatenate(ss), np.concatenate(es)
+            k, e_ok = s[ok] - h, e[ok]
+            z.append((y[ok] - preds.mu[model][d, h, k, e_ok]) / preds.sigma[model][d, h, k, e_ok])
+            ds.append(np.full(k.size, d))
+            hs.append(np.full(k.size, h))
+            ks.append(k)
+            es.append(e_ok)
+    return tuple(np.concatenate(a) for a in (z, ds, hs, ks, es))  # type: ignore[return-value]
 
 
 def standardised_errors(days: Days, preds: Predictions, network: RoadNetwork, model: str) -> np.ndarray:

@@ -51,6 +51,10 @@ def choose_validation(config: ScaleConfig, network: RoadNetwork, exclude: Sequen
             surge += bool(day.surges)
         if len(chosen) >= WANTED and rain >= want_rain and surge >= want_surge:
             break
+    if len(chosen) < WANTED:
+        free = f"{VALIDATION_FROM}-{VALIDATION_FROM + SEARCH - 1}"
+        raise ConfigError("--train-seeds", "train_seeds", f"days that leave at least {WANTED} of {free} for "
+                          "validation", sorted(exclude))  # fmt: skip
     return tuple(chosen)
 
 
