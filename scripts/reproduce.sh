@@ -22,7 +22,7 @@ Expected wall time on a 2-core machine, for small and main:
   with the hindsight reference (100 solutions a solve)      ~12 min small, ~30 min main
   UETA at main: clone of pareto-admit, 200k PPO steps         ~20 min
   confirmation: the same groups on days 10-29, no hindsight ~7 min main
-  routing at main (OR-Tools every epoch), days 0-9 and 10-29 ~30 min
+  routing at main (OR-Tools every epoch), days 0-9 and 10-29 ~60 min
   live small: the leg overhead on planning days, then 10-29   ~10 min
   ETA at main: 27 training days, 14 calibration, two unlike-days
   variants (5 days each), then planning on it on 0-9, 10-29   ~25 min
@@ -60,8 +60,8 @@ for scale in $SCALES; do
   keep "runs/confirm_$scale"
 done
 if [[ " $SCALES " == *" main "* ]]; then
-  step "Routing at main: Pareto, reopt and OR-Tools every epoch, both fleets on days 0-9, normal fleet on 10-29"
-  for run in "routing_main table1_main 0-9 final,tight" "routing_confirm_main confirm_main 10-29 final"; do
+  step "Routing at main: Pareto, reopt and OR-Tools every epoch, both fleets on days 0-9 and 10-29"
+  for run in "routing_main table1_main 0-9 final,tight" "routing_confirm_main confirm_main 10-29 final,tight"; do
     set -- $run  # the heuristics' episodes are copied from Table I's run of the same days: only OR-Tools runs
     mkdir -p "runs/$1/episodes" && cp -n "runs/$2/episodes/"*.json "runs/$1/episodes/"
     "$UETA" evaluate --experiment routing --settings "$4" --scales main --seeds "$3" --out "runs/$1" \
