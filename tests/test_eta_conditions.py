@@ -58,14 +58,14 @@ def test_incident_zone_is_two_hops_around_the_edge_while_it_lasts(grid3: RoadNet
 def test_what_the_platform_is_told_is_a_feature_from_the_moment_it_is_known(grid3: RoadNetwork) -> None:
     """``incident_near`` is 1 on the incident's edge, ½ and ⅓ one and two hops away, from the first slot that
     starts after it began until it is over; ``rain`` is the day's weather."""
-    from ueta_sumo.eta.dataset import incident_proximity, line_graph_hops
+    from ueta_sumo.eta.dataset import incident_proximity
 
     n_s, slot, e = 6, 60.0, 5
     incident = Incident(grid3.edge_ids[e], 70.0, 200.0, "slowdown", 0.1)  # under way at 120 and 180 s
     mean = np.full((1, grid3.n_edges, n_s), np.nan)
     wet = DayConditions(rain=True, incidents=(incident,))
     days = _days(grid3, mean, slot, (wet,))
-    near = incident_proximity(days, 0, grid3, line_graph_hops(grid3))
+    near = incident_proximity(days, 0, grid3)
     hops = shortest_path(line_graph_adjacency(grid3), unweighted=True)[e]
     expected = np.where(hops <= 2, 1.0 / (1.0 + hops), 0.0)
     for k in (2, 3):

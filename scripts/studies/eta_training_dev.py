@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from ueta_sumo.config import load_config
-from ueta_sumo.eta.dataset import historical, load_days, snapshots
+from ueta_sumo.eta.dataset import Days, historical, load_days, snapshots
 from ueta_sumo.eta.pipeline import training_snapshots
 from ueta_sumo.eta.scoring import _rain, _regime
 from ueta_sumo.pipeline import day_folder, parse_seeds
@@ -45,32 +45,32 @@ def main() -> None:
     config = load_config("main")
     network = load_network(scale_network(config))
 
-    def days(seeds: list[int]) -> object:
+    def days(seeds: list[int]) -> Days:
         return load_days([day_folder(args.days, s) for s in seeds], network)
 
     train, val, dev = days(list(range(1000, 1010))), days([1010, 1011]), days(parse_seeds(args.dev_seeds))
-    ha = historical(train, network)  # type: ignore[arg-type]
+    ha = historical(train, network)
     eta = EnsembleConfig(members=2, epochs=args.epochs, patience=args.epochs, lr=args.lr, beta_nll=args.beta)
-    train_snaps = training_snapshots(train, network, eta.horizons)  # type: ignore[arg-type]
-    val_snaps = snapshots(val, ha, network, eta.horizons)  # type: ignore[arg-type]
+    train_snaps = training_snapshots(train, network, eta.horizons)
+    val_snaps = snapshots(val, ha, network, eta.horizons)
     edges = line_graph(network)
     started = time.perf_counter()
     members = [train_member(train_snaps, val_snaps, edges, eta, seed)[0] for seed in range(eta.members)]
     print(f"beta {args.beta}, lr {args.lr}, {args.epochs} epochs: trained in {time.perf_counter() - started:.0f} s")
-    snaps = snapshots(dev, ha, network, [LEAD])  # type: ignore[arg-type]
+    snaps = snapshots(dev, ha, network, [LEAD])
     mu, _ = Ensemble(members, edges, eta).predict(snaps)
     keys = np.array(snaps.keys)
-    table = np.full((len(dev.names), dev.n_slots, network.n_edges), np.nan)  # type: ignore[attr-defined]
+    table = np.full((len(dev.names), dev.n_slots, network.n_edges), np.nan)
     table[keys[:, 0], keys[:, 1] + LEAD] = mu
-    index, rain, rows = network.edge_index(), _rain(dev), []  # type: ignore[arg-type]
-    for d, trav in enumerate(dev.traversals):  # type: ignore[attr-defined]
+    index, rain, rows = network.edge_index(), _rain(dev), []
+    for d, trav in enumerate(dev.traversals):
         e = trav.edge_id.map(index).to_numpy()
-        s = (trav.t_enter_s // dev.slot_s).astype(np.int64).to_numpy()  # type: ignore[attr-defined]
-        ok = (s >= LEAD) & (s < dev.n_slots)  # type: ignore[attr-defined]
+        s = (trav.t_enter_s // dev.slot_s).astype(np.int64).to_numpy()
+        ok = (s >= LEAD) & (s < dev.n_slots)
         rows.append(pd.DataFrame({"y": (trav.t_exit_s - trav.t_enter_s).to_numpy()[ok], "gnn": table[d, s[ok], e[ok]],
                                   "ha": ha.mean_s[e[ok], s[ok]], "s": s[ok], "rain": rain[d]}))  # fmt: skip
     t = pd.concat(rows, ignore_index=True)
-    t["peak"] = _regime(t.s.to_numpy(), dev.slot_s, config)  # type: ignore[attr-defined]
+    t["peak"] = _regime(t.s.to_numpy(), dev.slot_s, config)
     for name, mask in (("all", t.y >= 0), ("peak", t.peak), ("free", ~t.peak), ("rain", t.rain), ("dry", ~t.rain)):
         x = t[mask]
         history, gnn = (x.y - x.ha).abs().mean(), (x.y - x.gnn).abs().mean()

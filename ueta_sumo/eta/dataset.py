@@ -153,28 +153,32 @@ def neighbour_mean(network: RoadNetwork) -> sparse.csr_matrix:
     return sparse.csr_matrix(sparse.diags(1.0 / np.maximum(degree, 1.0)) @ a)
 
 
-def line_graph_hops(network: RoadNetwork, max_hops: int = INCIDENT_HOPS) -> npt.NDArray[np.int64]:
-    """(E, E) line-graph hops from edge e to e' (either direction), ``max_hops + 1`` beyond ``max_hops``."""
-    a = line_graph_adjacency(network)
-    hops = np.full((network.n_edges, network.n_edges), max_hops + 1, dtype=np.int64)
-    reach = sparse.identity(network.n_edges, format="csr")
+def hops_from(adjacency: sparse.csr_matrix, edge: int, max_hops: int = INCIDENT_HOPS) -> npt.NDArray[np.int64]:
+    """(E,) line-graph hops from ``edge`` to every edge (either direction), ``max_hops + 1`` beyond
+    ``max_hops``; ``adjacency`` is :func:`line_graph_adjacency` of the network."""
+    hops = np.full(adjacency.shape[0], max_hops + 1, dtype=np.int64)
+    reached = np.zeros(adjacency.shape[0], dtype=bool)
+    reached[edge] = True
     for h in range(max_hops + 1):
-        hops[(reach > 0).toarray() & (hops > h)] = h
-        reach = reach + reach @ a
+        hops[reached & (hops > h)] = h
+        reached |= adjacency @ reached.astype(np.float64) > 0
     return hops
 
 
-def incident_proximity(days: Days, d: int, network: RoadNetwork, hops: npt.NDArray[np.int64]) -> FloatArray:
+def incident_proximity(
+    days: Days, d: int, network: RoadNetwork, adjacency: sparse.csr_matrix | None = None
+) -> FloatArray:
     """(S, E) ``incident_near`` at the start of each slot of day ``d``: 1 / (1 + hops) to the nearest
-    incident under way then (begun, not yet over), 0 beyond :data:`INCIDENT_HOPS`; ``hops`` is
-    :func:`line_graph_hops` of ``network``."""
+    incident under way then (begun, not yet over), 0 beyond :data:`INCIDENT_HOPS`; ``adjacency`` is
+    :func:`line_graph_adjacency` of ``network`` (made here when not given)."""
     near = np.zeros((days.n_slots, network.n_edges))
-    if not days.conditions:
+    if not days.conditions or not days.conditions[d].incidents:
         return near
+    adjacency = line_graph_adjacency(network) if adjacency is None else adjacency
     index = network.edge_index()
     starts = np.arange(days.n_slots) * days.slot_s
     for incident in days.conditions[d].incidents:
-        row = hops[index[incident.edge_id]]
+        row = hops_from(adjacency, index[incident.edge_id])
         value = np.where(row <= INCIDENT_HOPS, 1.0 / (1.0 + row), 0.0)
         on = (incident.t_start_s <= starts) & (starts < incident.t_end_s)
         near[on] = np.maximum(near[on], value[None, :])
@@ -261,11 +265,11 @@ def snapshots(
     """Every (day, decision slot, horizon) whose target slot lies in the day (decision slots ``slots``, or all)."""
     static = static_features(network)
     neighbours = neighbour_mean(network)
-    hops = line_graph_hops(network)
+    adjacency = line_graph_adjacency(network)
     hmax = max(horizons)
     xs, cs, ms, vs, hm, hs, keys = [], [], [], [], [], [], []
     for d in range(len(days.names)):
-        near = incident_proximity(days, d, network, hops)
+        near = incident_proximity(days, d, network, adjacency)
         for k in range(days.n_slots) if slots is None else slots:
             for h in horizons:
                 if k + h >= days.n_slots:

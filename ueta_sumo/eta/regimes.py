@@ -29,7 +29,7 @@ from scipy import stats
 
 from ueta_sumo.config import ScaleConfig
 from ueta_sumo.errors import ScenarioError
-from ueta_sumo.eta.dataset import Days, incident_proximity, line_graph_hops
+from ueta_sumo.eta.dataset import Days, incident_proximity, line_graph_adjacency
 from ueta_sumo.eta.scoring import (
     EVAL_HORIZONS,
     Predictions,
@@ -121,8 +121,8 @@ def _fit(z: np.ndarray, lead: np.ndarray, groups: np.ndarray) -> RegimeScales:
 
 def known_incidents(days: Days, network: RoadNetwork) -> np.ndarray:
     """(D, S, E) bool: at the start of slot k, an incident under way within two hops of the edge."""
-    hops = line_graph_hops(network)
-    return np.stack([incident_proximity(days, d, network, hops) > 0 for d in range(len(days.names))])
+    adjacency = line_graph_adjacency(network)
+    return np.stack([incident_proximity(days, d, network, adjacency) > 0 for d in range(len(days.names))])
 
 
 def edge_groups(days: Days, network: RoadNetwork, config: ScaleConfig) -> np.ndarray:

@@ -19,10 +19,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import numpy.typing as npt
 import pandas as pd
-from scipy import sparse
 
 from ueta_sumo.config import ScaleConfig
-from ueta_sumo.eta.dataset import Days, line_graph_adjacency, snapshots
+from ueta_sumo.eta.dataset import Days, hops_from, line_graph_adjacency, snapshots
 from ueta_sumo.eta.metrics import SIGMA_FLOOR_S, gaussian_metrics
 from ueta_sumo.roadnet import RoadNetwork
 from ueta_sumo.traffic.travel_times import TravelTimes
@@ -78,18 +77,13 @@ def incident_zone(days: Days, network: RoadNetwork, hops: int = 2) -> np.ndarray
     if not any(c.incidents for c in days.conditions):
         return zone
     a = line_graph_adjacency(network)
-    reach = sparse.identity(n_e, format="csr")
-    step = reach
-    for _ in range(hops):
-        step = step @ a
-        reach = reach + step
-    near = (reach > 0).toarray()
     index = network.edge_index()
     for d, conditions in enumerate(days.conditions):
         for incident in conditions.incidents:
             first = int(incident.t_start_s // days.slot_s)
             last = int(np.ceil(incident.t_end_s / days.slot_s))  # slots overlapping [t_start, t_end)
-            zone[d, near[index[incident.edge_id]], first : min(last, n_s)] = True
+            near = hops_from(a, index[incident.edge_id], hops) <= hops
+            zone[d, near, first : min(last, n_s)] = True
     return zone
 
 
